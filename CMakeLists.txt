@@ -1,0 +1,70 @@
+# gouge: a 2D discrete element framework for sheared granular fault gouge.
+cmake_minimum_required(VERSION 3.22)
+project(gouge VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GOUGE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GOUGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+
+include(GNUInstallDirs)
+# Build tree mirrors the install tree, so the runner finds its plugins the same
+# way in both: <prefix>/bin/gouge and <prefix>/lib/gouge/plugins/*.so
+set(GOUGE_PLUGIN_SUBDIR "${CMAKE_INSTALL_LIBDIR}/gouge/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(GOUGE_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/${GOUGE_PLUGIN_SUBDIR}")
+# The runner and plugins find libgouge_core relative to themselves.
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Boost 1.74 REQUIRED)
+
+find_package(Git QUIET)
+set(GOUGE_GIT_COMMIT "unknown")
+if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse HEAD
+                  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+                  OUTPUT_VARIABLE GOUGE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET)
+  if(NOT GOUGE_GIT_COMMIT)
+    set(GOUGE_GIT_COMMIT "unknown")
+  endif()
+endif()
+
+set(GOUGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+include(cmake/GougePlugin.cmake)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+
+if(GOUGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GOUGE_BUILD_BENCHMARKS)
+  add_subdirectory(validation/bench)
+endif()
+
+# ---- install and CMake package config (find_package(gouge)) ----
+include(CMakePackageConfigHelpers)
+install(EXPORT gougeTargets NAMESPACE gouge:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
+configure_package_config_file(cmake/gougeConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/gougeConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/gougeConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/gougeConfig.cmake" "${CMAKE_BINARY_DIR}/gougeConfigVersion.cmake"
+              cmake/GougePlugin.cmake
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")

@@ -1,0 +1,42 @@
+# gouge_core: the scene, engine list, plugin loader, parameters, units, HDF5
+# output and checkpoints. Physics lives in plugins/, never here.
+configure_file(include/gouge/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/gouge/version.hpp" @ONLY)
+
+add_library(gouge_core SHARED
+  src/error.cpp
+  src/units.cpp
+  src/config.cpp
+  src/params.cpp
+  src/table.cpp
+  src/scene.cpp
+  src/component.cpp
+  src/engine_order.cpp
+  src/plugin_loader.cpp
+  src/simulation.cpp
+  src/h5.cpp
+  src/output.cpp
+  src/checkpoint.cpp
+  src/run_loop.cpp
+)
+target_include_directories(gouge_core PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_include_directories(gouge_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(gouge_core
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_options(gouge_core PRIVATE ${GOUGE_WARNINGS})
+set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+                                            EXPORT_NAME gouge_core)
+
+add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp)
+target_link_libraries(gouge PRIVATE gouge_core)
+target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})
+
+install(TARGETS gouge_core EXPORT gougeTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/gouge DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/gouge/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gouge)

@@ -1,0 +1,46 @@
+// Versioned restart files. A checkpoint holds everything a run needs to go on
+// exactly where it stopped: every checkpointed particle and contact column
+// (plugin columns included), groups, cell, time, step, dt, published
+// quantities, each engine's own state, and how far the output file had got.
+// Files are written to "<path>.tmp" and renamed, so a crash mid-write never
+// destroys the previous checkpoint.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "gouge/simulation.hpp"
+
+namespace gouge {
+
+inline constexpr std::int64_t kCheckpointVersion = 1;
+
+// Named arrays an engine saves for an exact restart.
+class StateStore {
+ public:
+  void put(const std::string& key, std::vector<double> v) { real_[key] = std::move(v); }
+  void put(const std::string& key, std::vector<std::int64_t> v) { ints_[key] = std::move(v); }
+  const std::vector<double>& real(const std::string& key) const;
+  const std::vector<std::int64_t>& ints(const std::string& key) const;
+  bool has(const std::string& key) const { return real_.count(key) || ints_.count(key); }
+  const std::map<std::string, std::vector<double>>& reals() const { return real_; }
+  const std::map<std::string, std::vector<std::int64_t>>& integers() const { return ints_; }
+
+ private:
+  std::map<std::string, std::vector<double>> real_;
+  std::map<std::string, std::vector<std::int64_t>> ints_;
+};
+
+struct CheckpointInfo {
+  std::int64_t samples = 0;    // series rows in the output when it was written
+  std::int64_t snapshots = 0;  // snapshots in the output
+};
+
+void write_checkpoint(const std::string& path, const Simulation& sim, const CheckpointInfo& info);
+// Restores the state into a simulation built from the same scene. Throws
+// InputError naming the checkpoint file and what does not match.
+CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim);
+
+}  // namespace gouge

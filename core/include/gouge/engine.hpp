@@ -1,0 +1,83 @@
+// Engines: the ordered steps of one timestep (collider, contact loop,
+// integrator, healing updater, wall controller, ...). Each engine declares
+// which resources it reads and writes; the core checks the order when the
+// scene loads, before step 0, and names both engines when it is wrong.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "gouge/component.hpp"
+#include "gouge/scene.hpp"
+
+namespace gouge {
+
+// Resources named by contracts. Core ones exist in every scene; plugin ones
+// ("contact.age") must be written by some engine of the scene before anyone may
+// read them.
+namespace res {
+inline const std::string position = "particle.position";  // x, y, theta
+inline const std::string velocity = "particle.velocity";  // vx, vy, omega
+inline const std::string force = "particle.force";        // fx, fy, torque
+inline const std::string mass = "particle.mass";          // mass, inertia, radius
+inline const std::string contacts = "contacts";           // the contact list itself
+inline const std::string cell = "cell";
+bool is_core(const std::string& r);
+}  // namespace res
+
+enum class Access {
+  Read,        // reads the value as it is (may be last step's)
+  ReadFinal,   // needs this step's final value: every writer must come before
+  Reset,       // sets it to a known state (e.g. forces to zero)
+  Accumulate,  // adds to it: needs a Reset before, in the same step
+  Write,       // overwrites or updates it
+};
+const char* to_string(Access a);
+
+struct ResourceUse {
+  std::string resource;
+  Access access;
+};
+using Contract = std::vector<ResourceUse>;
+
+// Keys every engine accepts besides its own parameters.
+inline const std::vector<std::string> kEngineReservedKeys = {"type", "label", "every", "dead"};
+
+class StateStore;
+
+class Engine : public Component {
+ public:
+  // What this engine reads and writes each step.
+  virtual Contract contract() const = 0;
+  // Called once after the whole engine list is built and validated: look up
+  // columns, add plugin columns, publish quantities.
+  virtual void setup(Scene&) {}
+  // One step. Must not throw for conditions a scene can cause without a bug;
+  // physics errors (a blow-up) throw gouge::Error with context.
+  virtual void step(Scene&) = 0;
+  // Derived numbers printed at start and stored in the output (dt/dt_crit, κ, ...).
+  virtual void report(const Scene&, Report&) const {}
+  // Engine-internal state needed for an exact restart.
+  virtual void save_state(StateStore&) const {}
+  virtual void load_state(const StateStore&) {}
+};
+
+// An engine in the list, with the attributes the core gives every engine.
+struct EngineSlot {
+  std::string type;   // component name
+  std::string label;  // unique in the scene; defaults to type
+  std::string plugin;
+  std::int64_t every = 1;  // runs when step % every == 0
+  bool dead = false;       // kept in the list but skipped
+  SourceLoc loc;
+  Params params;
+  std::unique_ptr<Engine> engine;
+  double seconds = 0.0;     // wall time spent
+  std::int64_t calls = 0;
+};
+
+// Validates the order of an engine list. Throws InputError at the later
+// engine's location naming both engines and how to fix it.
+void validate_engine_order(const std::vector<EngineSlot>& engines);
+
+}  // namespace gouge

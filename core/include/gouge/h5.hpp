@@ -1,0 +1,69 @@
+// Small RAII layer over the HDF5 C API: just what gouge's output, checkpoints
+// and importers need, with errors that name the file and object.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gouge::h5 {
+
+// Owns an hid_t and closes it with the right H5*close.
+class Id {
+ public:
+  Id() = default;
+  Id(hid_t id, herr_t (*closer)(hid_t)) : id_(id), close_(closer) {}
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
+  Id& operator=(Id&& o) noexcept;
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  ~Id() { reset(); }
+  void reset();
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+// Silences HDF5's own error stack printing; gouge reports errors itself.
+void quiet();
+
+Id create_file(const std::string& path);           // truncates
+Id open_file(const std::string& path, bool write);  // throws Error naming the file
+Id open_group(hid_t loc, const std::string& name);
+Id create_group(hid_t loc, const std::string& name);
+Id ensure_group(hid_t loc, const std::string& name);  // open or create (one level)
+bool exists(hid_t loc, const std::string& name);      // link exists (one level)
+void remove(hid_t loc, const std::string& name);
+
+// Attributes (replaced if present).
+void attr(hid_t obj, const std::string& name, const std::string& value);
+void attr(hid_t obj, const std::string& name, double value);
+void attr(hid_t obj, const std::string& name, std::int64_t value);
+void attr(hid_t obj, const std::string& name, const std::vector<double>& value);
+bool has_attr(hid_t obj, const std::string& name);
+std::string read_attr_string(hid_t obj, const std::string& name);
+double read_attr_double(hid_t obj, const std::string& name);
+std::int64_t read_attr_int(hid_t obj, const std::string& name);
+
+// Fixed-size 1-D datasets.
+template <class T>
+void write_array(hid_t loc, const std::string& name, const std::vector<T>& data);
+template <class T>
+std::vector<T> read_array(hid_t loc, const std::string& name);
+void write_strings(hid_t loc, const std::string& name, const std::vector<std::string>& data);
+std::vector<std::string> read_strings(hid_t loc, const std::string& name);
+std::vector<std::string> list(hid_t group);  // names of links, in name order
+std::int64_t length(hid_t loc, const std::string& dataset);
+
+// An extendable, chunked 1-D double dataset (a series).
+Id create_series(hid_t loc, const std::string& name, hsize_t chunk);
+void append(hid_t dataset, const double* data, hsize_t count);
+void truncate(hid_t dataset, hsize_t length);
+
+}  // namespace gouge::h5

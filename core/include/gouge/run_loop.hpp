@@ -1,0 +1,43 @@
+// The step loop of a run: engines, samples, snapshots, flushes, checkpoints,
+// the stability guard, progress, and a clean stop on a signal.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "gouge/simulation.hpp"
+
+namespace gouge {
+
+struct Progress {
+  double fraction = 0;      // 0..1
+  double wall_seconds = 0;  // since this run (or resume) started
+  double eta_seconds = -1;  // -1 if unknown
+  std::int64_t step = 0;
+  double time = 0;
+  std::string live_name;  // output.progress series
+  double live_value = 0;
+  bool final = false;
+};
+
+struct RunOutcome {
+  enum class Status { Finished, Interrupted, Failed } status = Status::Finished;
+  std::string message;  // for Failed: what went wrong
+  int signal = 0;       // for Interrupted
+  double wall_seconds = 0;
+  std::int64_t steps_done = 0;
+};
+
+struct RunLoopOptions {
+  std::string resume;  // checkpoint to resume from; "" = fresh run
+  const std::atomic<int>* stop_signal = nullptr;  // nonzero: finish the step, checkpoint, stop
+  std::function<void(const Progress&)> on_progress;  // called about every progress_interval
+  double progress_interval = 1.0;                     // s of wall time
+};
+
+// Runs `sim` to its end (or a signal, or a failure), writing the HDF5 output,
+// writers' outputs and checkpoints. Never leaves the output unflushed.
+RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& options);
+
+}  // namespace gouge

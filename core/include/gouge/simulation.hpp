@@ -1,0 +1,103 @@
+// A simulation built from a scene file: plugins loaded, particles generated,
+// the engine list built and validated, measurements and writers ready.
+// The step loop with output and checkpoints is in run_loop.hpp.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gouge/config.hpp"
+#include "gouge/engine.hpp"
+#include "gouge/generator.hpp"
+#include "gouge/measurement.hpp"
+#include "gouge/params.hpp"
+#include "gouge/plugin_loader.hpp"
+#include "gouge/scene.hpp"
+#include "gouge/writer.hpp"
+
+namespace gouge {
+
+struct LoadOptions {
+  std::vector<std::string> overrides;  // --set key.path=value
+  std::string output;                  // -o: overrides output.file
+  int threads = 0;                     // --threads: overrides run.threads when > 0
+};
+
+template <class T>
+struct Slot {
+  std::string type, label, plugin;
+  SourceLoc loc;
+  Params params;
+  std::unique_ptr<T> object;
+};
+using GeneratorSlot = Slot<Generator>;
+struct MeasurementSlot : Slot<Measurement> {
+  std::vector<SeriesSpec> series;
+};
+using WriterSlot = Slot<Writer>;
+
+struct RunSettings {
+  std::optional<std::int64_t> steps;
+  std::optional<double> end_time;  // s
+  int threads = 1;
+  std::int64_t guard_every = 100;  // steps between non-finite-state checks
+};
+
+struct OutputSettings {
+  std::string file;        // HDF5 output
+  std::string checkpoint;  // checkpoint file
+  std::int64_t every = 100;           // steps between series samples
+  std::int64_t snapshot_every = 0;    // steps between snapshots; 0: first and last only
+  bool snapshot_contacts = true;
+  double flush_interval = 60.0;       // s of wall time
+  double checkpoint_interval = 1800;  // s of wall time
+  std::string progress;               // series shown live
+};
+
+class Simulation {
+ public:
+  // Loads, builds and validates everything; throws InputError/Error.
+  Simulation(const std::string& scene_path, const LoadOptions& options, PluginManager& plugins);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  Scene scene;
+  SceneSource source;
+  std::string resolved_yaml;  // the merged scene after --set, as YAML
+  Params core;                // the top-level parameters
+  std::vector<std::string> plugin_names;
+  std::vector<GeneratorSlot> generators;
+  std::vector<EngineSlot> engines;
+  std::vector<MeasurementSlot> measurements;
+  std::vector<WriterSlot> writers;
+  RunSettings run;
+  OutputSettings output;
+
+  // Advances one step: every live engine whose `every` divides the step, then
+  // time += dt, step += 1.
+  void step();
+  bool finished() const;
+  double progress() const;  // 0..1
+  // Columns of a sample row: time, step, then every measurement's series.
+  std::vector<SeriesSpec> series() const;
+  void sample(std::vector<double>& row) const;
+  // Throws Error if positions or velocities are not finite (a blow-up).
+  void guard() const;
+  Report derived() const;
+
+  // Sections that must match between a checkpoint and the scene resuming it.
+  std::string state_defining_yaml() const;
+
+ private:
+  void build(PluginManager& plugins, const LoadOptions& options);
+};
+
+// The core's own top-level scene keys (for `gouge describe scene`).
+const ParamList& scene_params();
+// Components the core provides itself (the `inline` particle list).
+const std::vector<ComponentSpec>& builtin_components();
+
+}  // namespace gouge

@@ -1,0 +1,30 @@
+// The `gouge` command line: subcommands and their shared helpers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gouge::cli {
+
+struct Args {
+  std::string command;
+  std::vector<std::string> positional;
+  std::string output;
+  std::string resume;
+  int threads = 0;
+  std::vector<std::string> sets;
+  bool json = false;
+  bool quiet = false;
+};
+
+// Exit codes.
+inline constexpr int kOk = 0;
+inline constexpr int kFailed = 1;      // the run failed (e.g. a blow-up)
+inline constexpr int kBadInput = 2;    // bad command line, scene, checkpoint
+
+int cmd_run(const Args& a);
+int cmd_check(const Args& a);
+int cmd_plugins(const Args& a);
+int cmd_describe(const Args& a);
+
+}  // namespace gouge::cli

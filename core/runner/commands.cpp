@@ -1,0 +1,289 @@
+// The subcommands of `gouge`.
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli.hpp"
+#include "gouge/engine.hpp"
+#include "gouge/error.hpp"
+#include "gouge/plugin_loader.hpp"
+#include "gouge/run_loop.hpp"
+#include "gouge/simulation.hpp"
+#include "gouge/units.hpp"
+#include "gouge/version.hpp"
+#include "progress.hpp"
+
+namespace gouge::cli {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal.store(sig); }
+
+LoadOptions load_options(const Args& a) {
+  LoadOptions o;
+  o.overrides = a.sets;
+  o.output = a.output;
+  o.threads = a.threads;
+  return o;
+}
+
+std::string fmt(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+void print_contract(std::ostream& os, const Engine& e, const char* indent) {
+  Contract c = e.contract();
+  for (const auto& u : c) os << indent << to_string(u.access) << " " << u.resource << "\n";
+}
+
+void print_setup(std::ostream& os, const Simulation& sim) {
+  os << "scene      " << sim.source.path;
+  if (!sim.core.str("title").empty()) os << "  (" << sim.core.str("title") << ")";
+  os << "\n";
+  if (sim.source.files.size() > 1) {
+    os << "includes  ";
+    for (std::size_t i = 1; i < sim.source.files.size(); ++i) os << " " << sim.source.files[i].first;
+    os << "\n";
+  }
+  os << "plugins   ";
+  if (sim.plugin_names.empty()) os << " (none)";
+  os << "\n";
+  for (const auto& n : sim.plugin_names) os << "  " << n << "\n";
+  os << "particles  " << sim.scene.size() << " in groups:";
+  for (const auto& g : sim.scene.group_names) os << " " << g;
+  os << "\n";
+  os << "cell       period x " << format_in(sim.scene.cell.period[0], "m") << ", y "
+     << format_in(sim.scene.cell.period[1], "m") << " (0 = not periodic)\n";
+  os << "engines (in step order):\n";
+  int k = 0;
+  for (const auto& e : sim.engines) {
+    os << "  " << ++k << ". " << e.label;
+    if (e.label != e.type) os << " (" << e.type << ")";
+    os << "  [plugin " << e.plugin << "]";
+    if (e.every != 1) os << " every " << e.every << " steps";
+    if (e.dead) os << " DEAD";
+    os << "\n";
+    print_contract(os, *e.engine, "       ");
+  }
+  os << "series     ";
+  for (const auto& s : sim.series()) os << " " << s.name;
+  os << "\n";
+  os << "derived numbers:\n";
+  for (const auto& d : sim.derived().items)
+    os << "  " << d.name << " = " << fmt(d.value) << (d.unit.empty() ? "" : " " + d.unit) << "   " << d.note << "\n";
+  os << "run        ";
+  if (sim.run.steps) os << "steps " << *sim.run.steps << " ";
+  if (sim.run.end_time) os << "time " << format_in(*sim.run.end_time, "s") << " ";
+  os << "threads " << sim.run.threads << "\n";
+  os << "output     " << sim.output.file << " (checkpoint " << sim.output.checkpoint << ")\n";
+}
+
+}  // namespace
+
+int cmd_check(const Args& a) {
+  PluginManager pm;
+  Simulation sim(a.positional[0], load_options(a), pm);
+  print_setup(std::cout, sim);
+  std::cout << "scene OK\n";
+  return kOk;
+}
+
+int cmd_run(const Args& a) {
+  PluginManager pm;
+  Simulation sim(a.positional[0], load_options(a), pm);
+  if (!a.quiet) {
+    std::cout << "gouge " << GOUGE_VERSION << " (commit " << GOUGE_GIT_COMMIT << ")\n";
+    print_setup(std::cout, sim);
+    std::cout.flush();
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  ProgressDisplay progress(a.quiet);
+  RunLoopOptions opt;
+  opt.resume = a.resume;
+  opt.stop_signal = &g_signal;
+  opt.on_progress = [&](const Progress& p) { progress(p); };
+  opt.progress_interval = progress.interval();
+  RunOutcome r = run_simulation(sim, opt);
+  std::ostringstream os;
+  os << "engine timing:\n";
+  for (const auto& e : sim.engines)
+    os << "  " << e.label << "  " << fmt(e.seconds) << " s  (" << e.calls << " calls)\n";
+  os << "steps " << r.steps_done << " in " << format_duration(r.wall_seconds);
+  if (r.wall_seconds > 0) os << "  (" << fmt(static_cast<double>(r.steps_done) * static_cast<double>(sim.scene.size()) / r.wall_seconds) << " particle-steps/s)";
+  os << "\n";
+  os << "output " << sim.output.file << "\ncheckpoint " << sim.output.checkpoint << "\n";
+  if (!a.quiet) std::cout << os.str();
+  switch (r.status) {
+    case RunOutcome::Status::Finished:
+      if (!a.quiet) std::cout << "finished\n";
+      return kOk;
+    case RunOutcome::Status::Interrupted:
+      std::fprintf(stderr, "gouge: stopped by signal %d at step %lld; checkpoint written to %s (resume with --resume)\n",
+                   r.signal, static_cast<long long>(sim.scene.step), sim.output.checkpoint.c_str());
+      return 128 + r.signal;
+    case RunOutcome::Status::Failed:
+      std::fprintf(stderr, "gouge: run failed at step %lld: %s\noutput up to the failure is in %s\n",
+                   static_cast<long long>(sim.scene.step), r.message.c_str(), sim.output.file.c_str());
+      return kFailed;
+  }
+  return kFailed;
+}
+
+namespace {
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char b[8];
+          std::snprintf(b, sizeof b, "\\u%04x", c);
+          o += b;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o;
+}
+}  // namespace
+
+int cmd_plugins(const Args& a) {
+  PluginManager pm;
+  std::vector<LoadedPlugin> found;
+  std::vector<std::pair<std::string, std::string>> refused;
+  for (const auto& path : pm.discover()) {
+    try {
+      found.push_back(PluginManager::inspect(path));
+    } catch (const Error& e) {
+      refused.emplace_back(path, e.what());
+    }
+  }
+  if (a.json) {
+    std::cout << "{\"abi_version\": " << kPluginAbiVersion << ", \"search_path\": [";
+    for (std::size_t i = 0; i < pm.search_path().size(); ++i)
+      std::cout << (i ? ", " : "") << "\"" << json_escape(pm.search_path()[i]) << "\"";
+    std::cout << "], \"plugins\": [";
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      const auto& p = found[i];
+      std::cout << (i ? ", " : "") << "{\"name\": \"" << json_escape(p.name) << "\", \"version\": \"" << json_escape(p.version)
+                << "\", \"path\": \"" << json_escape(p.path) << "\", \"abi_version\": " << p.abi_version
+                << ", \"summary\": \"" << json_escape(p.summary) << "\", \"components\": [";
+      for (std::size_t j = 0; j < p.components.size(); ++j) {
+        const auto& c = p.components[j];
+        std::cout << (j ? ", " : "") << "{\"kind\": \"" << to_string(c.kind) << "\", \"name\": \"" << json_escape(c.name)
+                  << "\", \"summary\": \"" << json_escape(c.summary) << "\"}";
+      }
+      std::cout << "]}";
+    }
+    std::cout << "], \"refused\": [";
+    for (std::size_t i = 0; i < refused.size(); ++i)
+      std::cout << (i ? ", " : "") << "{\"path\": \"" << json_escape(refused[i].first) << "\", \"reason\": \""
+                << json_escape(refused[i].second) << "\"}";
+    std::cout << "]}\n";
+    return kOk;
+  }
+  std::cout << "plugin ABI " << kPluginAbiVersion << "; search path:\n";
+  for (const auto& d : pm.search_path()) std::cout << "  " << d << "\n";
+  std::cout << "\n";
+  for (const auto& p : found) {
+    std::cout << p.name << " " << p.version << "  " << p.path << "\n  " << p.summary << "\n";
+    for (const auto& c : p.components) std::cout << "    " << to_string(c.kind) << " " << c.name << ": " << c.summary << "\n";
+  }
+  std::cout << "built in:\n";
+  for (const auto& c : builtin_components()) std::cout << "    " << to_string(c.kind) << " " << c.name << ": " << c.summary << "\n";
+  for (const auto& [path, why] : refused) std::cout << "\nrefused " << path << ":\n  " << why << "\n";
+  return kOk;
+}
+
+namespace {
+void print_params(std::ostream& os, const ParamList& params, const std::string& indent) {
+  for (const auto& d : params) {
+    os << indent << d.name << "  (" << to_string(d.type);
+    if (!d.unit.empty()) os << ", " << d.unit;
+    os << ")";
+    if (d.deflt) os << "  default: " << (d.deflt->empty() ? "\"\"" : *d.deflt);
+    else if (d.optional) os << "  optional";
+    else os << "  REQUIRED";
+    if (!d.bounds_text().empty()) os << "  bounds: " << d.bounds_text();
+    if (!d.choices.empty()) {
+      os << "  one of:";
+      for (const auto& c : d.choices) os << " " << c;
+    }
+    os << "\n" << indent << "    " << d.doc << "\n";
+    if (d.sub) print_params(os, *d.sub, indent + "    ");
+  }
+}
+}  // namespace
+
+int cmd_describe(const Args& a) {
+  const std::string& name = a.positional[0];
+  if (name == "scene") {
+    std::cout << "scene file: top-level keys\n";
+    print_params(std::cout, scene_params(), "  ");
+    return kOk;
+  }
+  PluginManager pm;
+  bool any = false;
+  std::vector<std::string> all_names;
+  auto show = [&](const ComponentSpec& c) {
+    any = true;
+    std::cout << to_string(c.kind) << " '" << c.name << "' from plugin '" << c.plugin << "'\n  " << c.summary << "\nparameters:\n";
+    print_params(std::cout, *c.params, "  ");
+    if (c.kind == ComponentKind::Engine) {
+      try {
+        Scene scratch;
+        ConfigNode empty = ConfigNode::map(SourceLoc{"describe", 0, 0});
+        Params p = parse_params(empty, *c.params, "engine '" + c.name + "'", kEngineReservedKeys);
+        auto obj = c.create(p, scratch);
+        if (auto* e = dynamic_cast<Engine*>(obj.get())) {
+          std::cout << "contract (with default parameters):\n";
+          print_contract(std::cout, *e, "  ");
+        }
+      } catch (const std::exception&) {
+        std::cout << "contract: depends on required parameters (see `gouge check` on a scene)\n";
+      }
+    }
+    std::cout << "\n";
+  };
+  for (const auto& c : builtin_components()) {
+    all_names.push_back(c.name);
+    if (c.name == name) show(c);
+  }
+  for (const auto& path : pm.discover()) {
+    LoadedPlugin lp;
+    try {
+      lp = PluginManager::inspect(path);
+    } catch (const Error&) {
+      continue;
+    }
+    all_names.push_back(lp.name);
+    if (lp.name == name) {
+      any = true;
+      std::cout << "plugin '" << lp.name << "' " << lp.version << " (ABI " << lp.abi_version << ")\n  " << lp.path << "\n  "
+                << lp.summary << "\n  provides:";
+      for (const auto& c : lp.components) std::cout << " " << to_string(c.kind) << ":" << c.name;
+      std::cout << "\n\n";
+    }
+    for (const auto& c : lp.components) {
+      all_names.push_back(c.name);
+      if (c.name == name) show(c);
+    }
+  }
+  if (!any) {
+    std::string near = nearest(name, all_names);
+    throw Error("nothing called '" + name + "' in the plugins found" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                " (`gouge plugins` lists everything)");
+  }
+  return kOk;
+}
+
+}  // namespace gouge::cli

@@ -1,0 +1,87 @@
+// gouge: run, check and describe 2D DEM scenes. See `gouge --help`.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "cli.hpp"
+#include "gouge/error.hpp"
+#include "gouge/version.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage:\n"
+    "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT] [--quiet]\n"
+    "  gouge check SCENE.yaml [--set key.path=value ...]\n"
+    "  gouge plugins [--json]\n"
+    "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
+    "  gouge --version | --help\n"
+    "\n"
+    "Plugins are found in $GOUGE_PLUGIN_PATH, then next to the gouge binary (../lib/gouge/plugins).\n"
+    "Exit status: 0 done, 1 run failed, 2 bad input, 128+N stopped by signal N (checkpoint written).\n";
+
+[[noreturn]] void usage_error(const std::string& msg) {
+  std::fprintf(stderr, "gouge: %s\n\n%s", msg.c_str(), kUsage);
+  std::exit(gouge::cli::kBadInput);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gouge::cli;
+  Args a;
+  if (argc < 2) usage_error("no command given");
+  a.command = argv[1];
+  if (a.command == "--help" || a.command == "-h" || a.command == "help") {
+    std::fputs(kUsage, stdout);
+    return kOk;
+  }
+  if (a.command == "--version") {
+    std::printf("gouge %s (commit %s)\n", GOUGE_VERSION, GOUGE_GIT_COMMIT);
+    return kOk;
+  }
+  for (int i = 2; i < argc; ++i) {
+    std::string s = argv[i];
+    auto value = [&](const char* opt) -> std::string {
+      if (i + 1 >= argc) usage_error(std::string(opt) + " needs a value");
+      return argv[++i];
+    };
+    if (s == "-o" || s == "--output") a.output = value("-o");
+    else if (s == "--resume") a.resume = value("--resume");
+    else if (s == "--set") a.sets.push_back(value("--set"));
+    else if (s.rfind("--set=", 0) == 0) a.sets.push_back(s.substr(6));
+    else if (s == "--threads" || s == "-j") {
+      std::string v = value("--threads");
+      char* end = nullptr;
+      long n = std::strtol(v.c_str(), &end, 10);
+      if (*end || n < 1 || n > 1024) usage_error("--threads needs a whole number from 1 to 1024, got '" + v + "'");
+      a.threads = static_cast<int>(n);
+    } else if (s == "--json") a.json = true;
+    else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (s.size() > 1 && s[0] == '-') usage_error("unknown option '" + s + "'");
+    else a.positional.push_back(s);
+  }
+  try {
+    if (a.command == "run" || a.command == "check") {
+      if (a.positional.size() != 1) usage_error("'" + a.command + "' takes exactly one scene file");
+      return a.command == "run" ? cmd_run(a) : cmd_check(a);
+    }
+    if (a.command == "plugins") return cmd_plugins(a);
+    if (a.command == "describe") {
+      if (a.positional.size() != 1) usage_error("'describe' takes one name");
+      return cmd_describe(a);
+    }
+    usage_error("unknown command '" + a.command + "'");
+  } catch (const gouge::InputError& e) {
+    std::fprintf(stderr, "gouge: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const gouge::Error& e) {
+    std::fprintf(stderr, "gouge: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gouge: internal error: %s\n", e.what());
+    return kFailed;
+  }
+}

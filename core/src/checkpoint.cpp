@@ -1,0 +1,188 @@
+#include "gouge/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include "gouge/error.hpp"
+#include "gouge/h5.hpp"
+#include "gouge/version.hpp"
+
+namespace gouge {
+
+const std::vector<double>& StateStore::real(const std::string& key) const {
+  auto it = real_.find(key);
+  if (it == real_.end()) throw Error("checkpoint has no engine state '" + key + "'");
+  return it->second;
+}
+const std::vector<std::int64_t>& StateStore::ints(const std::string& key) const {
+  auto it = ints_.find(key);
+  if (it == ints_.end()) throw Error("checkpoint has no engine state '" + key + "'");
+  return it->second;
+}
+
+namespace {
+
+void write_table(hid_t parent, const Table& t) {
+  h5::Id g = h5::create_group(parent, t.name());
+  h5::attr(g, "rows", static_cast<std::int64_t>(t.size()));
+  for (std::size_t i = 0; i < t.column_count(); ++i) {
+    const ColumnSpec& s = t.spec(i);
+    if (!s.checkpointed) continue;
+    std::visit([&](const auto& v) { h5::write_array(g, s.name, v); }, t.storage(i));
+    h5::Id d(H5Dopen2(g, s.name.c_str(), H5P_DEFAULT), H5Dclose);
+    h5::attr(d, "unit", s.unit);
+  }
+}
+
+void read_table(hid_t parent, Table& t, const std::string& file) {
+  h5::Id g = h5::open_group(parent, t.name());
+  std::int64_t rows = h5::read_attr_int(g, "rows");
+  if (t.name() == "particles" && rows != static_cast<std::int64_t>(t.size()))
+    throw InputError(SourceLoc{file, 0, 0}, "particles",
+                     "checkpoint has " + std::to_string(rows) + " particles, the scene has " + std::to_string(t.size()));
+  t.resize(static_cast<std::size_t>(rows));
+  auto present = h5::list(g);
+  for (std::size_t i = 0; i < t.column_count(); ++i) {
+    const ColumnSpec& s = t.spec(i);
+    if (!s.checkpointed) continue;
+    if (std::find(present.begin(), present.end(), s.name) == present.end())
+      throw InputError(SourceLoc{file, 0, 0}, t.name() + "/" + s.name,
+                       "checkpoint lacks this column, which the scene's engines use");
+    std::visit(
+        [&](auto& v) {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          auto data = h5::read_array<T>(g, s.name);
+          if (data.size() != static_cast<std::size_t>(rows))
+            throw InputError(SourceLoc{file, 0, 0}, t.name() + "/" + s.name, "column length does not match rows");
+          v = std::move(data);
+        },
+        t.storage(i));
+  }
+  for (const auto& name : present)
+    if (!t.has(name))
+      throw InputError(SourceLoc{file, 0, 0}, t.name() + "/" + name,
+                       "checkpoint has a column the scene does not use: was it written by another scene?");
+}
+
+void fsync_path(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Simulation& sim, const CheckpointInfo& info) {
+  h5::quiet();
+  std::string tmp = path + ".tmp";
+  {
+    h5::Id f = h5::create_file(tmp);
+    h5::attr(f, "format", std::string("gouge-checkpoint"));
+    h5::attr(f, "checkpoint_version", kCheckpointVersion);
+    h5::attr(f, "gouge_version", std::string(GOUGE_VERSION));
+    h5::attr(f, "git_commit", std::string(GOUGE_GIT_COMMIT));
+    h5::attr(f, "scene_path", sim.source.path);
+    h5::attr(f, "scene_state", sim.state_defining_yaml());
+    h5::attr(f, "scene_resolved", sim.resolved_yaml);
+    h5::attr(f, "step", static_cast<std::int64_t>(sim.scene.step));
+    h5::attr(f, "time", sim.scene.time);
+    h5::attr(f, "dt", sim.scene.dt);
+    h5::attr(f, "period", std::vector<double>{sim.scene.cell.period[0], sim.scene.cell.period[1]});
+    h5::attr(f, "output_samples", info.samples);
+    h5::attr(f, "output_snapshots", info.snapshots);
+    h5::write_strings(f, "groups", sim.scene.group_names);
+    write_table(f, sim.scene.particles);
+    write_table(f, sim.scene.contacts);
+    std::vector<std::string> qn;
+    std::vector<double> qv;
+    for (const auto& q : sim.scene.quantities) {
+      qn.push_back(q.name);
+      qv.push_back(q.value);
+    }
+    h5::write_strings(f, "quantity_names", qn);
+    h5::write_array(f, "quantity_values", qv);
+    h5::Id eg = h5::create_group(f, "engines");
+    for (const auto& e : sim.engines) {
+      StateStore st;
+      e.engine->save_state(st);
+      h5::Id g = h5::create_group(eg, e.label);
+      h5::attr(g, "type", e.type);
+      h5::attr(g, "calls", e.calls);
+      for (const auto& [k, v] : st.reals()) h5::write_array(g, k, v);
+      for (const auto& [k, v] : st.integers()) h5::write_array(g, k, v);
+    }
+    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush checkpoint '" + tmp + "'");
+  }
+  fsync_path(tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("cannot rename '" + tmp + "' to '" + path + "'");
+  auto dir = std::filesystem::path(path).parent_path();
+  fsync_path(dir.empty() ? std::string(".") : dir.string());
+}
+
+CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
+  h5::quiet();
+  SourceLoc where{path, 0, 0};
+  h5::Id f;
+  try {
+    f = h5::open_file(path, false);
+  } catch (const Error& e) {
+    throw InputError(where, "", e.what());
+  }
+  try {
+    if (!h5::has_attr(f, "format") || h5::read_attr_string(f, "format") != "gouge-checkpoint")
+      throw InputError(where, "format", "not a gouge checkpoint");
+    std::int64_t v = h5::read_attr_int(f, "checkpoint_version");
+    if (v != kCheckpointVersion)
+      throw InputError(where, "checkpoint_version",
+                       "checkpoint version " + std::to_string(v) + " is not readable by this gouge (it reads version " +
+                           std::to_string(kCheckpointVersion) + ")");
+    std::string state = h5::read_attr_string(f, "scene_state");
+    if (state != sim.state_defining_yaml())
+      throw InputError(where, "scene_state",
+                       "the checkpoint was written by a different scene (plugins, domain, time, particles or engines "
+                       "differ); resume with the scene and --set options that wrote it");
+    std::vector<std::string> groups = h5::read_strings(f, "groups");
+    if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");
+    read_table(f, sim.scene.particles, path);
+    read_table(f, sim.scene.contacts, path);
+    sim.scene.step = h5::read_attr_int(f, "step");
+    sim.scene.time = h5::read_attr_double(f, "time");
+    sim.scene.dt = h5::read_attr_double(f, "dt");
+    auto qn = h5::read_strings(f, "quantity_names");
+    auto qv = h5::read_array<double>(f, "quantity_values");
+    for (std::size_t i = 0; i < qn.size() && i < qv.size(); ++i)
+      if (std::size_t k = sim.scene.find_quantity(qn[i]); k != Scene::npos) sim.scene.quantities[k].value = qv[i];
+    h5::Id eg = h5::open_group(f, "engines");
+    for (auto& e : sim.engines) {
+      if (!h5::exists(eg, e.label)) throw InputError(where, "engines/" + e.label, "checkpoint has no state for this engine");
+      h5::Id g = h5::open_group(eg, e.label);
+      StateStore st;
+      for (const auto& name : h5::list(g)) {
+        h5::Id d(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose);
+        h5::Id t(H5Dget_type(d), H5Tclose);
+        if (H5Tget_class(t) == H5T_INTEGER)
+          st.put(name, h5::read_array<std::int64_t>(g, name));
+        else
+          st.put(name, h5::read_array<double>(g, name));
+      }
+      e.calls = h5::read_attr_int(g, "calls");
+      e.engine->load_state(st);
+    }
+    CheckpointInfo info;
+    info.samples = h5::read_attr_int(f, "output_samples");
+    info.snapshots = h5::read_attr_int(f, "output_snapshots");
+    return info;
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(where, "", std::string("unreadable checkpoint: ") + e.what());
+  }
+}
+
+}  // namespace gouge

@@ -1,0 +1,110 @@
+// Checks an engine list against the engines' declared contracts.
+#include <algorithm>
+
+#include "gouge/engine.hpp"
+
+namespace gouge {
+
+namespace res {
+bool is_core(const std::string& r) {
+  return r == position || r == velocity || r == force || r == mass || r == contacts || r == cell;
+}
+}  // namespace res
+
+const char* to_string(Access a) {
+  switch (a) {
+    case Access::Read: return "reads";
+    case Access::ReadFinal: return "needs the final value of";
+    case Access::Reset: return "resets";
+    case Access::Accumulate: return "adds to";
+    case Access::Write: return "writes";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string who(const EngineSlot& e) {
+  return e.label == e.type ? "engine '" + e.label + "'" : "engine '" + e.label + "' (" + e.type + ")";
+}
+
+bool modifies(Access a) { return a == Access::Reset || a == Access::Accumulate || a == Access::Write; }
+
+}  // namespace
+
+void validate_engine_order(const std::vector<EngineSlot>& engines) {
+  struct Use {
+    std::size_t engine;
+    Access access;
+  };
+  // Per resource, its uses in list order. Dead engines do not run, so they do
+  // not count.
+  std::vector<std::pair<std::string, std::vector<Use>>> by_res;
+  auto uses_of = [&](const std::string& r) -> std::vector<Use>& {
+    for (auto& [name, u] : by_res)
+      if (name == r) return u;
+    by_res.emplace_back(r, std::vector<Use>{});
+    return by_res.back().second;
+  };
+  for (std::size_t i = 0; i < engines.size(); ++i) {
+    if (engines[i].dead || !engines[i].engine) continue;
+    for (const auto& u : engines[i].engine->contract()) uses_of(u.resource).push_back(Use{i, u.access});
+  }
+
+  for (const auto& [resource, uses] : by_res) {
+    // 1. Accumulate needs a Reset earlier in the same step.
+    for (std::size_t k = 0; k < uses.size(); ++k) {
+      if (uses[k].access != Access::Accumulate) continue;
+      bool reset_before = std::any_of(uses.begin(), uses.begin() + k, [](const Use& u) { return u.access == Access::Reset; });
+      if (!reset_before) {
+        const EngineSlot& e = engines[uses[k].engine];
+        auto resetter = std::find_if(uses.begin() + k, uses.end(), [](const Use& u) { return u.access == Access::Reset; });
+        std::string hint = resetter != uses.end()
+                               ? "; " + who(engines[resetter->engine]) + " resets it but comes after: move it before " + who(e)
+                               : "; add an engine that resets it (e.g. force_resetter) before " + who(e);
+        throw InputError(e.loc, e.label, who(e) + " adds to " + resource + ", but nothing resets " + resource + " before it in the step" + hint);
+      }
+    }
+    // 2. ReadFinal: nothing may modify the resource after the reader.
+    for (std::size_t k = 0; k < uses.size(); ++k) {
+      if (uses[k].access != Access::ReadFinal) continue;
+      for (std::size_t j = k + 1; j < uses.size(); ++j) {
+        if (!modifies(uses[j].access)) continue;
+        const EngineSlot& reader = engines[uses[k].engine];
+        const EngineSlot& late = engines[uses[j].engine];
+        throw InputError(late.loc, late.label,
+                         who(reader) + " needs the final " + resource + " of the step, but " + who(late) + " " +
+                             to_string(uses[j].access) + " " + resource + " after it: move " + who(late) + " before " +
+                             who(reader));
+      }
+    }
+    // 3. A Reset must not discard contributions nobody has read yet.
+    for (std::size_t k = 0; k < uses.size(); ++k) {
+      if (uses[k].access != Access::Reset) continue;
+      for (std::size_t j = k; j-- > 0;) {
+        Access a = uses[j].access;
+        if (a == Access::Read || a == Access::ReadFinal || a == Access::Reset) break;
+        if (a == Access::Accumulate || a == Access::Write) {
+          const EngineSlot& lost = engines[uses[j].engine];
+          const EngineSlot& resetter = engines[uses[k].engine];
+          throw InputError(resetter.loc, resetter.label,
+                           who(resetter) + " resets " + resource + " right after " + who(lost) + " " + to_string(a) +
+                               " it, before anything reads it: the contribution is lost. Move " + who(resetter) +
+                               " earlier");
+        }
+      }
+    }
+    // 4. A plugin resource read by someone must be produced by someone.
+    if (!res::is_core(resource)) {
+      bool produced = std::any_of(uses.begin(), uses.end(), [](const Use& u) { return modifies(u.access); });
+      if (!produced) {
+        const EngineSlot& e = engines[uses.front().engine];
+        throw InputError(e.loc, e.label,
+                         who(e) + " " + to_string(uses.front().access) + " " + resource +
+                             ", which no engine of this scene produces; add the engine that provides it");
+      }
+    }
+  }
+}
+
+}  // namespace gouge

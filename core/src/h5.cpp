@@ -1,0 +1,253 @@
+#include "gouge/h5.hpp"
+
+#include <cstring>
+
+#include "gouge/error.hpp"
+
+namespace gouge::h5 {
+
+Id& Id::operator=(Id&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+void Id::reset() {
+  if (id_ >= 0 && close_) close_(id_);
+  id_ = H5I_INVALID_HID;
+}
+
+void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+namespace {
+std::string name_of(hid_t obj) {
+  char buf[512];
+  ssize_t n = H5Iget_name(obj, buf, sizeof buf);
+  std::string s = n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string("?");
+  char fb[1024];
+  ssize_t fnl = H5Fget_name(obj, fb, sizeof fb);
+  if (fnl > 0) s = std::string(fb, static_cast<std::size_t>(fnl)) + ":" + s;
+  return s;
+}
+[[noreturn]] void fail(hid_t obj, const std::string& what) { throw Error("HDF5: " + what + " in " + name_of(obj)); }
+template <class T>
+hid_t mem_type();
+template <>
+hid_t mem_type<double>() { return H5T_NATIVE_DOUBLE; }
+template <>
+hid_t mem_type<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <>
+hid_t mem_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+Id string_type() {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return Id(t, H5Tclose);
+}
+void drop_attr(hid_t obj, const std::string& name) {
+  if (H5Aexists(obj, name.c_str()) > 0) H5Adelete(obj, name.c_str());
+}
+}  // namespace
+
+Id create_file(const std::string& path) {
+  Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  // Keep files readable by older HDF5 (h5py in Debian, h5dump).
+  H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  if (f < 0) throw Error("cannot create HDF5 file '" + path + "'");
+  return Id(f, H5Fclose);
+}
+
+Id open_file(const std::string& path, bool write) {
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw Error("'" + path + "' is missing or is not an HDF5 file");
+  hid_t f = H5Fopen(path.c_str(), write ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw Error("cannot open HDF5 file '" + path + "'" + (write ? " for writing" : ""));
+  return Id(f, H5Fclose);
+}
+
+Id open_group(hid_t loc, const std::string& name) {
+  hid_t g = H5Gopen2(loc, name.c_str(), H5P_DEFAULT);
+  if (g < 0) fail(loc, "no group '" + name + "'");
+  return Id(g, H5Gclose);
+}
+Id create_group(hid_t loc, const std::string& name) {
+  hid_t g = H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) fail(loc, "cannot create group '" + name + "'");
+  return Id(g, H5Gclose);
+}
+Id ensure_group(hid_t loc, const std::string& name) {
+  return exists(loc, name) ? open_group(loc, name) : create_group(loc, name);
+}
+bool exists(hid_t loc, const std::string& name) { return H5Lexists(loc, name.c_str(), H5P_DEFAULT) > 0; }
+void remove(hid_t loc, const std::string& name) {
+  if (exists(loc, name) && H5Ldelete(loc, name.c_str(), H5P_DEFAULT) < 0) fail(loc, "cannot delete '" + name + "'");
+}
+
+void attr(hid_t obj, const std::string& name, const std::string& value) {
+  drop_attr(obj, name);
+  Id t = string_type();
+  Id sp(H5Screate(H5S_SCALAR), H5Sclose);
+  Id a(H5Acreate2(obj, name.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(obj, "cannot create attribute '" + name + "'");
+  const char* p = value.c_str();
+  if (H5Awrite(a, t, &p) < 0) fail(obj, "cannot write attribute '" + name + "'");
+}
+template <class T>
+static void attr_num(hid_t obj, const std::string& name, const T* v, hsize_t n, bool scalar) {
+  drop_attr(obj, name);
+  Id sp(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Id a(H5Acreate2(obj, name.c_str(), mem_type<T>(), sp, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(obj, "cannot create attribute '" + name + "'");
+  if (H5Awrite(a, mem_type<T>(), v) < 0) fail(obj, "cannot write attribute '" + name + "'");
+}
+void attr(hid_t obj, const std::string& name, double value) { attr_num(obj, name, &value, 1, true); }
+void attr(hid_t obj, const std::string& name, std::int64_t value) { attr_num(obj, name, &value, 1, true); }
+void attr(hid_t obj, const std::string& name, const std::vector<double>& value) {
+  attr_num(obj, name, value.data(), value.size(), false);
+}
+bool has_attr(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
+
+std::string read_attr_string(hid_t obj, const std::string& name) {
+  Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(obj, "no attribute '" + name + "'");
+  Id ft(H5Aget_type(a), H5Tclose);
+  if (H5Tget_class(ft) != H5T_STRING) fail(obj, "attribute '" + name + "' is not text");
+  if (H5Tis_variable_str(ft) > 0) {
+    Id t = string_type();
+    char* p = nullptr;
+    if (H5Aread(a, t, &p) < 0) fail(obj, "cannot read attribute '" + name + "'");
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  std::size_t n = H5Tget_size(ft);
+  std::string s(n, '\0');
+  if (H5Aread(a, ft, s.data()) < 0) fail(obj, "cannot read attribute '" + name + "'");
+  return std::string(s.c_str());
+}
+double read_attr_double(hid_t obj, const std::string& name) {
+  Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(obj, "no attribute '" + name + "'");
+  double v = 0;
+  if (H5Aread(a, H5T_NATIVE_DOUBLE, &v) < 0) fail(obj, "cannot read attribute '" + name + "' as a number");
+  return v;
+}
+std::int64_t read_attr_int(hid_t obj, const std::string& name) {
+  Id a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!a.valid()) fail(obj, "no attribute '" + name + "'");
+  std::int64_t v = 0;
+  if (H5Aread(a, H5T_NATIVE_INT64, &v) < 0) fail(obj, "cannot read attribute '" + name + "' as an integer");
+  return v;
+}
+
+template <class T>
+void write_array(hid_t loc, const std::string& name, const std::vector<T>& data) {
+  remove(loc, name);
+  hsize_t n = data.size();
+  Id sp(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Id d(H5Dcreate2(loc, name.c_str(), mem_type<T>(), sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(loc, "cannot create dataset '" + name + "'");
+  if (n && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    fail(loc, "cannot write dataset '" + name + "'");
+}
+template <class T>
+std::vector<T> read_array(hid_t loc, const std::string& name) {
+  Id d(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(loc, "no dataset '" + name + "'");
+  Id sp(H5Dget_space(d), H5Sclose);
+  if (H5Sget_simple_extent_ndims(sp) != 1) fail(loc, "dataset '" + name + "' is not one-dimensional");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  std::vector<T> out(n);
+  if (n && H5Dread(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(loc, "cannot read dataset '" + name + "' as the expected type");
+  return out;
+}
+template void write_array<double>(hid_t, const std::string&, const std::vector<double>&);
+template void write_array<std::int32_t>(hid_t, const std::string&, const std::vector<std::int32_t>&);
+template void write_array<std::int64_t>(hid_t, const std::string&, const std::vector<std::int64_t>&);
+template std::vector<double> read_array<double>(hid_t, const std::string&);
+template std::vector<std::int32_t> read_array<std::int32_t>(hid_t, const std::string&);
+template std::vector<std::int64_t> read_array<std::int64_t>(hid_t, const std::string&);
+
+void write_strings(hid_t loc, const std::string& name, const std::vector<std::string>& data) {
+  remove(loc, name);
+  hsize_t n = data.size();
+  Id t = string_type();
+  Id sp(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Id d(H5Dcreate2(loc, name.c_str(), t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(loc, "cannot create dataset '" + name + "'");
+  std::vector<const char*> ptrs;
+  for (const auto& s : data) ptrs.push_back(s.c_str());
+  if (n && H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0) fail(loc, "cannot write '" + name + "'");
+}
+std::vector<std::string> read_strings(hid_t loc, const std::string& name) {
+  Id d(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(loc, "no dataset '" + name + "'");
+  Id sp(H5Dget_space(d), H5Sclose);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  Id t = string_type();
+  std::vector<char*> ptrs(n, nullptr);
+  if (n && H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0) fail(loc, "cannot read '" + name + "' as text");
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    H5free_memory(p);
+  }
+  return out;
+}
+
+std::vector<std::string> list(hid_t group) {
+  std::vector<std::string> names;
+  H5Literate(
+      group, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* op) -> herr_t {
+        static_cast<std::vector<std::string>*>(op)->emplace_back(name);
+        return 0;
+      },
+      &names);
+  return names;
+}
+
+std::int64_t length(hid_t loc, const std::string& dataset) {
+  Id d(H5Dopen2(loc, dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail(loc, "no dataset '" + dataset + "'");
+  Id sp(H5Dget_space(d), H5Sclose);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  return static_cast<std::int64_t>(n);
+}
+
+Id create_series(hid_t loc, const std::string& name, hsize_t chunk) {
+  hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+  Id sp(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
+  Id dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(dcpl, 1, &chunk);
+  hid_t d = H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  if (d < 0) fail(loc, "cannot create series '" + name + "'");
+  return Id(d, H5Dclose);
+}
+
+void append(hid_t dataset, const double* data, hsize_t count) {
+  if (count == 0) return;
+  Id sp(H5Dget_space(dataset), H5Sclose);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(sp, &n, nullptr);
+  hsize_t total = n + count;
+  if (H5Dset_extent(dataset, &total) < 0) fail(dataset, "cannot extend series");
+  Id fsp(H5Dget_space(dataset), H5Sclose);
+  H5Sselect_hyperslab(fsp, H5S_SELECT_SET, &n, nullptr, &count, nullptr);
+  Id msp(H5Screate_simple(1, &count, nullptr), H5Sclose);
+  if (H5Dwrite(dataset, H5T_NATIVE_DOUBLE, msp, fsp, H5P_DEFAULT, data) < 0) fail(dataset, "cannot append to series");
+}
+
+void truncate(hid_t dataset, hsize_t len) {
+  if (H5Dset_extent(dataset, &len) < 0) fail(dataset, "cannot truncate series");
+}
+
+}  // namespace gouge::h5

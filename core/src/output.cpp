@@ -1,0 +1,237 @@
+#include "gouge/output.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+
+#include "gouge/error.hpp"
+#include "gouge/units.hpp"
+#include "gouge/version.hpp"
+
+namespace gouge {
+
+void write_params(hid_t group, const Params& params) {
+  for (const auto& [name, v] : params.values()) {
+    if (!v.present) continue;
+    const ParamDecl& d = *v.decl;
+    switch (d.type) {
+      case ParamType::Real: h5::attr(group, name, v.real); break;
+      case ParamType::Int: h5::attr(group, name, v.integer); break;
+      case ParamType::Bool: h5::attr(group, name, static_cast<std::int64_t>(v.boolean)); break;
+      case ParamType::String:
+      case ParamType::Enum:
+      case ParamType::Path: h5::attr(group, name, v.text); break;
+      case ParamType::Vec2:
+      case ParamType::RealList: h5::attr(group, name, v.reals); break;
+      case ParamType::Raw: h5::attr(group, name, v.raw.to_yaml()); break;
+      case ParamType::Section: {
+        h5::Id g = h5::ensure_group(group, name);
+        write_params(g, v.records.front());
+        break;
+      }
+      case ParamType::Records: {
+        h5::Id g = h5::ensure_group(group, name);
+        for (std::size_t i = 0; i < v.records.size(); ++i) {
+          h5::Id gi = h5::ensure_group(g, std::to_string(i));
+          write_params(gi, v.records[i]);
+        }
+        break;
+      }
+    }
+    if (!d.unit.empty() && (d.type == ParamType::Real || d.type == ParamType::Vec2 || d.type == ParamType::RealList)) {
+      // The value is SI; record the SI unit of the declared dimension.
+      h5::attr(group, name + ".unit", parse_unit(d.unit).dim.str());
+    }
+  }
+}
+
+namespace {
+std::string now_text() {
+  std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+}  // namespace
+
+H5Output::H5Output(const std::string& path, const Simulation& sim, std::int64_t keep_samples,
+                   std::int64_t keep_snapshots)
+    : path_(path), sim_(sim), specs_(sim.series()), width_(specs_.size()) {
+  h5::quiet();
+  if (keep_samples < 0) {
+    std::error_code ec;
+    auto parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    file_ = h5::create_file(path);
+    write_header();
+    h5::Id g = h5::create_group(file_, "series");
+    for (const auto& s : specs_) {
+      h5::Id d = h5::create_series(g, s.name, 1024);
+      h5::attr(d, "unit", s.unit);
+      h5::attr(d, "doc", s.doc);
+      series_.push_back(std::move(d));
+    }
+    h5::create_group(file_, "snapshots");
+    h5::attr(file_, "status", std::string("running"));
+    flush(0.0);
+    return;
+  }
+  // Resume: the file must be this run's, with at least the checkpointed rows.
+  file_ = h5::open_file(path, true);
+  h5::Id g = h5::open_group(file_, "series");
+  for (const auto& s : specs_) {
+    if (!h5::exists(g, s.name))
+      throw Error("cannot resume into '" + path + "': it has no series '" + s.name + "' (was it written by this scene?)");
+    hid_t d = H5Dopen2(g, s.name.c_str(), H5P_DEFAULT);
+    series_.emplace_back(d, H5Dclose);
+    std::int64_t n = h5::length(g, s.name);
+    if (n < keep_samples)
+      throw Error("cannot resume into '" + path + "': series '" + s.name + "' has " + std::to_string(n) +
+                  " rows, the checkpoint expects " + std::to_string(keep_samples));
+    h5::truncate(series_.back(), static_cast<hsize_t>(keep_samples));
+  }
+  written_ = keep_samples;
+  h5::Id snaps = h5::open_group(file_, "snapshots");
+  for (const auto& name : h5::list(snaps)) {
+    char* end = nullptr;
+    long long k = std::strtoll(name.c_str(), &end, 10);
+    if (*end == 0 && k >= keep_snapshots) h5::remove(snaps, name);
+  }
+  snapshots_ = keep_snapshots;
+  h5::attr(file_, "status", std::string("running (resumed)"));
+  h5::attr(file_, "resumed_at_step", static_cast<std::int64_t>(sim.scene.step));
+  flush(0.0);
+}
+
+H5Output::~H5Output() {
+  if (!closed_) {
+    try {
+      close(0.0, "aborted");
+    } catch (...) {
+      // destructor: nothing sane left to do
+    }
+  }
+}
+
+void H5Output::write_header() {
+  h5::attr(file_, "format", std::string("gouge-output"));
+  h5::attr(file_, "format_version", static_cast<std::int64_t>(1));
+  h5::attr(file_, "gouge_version", std::string(GOUGE_VERSION));
+  h5::attr(file_, "git_commit", std::string(GOUGE_GIT_COMMIT));
+  h5::attr(file_, "created", now_text());
+  h5::attr(file_, "threads", static_cast<std::int64_t>(sim_.run.threads));
+  h5::attr(file_, "scene_path", sim_.source.path);
+  h5::attr(file_, "scene_text", sim_.source.files.empty() ? std::string() : sim_.source.files.front().second);
+  std::string all;
+  for (const auto& [p, t] : sim_.source.files) all += "# ---- file: " + p + "\n" + t + "\n";
+  h5::attr(file_, "scene_files", all);
+  h5::attr(file_, "scene_resolved", sim_.resolved_yaml);
+  h5::attr(file_, "wall_seconds", 0.0);
+
+  h5::Id par = h5::create_group(file_, "parameters");
+  h5::Id sc = h5::create_group(par, "scene");
+  write_params(sc, sim_.core);
+  auto group_list = [&](const char* name, const auto& slots) {
+    h5::Id g = h5::create_group(par, name);
+    for (const auto& s : slots) {
+      h5::Id gi = h5::create_group(g, s.label);
+      h5::attr(gi, "type", s.type);
+      h5::attr(gi, "plugin", s.plugin);
+      write_params(gi, s.params);
+    }
+  };
+  group_list("particles", sim_.generators);
+  group_list("engines", sim_.engines);
+  group_list("measurements", sim_.measurements);
+  group_list("writers", sim_.writers);
+  {
+    h5::Id g = h5::create_group(par, "plugins");
+    for (const auto& n : sim_.plugin_names) h5::attr(g, n, std::string("loaded"));
+  }
+
+  Report r = sim_.derived();
+  h5::Id der = h5::create_group(file_, "derived");
+  for (const auto& d : r.items) {
+    h5::attr(der, d.name, d.value);
+    h5::attr(der, d.name + ".unit", d.unit);
+    h5::attr(der, d.name + ".note", d.note);
+  }
+  h5::write_strings(file_, "groups", sim_.scene.group_names);
+}
+
+void H5Output::append(const std::vector<double>& row) {
+  if (row.size() != width_) throw Error("internal: sample row has the wrong width");
+  buffer_.insert(buffer_.end(), row.begin(), row.end());
+}
+
+void H5Output::snapshot(const Scene& scene) {
+  PendingSnapshot s;
+  s.step = scene.step;
+  s.time = scene.time;
+  for (std::size_t i = 0; i < scene.particles.column_count(); ++i) {
+    s.particles.emplace_back(scene.particles.spec(i).name, scene.particles.storage(i));
+    s.pspec_units.push_back(scene.particles.spec(i).unit);
+  }
+  if (sim_.output.snapshot_contacts) {
+    for (std::size_t i = 0; i < scene.contacts.column_count(); ++i) {
+      s.contacts.emplace_back(scene.contacts.spec(i).name, scene.contacts.storage(i));
+      s.cspec_units.push_back(scene.contacts.spec(i).unit);
+    }
+  }
+  pending_.push_back(std::move(s));
+}
+
+void H5Output::write_snapshot(const PendingSnapshot& s) {
+  h5::Id snaps = h5::open_group(file_, "snapshots");
+  h5::Id g = h5::create_group(snaps, std::to_string(snapshots_));
+  h5::attr(g, "step", static_cast<std::int64_t>(s.step));
+  h5::attr(g, "time", s.time);
+  auto put = [](hid_t grp, const std::string& name, const Table::Storage& st, const std::string& unit) {
+    std::visit([&](const auto& v) { h5::write_array(grp, name, v); }, st);
+    h5::Id d(H5Dopen2(grp, name.c_str(), H5P_DEFAULT), H5Dclose);
+    h5::attr(d, "unit", unit);
+  };
+  h5::Id pg = h5::create_group(g, "particles");
+  for (std::size_t i = 0; i < s.particles.size(); ++i) put(pg, s.particles[i].first, s.particles[i].second, s.pspec_units[i]);
+  if (!s.contacts.empty()) {
+    h5::Id cg = h5::create_group(g, "contacts");
+    for (std::size_t i = 0; i < s.contacts.size(); ++i) put(cg, s.contacts[i].first, s.contacts[i].second, s.cspec_units[i]);
+  }
+  ++snapshots_;
+}
+
+void H5Output::flush(double wall_seconds) {
+  if (closed_) return;
+  std::size_t rows = buffer_.size() / width_;
+  if (rows) {
+    std::vector<double> colbuf(rows);
+    for (std::size_t c = 0; c < width_; ++c) {
+      for (std::size_t r = 0; r < rows; ++r) colbuf[r] = buffer_[r * width_ + c];
+      h5::append(series_[c], colbuf.data(), rows);
+    }
+    written_ += static_cast<std::int64_t>(rows);
+    buffer_.clear();
+  }
+  for (const auto& s : pending_) write_snapshot(s);
+  pending_.clear();
+  h5::attr(file_, "wall_seconds", wall_seconds);
+  h5::attr(file_, "samples", written_);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush '" + path_ + "'");
+}
+
+void H5Output::close(double wall_seconds, const std::string& status) {
+  if (closed_) return;
+  flush(wall_seconds);
+  h5::Id t = h5::ensure_group(file_, "timing");
+  for (const auto& e : sim_.engines) {
+    h5::attr(t, e.label + ".seconds", e.seconds);
+    h5::attr(t, e.label + ".calls", e.calls);
+  }
+  h5::attr(file_, "status", status);
+  series_.clear();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  file_.reset();
+  closed_ = true;
+}
+
+}  // namespace gouge

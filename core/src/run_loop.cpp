@@ -1,0 +1,144 @@
+#include "gouge/run_loop.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+
+#include "gouge/checkpoint.hpp"
+#include "gouge/error.hpp"
+#include "gouge/output.hpp"
+
+namespace gouge {
+
+RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
+  RunOutcome out;
+  const double t_start = omp_get_wtime();
+  auto wall = [&] { return omp_get_wtime() - t_start; };
+  const std::int64_t start_step = sim.scene.step;
+
+  std::int64_t keep_samples = -1, keep_snapshots = -1;
+  if (!opt.resume.empty()) {
+    CheckpointInfo ci = read_checkpoint(opt.resume, sim);
+    keep_samples = ci.samples;
+    keep_snapshots = ci.snapshots;
+  }
+  const std::int64_t first_step = sim.scene.step;
+  H5Output h5out(sim.output.file, sim, keep_samples, keep_snapshots);
+
+  RunInfo info;
+  info.scene_path = sim.source.path;
+  info.output_path = sim.output.file;
+  info.series = sim.series();
+  info.resumed_samples = keep_samples;
+  for (auto& w : sim.writers) w.object->open(sim.scene, info);
+
+  std::size_t live = static_cast<std::size_t>(-1);
+  for (std::size_t i = 0; i < info.series.size(); ++i)
+    if (info.series[i].name == sim.output.progress) live = i;
+
+  std::vector<double> row;
+  std::int64_t last_sample_step = -1;
+  auto take_sample = [&] {
+    sim.sample(row);
+    h5out.append(row);
+    for (auto& w : sim.writers) w.object->write_sample(sim.scene, row);
+    last_sample_step = sim.scene.step;
+  };
+  auto take_snapshot = [&] {
+    h5out.snapshot(sim.scene);
+    for (auto& w : sim.writers) w.object->write_snapshot(sim.scene, h5out.snapshots() - 1);
+  };
+  auto flush_all = [&] {
+    h5out.flush(wall());
+    for (auto& w : sim.writers) w.object->flush();
+  };
+  auto checkpoint = [&] {
+    flush_all();  // the checkpoint records how far the output got: flush first
+    write_checkpoint(sim.output.checkpoint, sim, CheckpointInfo{h5out.samples(), h5out.snapshots()});
+  };
+
+  double last_flush = 0, last_ckpt = 0, last_progress = -1e9;
+  auto report = [&](bool final) {
+    if (!opt.on_progress) return;
+    Progress p;
+    p.fraction = sim.progress();
+    p.wall_seconds = wall();
+    double done = static_cast<double>(sim.scene.step - first_step);
+    if (done > 0 && p.fraction < 1.0) {
+      double start_frac = 0.0;
+      // ETA from the rate of this run (a resumed run starts part way).
+      if (sim.run.steps && *sim.run.steps > 0)
+        start_frac = static_cast<double>(first_step) / static_cast<double>(*sim.run.steps);
+      double rate = (p.fraction - start_frac) / p.wall_seconds;
+      if (rate > 0) p.eta_seconds = (1.0 - p.fraction) / rate;
+    }
+    p.step = sim.scene.step;
+    p.time = sim.scene.time;
+    if (live < row.size()) {
+      p.live_name = sim.output.progress;
+      p.live_value = row[live];
+    }
+    p.final = final;
+    opt.on_progress(p);
+  };
+
+  try {
+    if (keep_samples < 0) {  // a fresh run records its initial state
+      sim.guard();
+      take_sample();
+      take_snapshot();
+      flush_all();
+    }
+    while (!sim.finished()) {
+      if (opt.stop_signal && opt.stop_signal->load() != 0) {
+        out.status = RunOutcome::Status::Interrupted;
+        out.signal = opt.stop_signal->load();
+        break;
+      }
+      sim.step();
+      const std::int64_t s = sim.scene.step;
+      if (s % sim.run.guard_every == 0) sim.guard();
+      if (s % sim.output.every == 0) take_sample();
+      if (sim.output.snapshot_every > 0 && s % sim.output.snapshot_every == 0) take_snapshot();
+      double w = wall();
+      if (w - last_flush >= sim.output.flush_interval) {
+        flush_all();
+        last_flush = w;
+      }
+      if (w - last_ckpt >= sim.output.checkpoint_interval) {
+        checkpoint();
+        last_ckpt = w;
+      }
+      if (w - last_progress >= opt.progress_interval) {
+        report(false);
+        last_progress = w;
+      }
+    }
+    if (out.status == RunOutcome::Status::Finished) {
+      sim.guard();
+      if (last_sample_step != sim.scene.step) take_sample();
+      if (sim.output.snapshot_every == 0 || sim.scene.step % sim.output.snapshot_every != 0) take_snapshot();
+    }
+    checkpoint();
+  } catch (const std::exception& e) {
+    out.status = RunOutcome::Status::Failed;
+    out.message = e.what();
+    // Keep what was measured up to the failure; do not overwrite the last good
+    // checkpoint with a broken state.
+    try {
+      flush_all();
+    } catch (const std::exception&) {
+    }
+  }
+  out.wall_seconds = wall();
+  out.steps_done = sim.scene.step - start_step;
+  report(true);
+  std::string status = out.status == RunOutcome::Status::Finished      ? "finished"
+                       : out.status == RunOutcome::Status::Interrupted ? "interrupted by signal " + std::to_string(out.signal)
+                                                                       : "failed: " + out.message;
+  h5out.close(out.wall_seconds, status);
+  for (auto& w : sim.writers) w.object->close();
+  return out;
+}
+
+}  // namespace gouge

@@ -1,0 +1,90 @@
+#include "gouge/scene.hpp"
+
+#include "gouge/error.hpp"
+
+namespace gouge {
+
+namespace dof {
+std::int32_t parse(const std::string& letters) {
+  std::int32_t m = 0;
+  for (char ch : letters) {
+    switch (ch) {
+      case 'x': m |= x; break;
+      case 'y': m |= y; break;
+      case 'z': m |= z; break;
+      case 'X': m |= rx; break;
+      case 'Y': m |= ry; break;
+      case 'Z': m |= rz; break;
+      default:
+        throw Error(std::string("bad blocked-DOF letter '") + ch + "' (use x y z for translations, X Y Z for rotations)");
+    }
+  }
+  return m;
+}
+std::string format(std::int32_t m) {
+  std::string s;
+  if (m & x) s += 'x';
+  if (m & y) s += 'y';
+  if (m & z) s += 'z';
+  if (m & rx) s += 'X';
+  if (m & ry) s += 'Y';
+  if (m & rz) s += 'Z';
+  return s;
+}
+}  // namespace dof
+
+Scene::Scene() {
+  auto real = [&](const char* n, const char* unit, const char* doc, bool ckpt = true) {
+    return particles.add<double>(ColumnSpec{n, ColumnType::Real, unit, doc, ckpt});
+  };
+  p.x = real("x", "m", "position x (never wrapped into the periodic cell)");
+  p.y = real("y", "m", "position y");
+  p.vx = real("vx", "m/s", "velocity x (leapfrog: at the half step before `time`)");
+  p.vy = real("vy", "m/s", "velocity y");
+  p.omega = real("omega", "rad/s", "angular velocity about z");
+  p.theta = real("theta", "rad", "rotation angle about z");
+  p.fx = real("fx", "N", "force x accumulated this step", false);
+  p.fy = real("fy", "N", "force y accumulated this step", false);
+  p.torque = real("torque", "N m", "torque about z accumulated this step", false);
+  p.radius = real("radius", "m", "radius");
+  p.mass = real("mass", "kg", "mass (after any density scaling)");
+  p.inertia = real("inertia", "kg m^2", "moment of inertia about z");
+  p.group = particles.add<std::int32_t>(ColumnSpec{"group", ColumnType::Int32, "", "group index (see /groups)", true});
+  p.dofs = particles.add<std::int32_t>(
+      ColumnSpec{"blocked_dofs", ColumnType::Int32, "", "blocked DOFs, YADE bits x=1 y=2 z=4 X=8 Y=16 Z=32", true});
+
+  auto i32 = [&](const char* n, const char* doc) {
+    return contacts.add<std::int32_t>(ColumnSpec{n, ColumnType::Int32, "", doc, true});
+  };
+  c.id1 = i32("id1", "first particle (row index)");
+  c.id2 = i32("id2", "second particle (row index), id1 < id2");
+  c.shift_x = i32("shift_x", "periodic image of particle 2 along x, in periods");
+  c.shift_y = i32("shift_y", "periodic image of particle 2 along y, in periods");
+}
+
+std::int32_t Scene::group_id(const std::string& name) const {
+  for (std::size_t i = 0; i < group_names.size(); ++i)
+    if (group_names[i] == name) return static_cast<std::int32_t>(i);
+  return -1;
+}
+std::int32_t Scene::add_group(const std::string& name) {
+  if (std::int32_t g = group_id(name); g >= 0) return g;
+  group_names.push_back(name);
+  return static_cast<std::int32_t>(group_names.size() - 1);
+}
+
+std::size_t Scene::publish(const std::string& name, const std::string& unit, const std::string& doc,
+                           const std::string& owner) {
+  if (std::size_t i = find_quantity(name); i != npos) {
+    throw Error("quantity '" + name + "' is published by both '" + quantities[i].owner + "' and '" + owner + "'");
+  }
+  quantities.push_back(PublishedQuantity{name, unit, doc, owner, 0.0});
+  return quantities.size() - 1;
+}
+std::size_t Scene::find_quantity(const std::string& name) const {
+  for (std::size_t i = 0; i < quantities.size(); ++i)
+    if (quantities[i].name == name) return i;
+  return npos;
+}
+
+}  // namespace gouge

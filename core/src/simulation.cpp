@@ -1,0 +1,463 @@
+#include "gouge/simulation.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "gouge/units.hpp"
+
+namespace gouge {
+namespace fs = std::filesystem;
+
+const ParamList& scene_params() {
+  static const ParamList p = {
+      Param::integer("gouge", "scene format version").def("1").bounds(1, 1),
+      Param::string("title", "a one-line description of the scene").def(""),
+      Param::raw("plugins", "plugins to load, by name (file gouge_<name>.so) or path").def("[]"),
+      Param::section("domain",
+                     {
+                         Param::real("period_x", "m", "periodic length along x; 0 = not periodic").def("0 m").at_least(0),
+                         Param::real("period_y", "m", "periodic length along y; 0 = not periodic").def("0 m").at_least(0),
+                     },
+                     "the simulation cell")
+          .def("{}"),
+      Param::section("time", {Param::real("dt", "s", "timestep").above(0)}, "time stepping"),
+      Param::raw("particles", "particle sources, in order: a list of {type: <generator>, ...}"),
+      Param::raw("engines", "the ordered engine list: a list of {type: <engine>, label: ..., ...}"),
+      Param::section(
+          "run",
+          {
+              Param::integer("steps", "stop after this many steps in total").opt().at_least(0),
+              Param::real("time", "s", "stop when simulated time reaches this").opt().at_least(0),
+              Param::integer("threads", "worker threads (results are identical for any count)").def("1").bounds(1, 1024),
+              Param::integer("guard_every", "steps between checks for non-finite positions/velocities").def("100").at_least(1),
+          },
+          "when to stop and how to run")
+          .def("{}"),
+      Param::section(
+          "output",
+          {
+              Param::string("file", "HDF5 output file (relative to the working directory)").def("gouge.h5"),
+              Param::string("checkpoint", "checkpoint file; default: <file stem>.ckpt.h5").def(""),
+              Param::integer("every", "steps between series samples").def("100").at_least(1),
+              Param::integer("snapshot_every", "steps between particle snapshots; 0: first and last only").def("0").at_least(0),
+              Param::boolean("snapshot_contacts", "store the contact table in snapshots").def("true"),
+              Param::real("flush_interval", "s", "wall time between flushes of the output file").def("60 s").above(0).at_most(60),
+              Param::real("checkpoint_interval", "s", "wall time between checkpoints").def("30 min").above(0),
+              Param::string("progress", "series shown live on the progress line").def(""),
+              Param::raw("measure", "measurements: a list of {type: <measurement>, ...}").def("[]"),
+              Param::raw("writers", "extra writers: a list of {type: <writer>, ...}").def("[]"),
+          },
+          "what to write")
+          .def("{}"),
+  };
+  return p;
+}
+
+// ---- the built-in `inline` generator: particles listed in the scene --------
+namespace {
+
+class InlineParticles final : public Generator {
+ public:
+  static const ParamList& params() {
+    static const ParamList p = {
+        Param::string("group", "group the particles belong to").def("default"),
+        Param::real("density", "kg/m^3", "material density").above(0),
+        Param::enumeration("mass_model", {"disk", "sphere"}, "disk: m = ρπr²t, I = ½mr²; sphere: as YADE").def("disk"),
+        Param::real("thickness", "m", "out-of-plane thickness t of disks").def("1 m").above(0),
+        Param::string("unit", "length unit of plain numbers in `xyr`").def("m"),
+        Param::raw("xyr", "particles as rows [x, y, radius]; plain numbers are in `unit`"),
+        Param::vec2("velocity", "m/s", "initial velocity").def("[0 m/s, 0 m/s]"),
+        Param::real("omega", "rad/s", "initial angular velocity").def("0 rad/s"),
+        Param::string("blocked_dofs", "blocked degrees of freedom, letters of xyzXYZ").def(""),
+    };
+    return p;
+  }
+  InlineParticles(const Params& p, Scene&) : p_(p) {
+    try {
+      dofs_ = dof::parse(p.str("blocked_dofs"));
+    } catch (const Error& e) {
+      throw p.error("blocked_dofs", e.what());
+    }
+    try {
+      Unit u = parse_unit(p.str("unit"));
+      if (!(u.dim == parse_unit("m").dim)) throw Error("'" + p.str("unit") + "' is not a length unit");
+      unit_ = u.factor;
+    } catch (const Error& e) {
+      throw p.error("unit", e.what());
+    }
+    const ConfigNode& rows = p.raw("xyr");
+    if (!rows.is_sequence()) throw InputError(rows.loc(), "xyr", "expected a list of [x, y, radius] rows");
+    for (const auto& row : rows.items()) {
+      if (!row.is_sequence() || row.items().size() != 3)
+        throw InputError(row.loc(), "xyr", "expected a row [x, y, radius]");
+      std::array<double, 3> v{};
+      for (int k = 0; k < 3; ++k) {
+        const ConfigNode& c = row.items()[k];
+        if (!c.is_scalar()) throw InputError(c.loc(), "xyr", "expected a number or a length");
+        try {
+          Quantity q = parse_quantity(c.text());
+          if (q.had_unit && !(q.dim == parse_unit("m").dim)) throw Error("'" + c.text() + "' is not a length");
+          v[k] = q.had_unit ? q.si : q.si * unit_;
+        } catch (const InputError&) {
+          throw;
+        } catch (const Error& e) {
+          throw InputError(c.loc(), "xyr", e.what());
+        }
+      }
+      if (!(v[2] > 0)) throw InputError(row.items()[2].loc(), "xyr", "radius must be positive");
+      xyr_.push_back(v);
+    }
+  }
+  void generate(Scene& s) override {
+    MassModel model = parse_mass_model(p_.str("mass_model"));
+    std::int32_t g = s.add_group(p_.str("group"));
+    std::size_t first = s.particles.append_rows(xyr_.size());
+    auto vel = p_.vec2("velocity");
+    for (std::size_t k = 0; k < xyr_.size(); ++k) {
+      std::size_t i = first + k;
+      auto& P = s.particles;
+      P.col(s.p.x)[i] = xyr_[k][0];
+      P.col(s.p.y)[i] = xyr_[k][1];
+      P.col(s.p.radius)[i] = xyr_[k][2];
+      P.col(s.p.vx)[i] = vel[0];
+      P.col(s.p.vy)[i] = vel[1];
+      P.col(s.p.omega)[i] = p_.real("omega");
+      double m, I;
+      mass_and_inertia(model, p_.real("density"), xyr_[k][2], p_.real("thickness"), m, I);
+      P.col(s.p.mass)[i] = m;
+      P.col(s.p.inertia)[i] = I;
+      P.col(s.p.group)[i] = g;
+      P.col(s.p.dofs)[i] = dofs_;
+    }
+  }
+
+ private:
+  Params p_;
+  std::int32_t dofs_ = 0;
+  double unit_ = 1.0;
+  std::vector<std::array<double, 3>> xyr_;
+};
+
+}  // namespace
+
+const std::vector<ComponentSpec>& builtin_components() {
+  static const std::vector<ComponentSpec> specs = [] {
+    ComponentRegistry reg;
+    reg.add_generator<InlineParticles>("inline", "particles listed in the scene file as [x, y, radius] rows");
+    auto v = reg.specs();
+    for (auto& s : v) s.plugin = "(core)";
+    return v;
+  }();
+  return specs;
+}
+
+// ---------------------------------------------------------------------------
+namespace {
+
+const ComponentSpec* find_component(const PluginManager& pm, ComponentKind kind, const std::string& name) {
+  for (const auto& s : builtin_components())
+    if (s.kind == kind && s.name == name) return &s;
+  return pm.find(kind, name);
+}
+
+// "unknown engine type 'x'" with a suggestion and, if some plugin on the
+// search path provides it, which one to add.
+[[noreturn]] void unknown_component(const PluginManager& pm, ComponentKind kind, const ConfigNode& type_node) {
+  const std::string& name = type_node.text();
+  std::vector<std::string> names = pm.names(kind);
+  for (const auto& s : builtin_components())
+    if (s.kind == kind) names.push_back(s.name);
+  std::string msg = std::string("unknown ") + to_string(kind) + " type '" + name + "'";
+  std::string provider;
+  for (const auto& path : pm.discover()) {
+    try {
+      LoadedPlugin lp = PluginManager::inspect(path);
+      for (const auto& c : lp.components)
+        if (c.kind == kind && c.name == name) provider = lp.name;
+    } catch (const Error&) {
+      // a broken library on the path is not this scene's problem
+    }
+    if (!provider.empty()) break;
+  }
+  if (!provider.empty()) {
+    msg += ": it is provided by plugin '" + provider + "', which this scene does not load; add it to `plugins:`";
+  } else {
+    std::string near = nearest(name, names);
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    msg += names.empty() ? " (the loaded plugins provide none)" : "; loaded plugins provide:";
+    if (near.empty())
+      for (const auto& n : names) msg += " " + n;
+  }
+  throw InputError(type_node.loc(), "type", msg);
+}
+
+// EngineSlot keeps the object in `engine`; the generic builder fills this, then it is moved into an EngineSlot.
+struct EngineBuildSlot : Slot<Engine> {
+  std::int64_t every = 1;
+  bool dead = false;
+};
+
+template <class T, class SlotT>
+std::vector<SlotT> build_list(const ConfigNode& list, const std::string& what, ComponentKind kind,
+                              const std::vector<std::string>& reserved, const PluginManager& pm, Scene& scene) {
+  std::vector<SlotT> out;
+  if (list.is_null()) return out;
+  if (!list.is_sequence()) throw InputError(list.loc(), what, "expected a list of {type: ..., ...} items");
+  for (const auto& item : list.items()) {
+    if (!item.is_map()) throw InputError(item.loc(), what, "expected a mapping with a `type` key");
+    const ConfigNode* type = item.find("type");
+    if (!type || !type->is_scalar() || type->text().empty())
+      throw InputError(item.loc(), "type", std::string("each ") + to_string(kind) + " needs a `type`");
+    const ComponentSpec* spec = find_component(pm, kind, type->text());
+    if (!spec) unknown_component(pm, kind, *type);
+    SlotT slot;
+    slot.type = spec->name;
+    slot.plugin = spec->plugin;
+    slot.loc = item.loc();
+    const ConfigNode* label = item.find("label");
+    slot.label = label && label->is_scalar() ? label->text() : spec->name;
+    for (const auto& other : out)
+      if (other.label == slot.label)
+        throw InputError(label ? label->loc() : item.loc(), "label",
+                         "two " + what + " items are labelled '" + slot.label + "'; give each a unique `label`");
+    std::string ctx = std::string(to_string(kind)) + " '" + slot.label + "'";
+    slot.params = parse_params(item, *spec->params, ctx, reserved);
+    try {
+      auto obj = spec->create(slot.params, scene);
+      T* typed = dynamic_cast<T*>(obj.get());
+      if (!typed) throw Error("plugin '" + spec->plugin + "' registered '" + spec->name + "' with the wrong kind");
+      obj.release();
+      slot.object.reset(typed);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(item.loc(), slot.label, ctx + ": " + e.what());
+    }
+    if constexpr (std::is_same_v<SlotT, EngineBuildSlot>) {
+      if (const ConfigNode* ev = item.find("every")) {
+        char* end = nullptr;
+        slot.every = std::strtoll(ev->text().c_str(), &end, 10);
+        if (!ev->is_scalar() || *end || slot.every < 1)
+          throw InputError(ev->loc(), "every", "expected a whole number of steps >= 1");
+      }
+      if (const ConfigNode* dv = item.find("dead"))
+        slot.dead = dv->is_scalar() && (dv->text() == "true" || dv->text() == "yes");
+    }
+    out.push_back(std::move(slot));
+  }
+  return out;
+}
+
+}  // namespace
+
+Simulation::Simulation(const std::string& scene_path, const LoadOptions& options, PluginManager& plugins) {
+  source = load_scene_file(scene_path);
+  for (const auto& s : options.overrides) apply_override(source.root, s);
+  resolved_yaml = source.root.to_yaml();
+  build(plugins, options);
+}
+
+void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
+  const ConfigNode& root = source.root;
+  core = parse_params(root, scene_params(), "the scene");
+
+  // Plugins: exactly those the scene lists.
+  const ConfigNode& plist = core.raw("plugins");
+  if (!plist.is_sequence() && !plist.is_null()) throw InputError(plist.loc(), "plugins", "expected a list of plugin names");
+  if (plist.is_sequence()) {
+    for (const auto& item : plist.items()) {
+      if (!item.is_scalar() || item.text().empty()) throw InputError(item.loc(), "plugins", "expected a plugin name");
+      try {
+        std::string name = item.text();
+        if (name.find('/') != std::string::npos && fs::path(name).is_relative())
+          name = (fs::path(item.loc().file).parent_path() / name).string();
+        plugin_names.push_back(plugins.load(name).name);
+      } catch (const InputError&) {
+        throw;
+      } catch (const Error& e) {
+        throw InputError(item.loc(), "plugins", e.what());
+      }
+    }
+  }
+
+  // Domain, time, run, output.
+  const Params& dom = core.section("domain");
+  scene.cell.period[0] = dom.real("period_x");
+  scene.cell.period[1] = dom.real("period_y");
+  scene.dt = core.section("time").real("dt");
+
+  const Params& r = core.section("run");
+  if (r.has("steps")) run.steps = r.integer("steps");
+  if (r.has("time")) run.end_time = r.real("time");
+  if (!run.steps && !run.end_time)
+    throw InputError(r.where(), "run", "say when to stop: give run.steps or run.time");
+  run.threads = options.threads > 0 ? options.threads : static_cast<int>(r.integer("threads"));
+  run.guard_every = r.integer("guard_every");
+  scene.threads = run.threads;
+  omp_set_num_threads(run.threads);
+
+  const Params& o = core.section("output");
+  output.file = options.output.empty() ? o.str("file") : options.output;
+  output.checkpoint = o.str("checkpoint");
+  if (output.checkpoint.empty()) {
+    fs::path f(output.file);
+    output.checkpoint = (f.parent_path() / (f.stem().string() + ".ckpt.h5")).string();
+  }
+  output.every = o.integer("every");
+  output.snapshot_every = o.integer("snapshot_every");
+  output.snapshot_contacts = o.boolean("snapshot_contacts");
+  output.flush_interval = o.real("flush_interval");
+  output.checkpoint_interval = o.real("checkpoint_interval");
+  output.progress = o.str("progress");
+
+  // Particles.
+  const std::vector<std::string> reserved = {"type", "label"};
+  generators = build_list<Generator, GeneratorSlot>(core.raw("particles"), "particles", ComponentKind::Generator,
+                                                    reserved, plugins, scene);
+  for (auto& g : generators) {
+    try {
+      g.object->generate(scene);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(g.loc, g.label, "generator '" + g.label + "': " + e.what());
+    }
+  }
+
+  // Engines: built, order-checked, then set up.
+  auto built = build_list<Engine, EngineBuildSlot>(core.raw("engines"), "engines", ComponentKind::Engine,
+                                                   kEngineReservedKeys, plugins, scene);
+  for (auto& b : built) {
+    EngineSlot e;
+    e.type = b.type;
+    e.label = b.label;
+    e.plugin = b.plugin;
+    e.loc = b.loc;
+    e.params = std::move(b.params);
+    e.engine = std::move(b.object);
+    e.every = b.every;
+    e.dead = b.dead;
+    engines.push_back(std::move(e));
+  }
+  if (engines.empty()) throw InputError(root.loc(), "engines", "the engine list is empty");
+  validate_engine_order(engines);
+  for (auto& e : engines) {
+    try {
+      e.engine->setup(scene);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& ex) {
+      throw InputError(e.loc, e.label, "engine '" + e.label + "': " + ex.what());
+    }
+  }
+
+  // Measurements and writers.
+  measurements = build_list<Measurement, MeasurementSlot>(o.raw("measure"), "output.measure",
+                                                          ComponentKind::Measurement, reserved, plugins, scene);
+  std::vector<std::string> seen = {"time", "step"};
+  for (auto& m : measurements) {
+    try {
+      m.object->setup(scene);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& ex) {
+      throw InputError(m.loc, m.label, "measurement '" + m.label + "': " + ex.what());
+    }
+    m.series = m.object->series();
+    for (const auto& s : m.series) {
+      for (const auto& n : seen)
+        if (n == s.name)
+          throw InputError(m.loc, m.label, "series '" + s.name + "' is produced twice; give one measurement a prefix");
+      seen.push_back(s.name);
+    }
+  }
+  if (!output.progress.empty()) {
+    bool found = false;
+    for (const auto& n : seen) found = found || n == output.progress;
+    if (!found)
+      throw InputError(o.loc("progress"), "progress",
+                       "no measurement produces series '" + output.progress + "'" +
+                           (nearest(output.progress, seen).empty() ? "" : "; did you mean '" + nearest(output.progress, seen) + "'?"));
+  }
+  writers = build_list<Writer, WriterSlot>(o.raw("writers"), "output.writers", ComponentKind::Writer, reserved,
+                                           plugins, scene);
+}
+
+void Simulation::step() {
+  for (auto& e : engines) {
+    if (e.dead || scene.step % e.every != 0) continue;
+    double t0 = omp_get_wtime();
+    e.engine->step(scene);
+    e.seconds += omp_get_wtime() - t0;
+    ++e.calls;
+  }
+  scene.time += scene.dt;
+  scene.step += 1;
+}
+
+bool Simulation::finished() const {
+  if (run.steps && scene.step >= *run.steps) return true;
+  // Half a step of tolerance so round-off in time += dt cannot add a step.
+  if (run.end_time && scene.time >= *run.end_time - 0.5 * scene.dt) return true;
+  return false;
+}
+
+double Simulation::progress() const {
+  double f = 0.0;
+  if (run.steps && *run.steps > 0) f = std::max(f, static_cast<double>(scene.step) / static_cast<double>(*run.steps));
+  if (run.end_time && *run.end_time > 0) f = std::max(f, scene.time / *run.end_time);
+  return std::min(1.0, f);
+}
+
+std::vector<SeriesSpec> Simulation::series() const {
+  std::vector<SeriesSpec> s = {{"time", "s", "simulated time"}, {"step", "", "step number"}};
+  for (const auto& m : measurements) s.insert(s.end(), m.series.begin(), m.series.end());
+  return s;
+}
+
+void Simulation::sample(std::vector<double>& row) const {
+  std::size_t n = 2;
+  for (const auto& m : measurements) n += m.series.size();
+  row.assign(n, 0.0);
+  row[0] = scene.time;
+  row[1] = static_cast<double>(scene.step);
+  std::size_t k = 2;
+  for (const auto& m : measurements) {
+    m.object->sample(scene, row.data() + k);
+    k += m.series.size();
+  }
+}
+
+void Simulation::guard() const {
+  const auto& P = scene.particles;
+  const std::vector<double>* cols[] = {&P.col(scene.p.x), &P.col(scene.p.y), &P.col(scene.p.vx), &P.col(scene.p.vy), &P.col(scene.p.omega)};
+  static const char* names[] = {"x", "y", "vx", "vy", "omega"};
+  int c = 0;
+  for (const std::vector<double>* v : cols) {
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if (!std::isfinite((*v)[i]))
+        throw Error("stability guard: particle " + std::to_string(i) + " has non-finite " + names[c] + " at step " +
+                    std::to_string(scene.step) + " (t = " + format_in(scene.time, "s") +
+                    "); the timestep is probably too large for the stiffness");
+    ++c;
+  }
+}
+
+Report Simulation::derived() const {
+  Report r;
+  r.add("particles", static_cast<double>(scene.size()), "", "number of particles");
+  r.add("dt", scene.dt, "s", "timestep");
+  for (const auto& e : engines) e.engine->report(scene, r);
+  return r;
+}
+
+std::string Simulation::state_defining_yaml() const {
+  ConfigNode n = ConfigNode::map(source.root.loc());
+  for (const char* key : {"plugins", "domain", "time", "particles", "engines"})
+    if (const ConfigNode* v = source.root.find(key)) n.set(key, SourceLoc{}, *v);
+  return n.to_yaml();
+}
+
+}  // namespace gouge

@@ -1,0 +1,80 @@
+#include "gouge/table.hpp"
+
+#include "gouge/error.hpp"
+
+namespace gouge {
+
+const char* to_string(ColumnType t) {
+  switch (t) {
+    case ColumnType::Real: return "real";
+    case ColumnType::Int32: return "int32";
+    case ColumnType::Int64: return "int64";
+  }
+  return "?";
+}
+
+std::size_t Table::index_of(const std::string& name) const {
+  for (std::size_t i = 0; i < specs_.size(); ++i)
+    if (specs_[i].name == name) return i;
+  return npos;
+}
+
+std::size_t Table::add_any(const ColumnSpec& spec) {
+  if (std::size_t i = index_of(spec.name); i != npos) {
+    const ColumnSpec& old = specs_[i];
+    if (old.type != spec.type || old.unit != spec.unit)
+      throw Error(name_ + " column '" + spec.name + "' is declared twice with different types or units (" +
+                  to_string(old.type) + " [" + old.unit + "] and " + to_string(spec.type) + " [" + spec.unit + "])");
+    return i;
+  }
+  specs_.push_back(spec);
+  switch (spec.type) {
+    case ColumnType::Real: data_.emplace_back(std::vector<double>(size_, 0.0)); break;
+    case ColumnType::Int32: data_.emplace_back(std::vector<std::int32_t>(size_, 0)); break;
+    case ColumnType::Int64: data_.emplace_back(std::vector<std::int64_t>(size_, 0)); break;
+  }
+  return specs_.size() - 1;
+}
+
+template <class T>
+ColumnId<T> Table::require(const std::string& name, const std::string& who) const {
+  ColumnId<T> id = find<T>(name);
+  if (!id.valid())
+    throw Error(who + " needs " + name_ + " column '" + name + "' (" + to_string(ColumnTypeOf<T>::value) +
+                "), which no engine or plugin of this scene provides");
+  return id;
+}
+template ColumnId<double> Table::require<double>(const std::string&, const std::string&) const;
+template ColumnId<std::int32_t> Table::require<std::int32_t>(const std::string&, const std::string&) const;
+template ColumnId<std::int64_t> Table::require<std::int64_t>(const std::string&, const std::string&) const;
+
+void Table::resize(std::size_t n) {
+  for (auto& d : data_) std::visit([n](auto& v) { v.resize(n); }, d);
+  size_ = n;
+}
+
+std::size_t Table::append_rows(std::size_t count) {
+  std::size_t first = size_;
+  resize(size_ + count);
+  return first;
+}
+
+void Table::compact(const std::vector<std::uint8_t>& keep) {
+  if (keep.size() != size_) throw Error("internal: compact mask size mismatch on " + name_);
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (!keep[i]) continue;
+    if (out != i)
+      for (auto& d : data_) std::visit([&](auto& v) { v[out] = v[i]; }, d);
+    ++out;
+  }
+  resize(out);
+}
+
+std::size_t Table::bytes_per_row() const {
+  std::size_t b = 0;
+  for (const auto& s : specs_) b += s.type == ColumnType::Int32 ? 4 : 8;
+  return b;
+}
+
+}  // namespace gouge

@@ -1,0 +1,6 @@
+# Each subdirectory builds one plugin: a MODULE library gouge_<name>.so that a
+# scene loads by listing <name> under `plugins:`.
+add_subdirectory(integrator)
+add_subdirectory(body_force)
+add_subdirectory(basic_measurements)
+add_subdirectory(csv_writer)

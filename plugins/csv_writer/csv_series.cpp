@@ -1,0 +1,86 @@
+// csv_series: writes every series sample as a row of a CSV file, for quick
+// looks with a spreadsheet or gnuplot. The HDF5 file stays the reference
+// output; this one follows it, including on resume (rows past the checkpoint
+// are dropped, exactly as in the HDF5 series).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "gouge/error.hpp"
+#include "gouge/plugin.hpp"
+#include "gouge/writer.hpp"
+
+namespace {
+using namespace gouge;
+
+class CsvSeries final : public Writer {
+ public:
+  static const ParamList& params() {
+    static const ParamList p = {
+        Param::string("file", "CSV file; default: the HDF5 output with .csv (relative paths: next to it)").def(""),
+        Param::string("separator", "column separator").def(","),
+    };
+    return p;
+  }
+  CsvSeries(const Params& p, Scene&) : file_(p.str("file")), sep_(p.str("separator")) {
+    if (sep_.empty()) throw p.error("separator", "the separator must not be empty");
+  }
+  ~CsvSeries() override {
+    if (f_) std::fclose(f_);
+  }
+  void open(const Scene&, const RunInfo& info) override {
+    namespace fs = std::filesystem;
+    fs::path out(info.output_path);
+    fs::path path = file_.empty() ? fs::path(out).replace_extension(".csv") : fs::path(file_);
+    if (path.is_relative() && !file_.empty()) path = out.parent_path() / path;
+    path_ = path.string();
+    std::string header;
+    for (std::size_t i = 0; i < info.series.size(); ++i)
+      header += (i ? sep_ : "") + info.series[i].name + (info.series[i].unit.empty() ? "" : " [" + info.series[i].unit + "]");
+    if (info.resumed_samples >= 0) {
+      // Keep the header and the rows the checkpoint covers.
+      std::ifstream in(path_);
+      if (!in) throw Error("csv_series: cannot resume: '" + path_ + "' is missing");
+      std::vector<std::string> lines;
+      for (std::string l; std::getline(in, l);) lines.push_back(l);
+      if (lines.empty() || lines[0] != header) throw Error("csv_series: cannot resume: '" + path_ + "' has other columns");
+      if (static_cast<std::int64_t>(lines.size()) - 1 < info.resumed_samples)
+        throw Error("csv_series: cannot resume: '" + path_ + "' has fewer rows than the checkpoint");
+      lines.resize(static_cast<std::size_t>(info.resumed_samples) + 1);
+      f_ = std::fopen(path_.c_str(), "w");
+      if (!f_) throw Error("csv_series: cannot write '" + path_ + "'");
+      for (const auto& l : lines) std::fprintf(f_, "%s\n", l.c_str());
+    } else {
+      f_ = std::fopen(path_.c_str(), "w");
+      if (!f_) throw Error("csv_series: cannot write '" + path_ + "'");
+      std::fprintf(f_, "%s\n", header.c_str());
+    }
+  }
+  void write_sample(const Scene&, const std::vector<double>& row) override {
+    for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(f_, "%s%.17g", i ? sep_.c_str() : "", row[i]);
+    std::fputc('\n', f_);
+  }
+  void flush() override {
+    if (f_) std::fflush(f_);
+  }
+  void close() override {
+    if (f_) std::fclose(f_);
+    f_ = nullptr;
+  }
+
+ private:
+  std::string file_, sep_, path_;
+  std::FILE* f_ = nullptr;
+};
+
+void register_components(ComponentRegistry& r) {
+  r.add_writer<CsvSeries>("csv_series", "every series sample as a CSV row");
+}
+}  // namespace
+
+GOUGE_PLUGIN_EXPORT const gouge::PluginInfo* gouge_plugin_info() {
+  static const gouge::PluginInfo info =
+      gouge::make_plugin_info("csv_writer", "0.1.0", "CSV output of the series", &register_components);
+  return &info;
+}
