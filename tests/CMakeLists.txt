@@ -1,3 +1,37 @@
+# GoogleTest suite, run by ctest. Each test_*.cpp is one executable.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+# Test-only plugins (a wrong ABI, a library without the entry point, ...),
+# kept out of the real plugin directory so `gouge plugins` never sees them.
 add_subdirectory(plugins)
+
+function(gouge_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE gouge_core GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE
+    GOUGE_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GOUGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    GOUGE_TEST_BINARY="$<TARGET_FILE:gouge>"
+    GOUGE_TEST_PLUGIN_DIR="${GOUGE_PLUGIN_OUTPUT_DIR}"
+    GOUGE_TEST_BAD_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+  target_compile_options(${name} PRIVATE ${GOUGE_WARNINGS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" DISCOVERY_TIMEOUT 30)
+endfunction()
+
+# Core: parsing and validation
+gouge_test(test_units)
+gouge_test(test_config)
+gouge_test(test_params)
+# Core: engines, plugins, output
+gouge_test(test_engine_order)
+gouge_test(test_plugins)
+gouge_test(test_output)
+gouge_test(test_runner)
+add_dependencies(test_plugins gouge_test_plugins)
+add_dependencies(test_runner gouge gouge_test_plugins)
+
+# The example out-of-tree plugin, built against an installed gouge.
+add_test(NAME out_of_tree_plugin
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")

@@ -14,7 +14,6 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   RunOutcome out;
   const double t_start = omp_get_wtime();
   auto wall = [&] { return omp_get_wtime() - t_start; };
-  const std::int64_t start_step = sim.scene.step;
 
   std::int64_t keep_samples = -1, keep_snapshots = -1;
   if (!opt.resume.empty()) {
@@ -131,7 +130,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
     }
   }
   out.wall_seconds = wall();
-  out.steps_done = sim.scene.step - start_step;
+  out.steps_done = sim.scene.step - first_step;
   report(true);
   std::string status = out.status == RunOutcome::Status::Finished      ? "finished"
                        : out.status == RunOutcome::Status::Interrupted ? "interrupted by signal " + std::to_string(out.signal)

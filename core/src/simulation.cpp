@@ -217,11 +217,22 @@ std::vector<SlotT> build_list(const ConfigNode& list, const std::string& what, C
     slot.plugin = spec->plugin;
     slot.loc = item.loc();
     const ConfigNode* label = item.find("label");
-    slot.label = label && label->is_scalar() ? label->text() : spec->name;
-    for (const auto& other : out)
-      if (other.label == slot.label)
-        throw InputError(label ? label->loc() : item.loc(), "label",
-                         "two " + what + " items are labelled '" + slot.label + "'; give each a unique `label`");
+    if (label && label->is_scalar() && !label->text().empty()) {
+      slot.label = label->text();
+      for (const auto& other : out)
+        if (other.label == slot.label)
+          throw InputError(label->loc(), "label",
+                           "two " + what + " items are labelled '" + slot.label + "'; give each a unique `label`");
+    } else {
+      // Unlabelled: the type, then type_2, type_3, ... for repeats.
+      auto taken = [&](const std::string& l) {
+        for (const auto& other : out)
+          if (other.label == l) return true;
+        return false;
+      };
+      slot.label = spec->name;
+      for (int k = 2; taken(slot.label); ++k) slot.label = spec->name + "_" + std::to_string(k);
+    }
     std::string ctx = std::string(to_string(kind)) + " '" + slot.label + "'";
     slot.params = parse_params(item, *spec->params, ctx, reserved);
     try {

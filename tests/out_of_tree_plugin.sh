@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs gouge into a temporary prefix, builds docs/examples/anchor_spring_plugin
+# against it with find_package(gouge), and runs the installed runner on the
+# example scene with the plugin found through GOUGE_PLUGIN_PATH.
+set -euo pipefail
+src=$1 build=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/plugin" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/plugin" >/dev/null
+test -f "$work/plugin/gouge_anchor_spring.so"
+cd "$work"
+GOUGE_PLUGIN_PATH="$work/plugin" "$work/prefix/bin/gouge" plugins | grep -q "engine anchor_spring"
+GOUGE_PLUGIN_PATH="$work/plugin" "$work/prefix/bin/gouge" run "$src/docs/examples/anchor_spring_plugin/scene.yaml" --quiet
+/usr/bin/python3 "$src/docs/examples/anchor_spring_plugin/check_period.py" anchor_spring.h5

@@ -1,0 +1,151 @@
+// The engine list is checked against the engines' declared contracts before
+// step 0: a wrong order is an error naming both engines.
+#include <gtest/gtest.h>
+
+#include "gouge/engine.hpp"
+#include "gouge/error.hpp"
+#include "gouge/simulation.hpp"
+#include "test_util.hpp"
+
+namespace {
+using namespace gouge;
+
+class Fake final : public Engine {
+ public:
+  explicit Fake(Contract c) : c_(std::move(c)) {}
+  Contract contract() const override { return c_; }
+  void step(Scene&) override {}
+
+ private:
+  Contract c_;
+};
+
+EngineSlot slot(const std::string& label, Contract c, int line) {
+  EngineSlot s;
+  s.type = label;
+  s.label = label;
+  s.loc = SourceLoc{"scene.yaml", line, 5};
+  s.engine = std::make_unique<Fake>(std::move(c));
+  return s;
+}
+
+
+const Contract kReset = {{res::force, Access::Reset}};
+const Contract kAdd = {{res::force, Access::Accumulate}};
+const Contract kIntegrate = {{res::force, Access::ReadFinal}, {res::velocity, Access::Write}, {res::position, Access::Write}};
+
+TEST(EngineOrder, ResetThenAddThenIntegrateIsValid) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("contacts", kAdd, 2));
+  v.push_back(slot("gravity", kAdd, 3));
+  v.push_back(slot("newton", kIntegrate, 4));
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
+TEST(EngineOrder, AddingBeforeTheResetIsRefusedNamingBoth) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("contacts", kAdd, 7));
+  v.push_back(slot("reset", kReset, 8));
+  v.push_back(slot("newton", kIntegrate, 9));
+  try {
+    validate_engine_order(v);
+    FAIL() << "accepted an accumulate before the reset";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 7);
+    EXPECT_NE(std::string(e.what()).find("'contacts'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'reset'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("move"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EngineOrder, ForceProducerAfterTheIntegratorIsRefusedNamingBoth) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("newton", kIntegrate, 2));
+  v.push_back(slot("gravity", kAdd, 3));
+  try {
+    validate_engine_order(v);
+    FAIL() << "accepted a force producer after the integrator";
+  } catch (const InputError& e) {
+    std::string m = e.what();
+    EXPECT_EQ(e.loc().line, 3) << m;  // points at the engine to move
+    EXPECT_NE(m.find("'newton'"), std::string::npos) << m;
+    EXPECT_NE(m.find("'gravity'"), std::string::npos) << m;
+    EXPECT_NE(m.find("particle.force"), std::string::npos) << m;
+  }
+}
+
+TEST(EngineOrder, ResetThatDiscardsUnreadForcesIsRefused) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("contacts", kAdd, 2));
+  v.push_back(slot("reset_again", kReset, 3));
+  v.push_back(slot("newton", kIntegrate, 4));
+  EXPECT_THROW(validate_engine_order(v), InputError);
+}
+
+TEST(EngineOrder, NoResetAtAllIsRefused) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("gravity", kAdd, 1));
+  v.push_back(slot("newton", kIntegrate, 2));
+  try {
+    validate_engine_order(v);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("force_resetter"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EngineOrder, PluginResourceNeedsAProducer) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("healing", {{"contact.age", Access::Read}}, 5));
+  try {
+    validate_engine_order(v);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 5);
+    EXPECT_NE(std::string(e.what()).find("contact.age"), std::string::npos);
+  }
+  // With a producer anywhere in the list (last step's value is fine) it is valid.
+  v.push_back(slot("law", {{"contact.age", Access::Write}}, 6));
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
+TEST(EngineOrder, DeadEnginesDoNotCount) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("newton", kIntegrate, 2));
+  v.push_back(slot("gravity", kAdd, 3));
+  v.back().dead = true;
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
+// The same check through a real scene with real plugins: the error names the
+// scene file and the line of the misplaced engine.
+TEST(EngineOrder, SceneWithIntegratorBeforeGravityFailsAtLoad) {
+  test::TempDir dir;
+  std::string scene = dir.write("bad_order.yaml", R"(plugins: [integrator, body_force]
+time: {dt: 1 ms}
+particles:
+  - {type: inline, density: 1000 kg/m^3, xyr: [[0, 0, 0.01]]}
+engines:
+  - type: force_resetter
+  - type: newton
+  - type: body_force
+    acceleration: [0 m/s^2, -9.81 m/s^2]
+run: {steps: 10}
+)");
+  PluginManager pm;
+  try {
+    Simulation sim(scene, {}, pm);
+    FAIL() << "a bad engine order was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().file, scene);
+    EXPECT_EQ(e.loc().line, 8) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'newton'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'body_force'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
