@@ -463,6 +463,24 @@ TEST(ApplyOverride, SetsAnExistingNestedScalar) {
   EXPECT_TRUE(contains(r.find_entry("dt")->key_loc.file, "command line")) << r.find_entry("dt")->key_loc.file;
 }
 
+TEST(ApplyOverride, ValueHasNoFileLineOrColumn) {
+  // A --set value is not in any file: line 0, so nothing resolves a path
+  // against the text "command line --set ..." or prints a bogus ":1:1".
+  ConfigNode r = parse_yaml(kEngines, "scene.yaml");
+  apply_override(r, "box.size=[1 mm, {a: 2 mm}]");
+  const ConfigNode* size = r.find("box")->find("size");
+  ASSERT_TRUE(size->is_sequence());
+  EXPECT_EQ(size->loc().line, 0);
+  EXPECT_EQ(size->items()[0].loc().line, 0);
+  EXPECT_EQ(size->items()[0].loc().file, "command line --set box.size=[1 mm, {a: 2 mm}]");
+  EXPECT_EQ(size->items()[1].find_entry("a")->key_loc.line, 0);
+  EXPECT_EQ(size->items()[1].find("a")->loc().line, 0);
+  EXPECT_EQ(size->items()[1].find("a")->text(), "2 mm");
+  EXPECT_EQ(size->items()[0].loc().str(), "command line --set box.size=[1 mm, {a: 2 mm}]");
+  // Untouched values keep their scene-file locations.
+  EXPECT_EQ(r.find("box")->find("width")->loc().line, 2);
+}
+
 TEST(ApplyOverride, CreatesMissingKeysAndFillsNulls) {
   ConfigNode r = parse_yaml(kEngines, "scene.yaml");
   apply_override(r, "output.every.state=100");
@@ -577,8 +595,10 @@ TEST(ApplyOverride, MalformedAssignments) {
   InputError e = input_error_of([&] { apply_override(r, "dt.unit=s"); });
   EXPECT_EQ(e.key(), "dt.unit");
   EXPECT_TRUE(contains(e.message(), "cannot set a key inside a single value")) << e.what();
-  // Nothing was changed by the failed attempts.
+  // Nothing was changed by the failed attempts ("box.=1" once replaced box).
   EXPECT_EQ(r.find("dt")->text(), "1 us");
+  ASSERT_TRUE(r.find("box")->is_map());
+  ASSERT_NE(r.find("box")->find("width"), nullptr);
   EXPECT_EQ(r.find("box")->find("width")->text(), "4 mm");
 }
 

@@ -229,6 +229,27 @@ void merge_into(ConfigNode& base, const ConfigNode& over) {
   base = over;
 }
 
+// A --set value has no line or column in any file: give every node the
+// command-line origin (line 0), so nothing treats it as a scene file (a Path
+// would otherwise be resolved against the text "command line --set ...").
+static ConfigNode at_origin(const ConfigNode& n, const SourceLoc& where) {
+  switch (n.kind()) {
+    case ConfigNode::Kind::Null: return ConfigNode::null(where);
+    case ConfigNode::Kind::Scalar: return ConfigNode::scalar(n.text(), where);
+    case ConfigNode::Kind::Sequence: {
+      ConfigNode out = ConfigNode::sequence(where);
+      for (const auto& c : n.items()) out.push_back(at_origin(c, where));
+      return out;
+    }
+    case ConfigNode::Kind::Map: {
+      ConfigNode out = ConfigNode::map(where);
+      for (const auto& e : n.entries()) out.set(e.key, where, at_origin(e.value, where));
+      return out;
+    }
+  }
+  return ConfigNode::null(where);
+}
+
 void apply_override(ConfigNode& root, const std::string& assignment) {
   SourceLoc where{"command line --set " + assignment, 0, 0};
   auto eq = assignment.find('=');
@@ -236,8 +257,10 @@ void apply_override(ConfigNode& root, const std::string& assignment) {
     throw InputError(where, "", "expected --set key.path=value");
   std::string path = assignment.substr(0, eq);
   std::string value = assignment.substr(eq + 1);
-  ConfigNode v = parse_yaml(value, where.file);
+  ConfigNode v = at_origin(parse_yaml(value, where.file), where);
   if (v.is_null()) v = ConfigNode::scalar("", where);
+  // getline drops a trailing empty segment, so "box.=1" would silently set box.
+  if (path.back() == '.') throw InputError(where, path, "empty segment in key path");
   std::vector<std::string> segs;
   std::stringstream ss(path);
   for (std::string s; std::getline(ss, s, '.');) {

@@ -14,6 +14,7 @@ bool is_core(const std::string& r) {
 const char* to_string(Access a) {
   switch (a) {
     case Access::Read: return "reads";
+    case Access::ReadOptional: return "reads if present";
     case Access::ReadFinal: return "needs the final value of";
     case Access::Reset: return "resets";
     case Access::Accumulate: return "adds to";
@@ -83,7 +84,7 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
       if (uses[k].access != Access::Reset) continue;
       for (std::size_t j = k; j-- > 0;) {
         Access a = uses[j].access;
-        if (a == Access::Read || a == Access::ReadFinal || a == Access::Reset) break;
+        if (a == Access::Read || a == Access::ReadOptional || a == Access::ReadFinal || a == Access::Reset) break;
         if (a == Access::Accumulate || a == Access::Write) {
           const EngineSlot& lost = engines[uses[j].engine];
           const EngineSlot& resetter = engines[uses[k].engine];
@@ -97,10 +98,12 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
     // 4. A plugin resource read by someone must be produced by someone.
     if (!res::is_core(resource)) {
       bool produced = std::any_of(uses.begin(), uses.end(), [](const Use& u) { return modifies(u.access); });
-      if (!produced) {
-        const EngineSlot& e = engines[uses.front().engine];
+      bool required = std::any_of(uses.begin(), uses.end(), [](const Use& u) { return u.access != Access::ReadOptional; });
+      if (!produced && required) {
+        auto first = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return u.access != Access::ReadOptional; });
+        const EngineSlot& e = engines[first->engine];
         throw InputError(e.loc, e.label,
-                         who(e) + " " + to_string(uses.front().access) + " " + resource +
+                         who(e) + " " + to_string(first->access) + " " + resource +
                              ", which no engine of this scene produces; add the engine that provides it");
       }
     }

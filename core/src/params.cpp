@@ -1,5 +1,7 @@
 #include "gouge/params.hpp"
 
+#include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -219,11 +221,14 @@ void fill(Params::Value& out, const ParamDecl& d, const ConfigNode& n, const std
       need_scalar("an integer");
       const std::string& t = n.text();
       char* end = nullptr;
+      errno = 0;
       long long v = std::strtoll(t.c_str(), &end, 10);
+      if (errno == ERANGE) throw InputError(n.loc(), d.name, "'" + t + "' is out of the 64-bit integer range");
       if (t.empty() || *end != 0) {
         // Accept integral floating forms such as 1e6.
         double dv = std::strtod(t.c_str(), &end);
-        if (t.empty() || *end != 0 || dv != std::floor(dv) || std::fabs(dv) > 9e18)
+        bool hex = t.find_first_of("xX") != std::string::npos;
+        if (t.empty() || *end != 0 || hex || !std::isfinite(dv) || dv != std::floor(dv) || std::fabs(dv) > 9e18)
           throw InputError(n.loc(), d.name, "'" + t + "' is not an integer");
         v = static_cast<long long>(dv);
       }
@@ -234,8 +239,10 @@ void fill(Params::Value& out, const ParamDecl& d, const ConfigNode& n, const std
     case ParamType::Bool: {
       need_scalar("true or false");
       const std::string& t = n.text();
-      if (t == "true" || t == "yes" || t == "on") out.boolean = true;
-      else if (t == "false" || t == "no" || t == "off") out.boolean = false;
+      std::string lower;
+      for (char ch : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      if (lower == "true" || lower == "yes" || lower == "on") out.boolean = true;
+      else if (lower == "false" || lower == "no" || lower == "off") out.boolean = false;
       else throw InputError(n.loc(), d.name, "'" + t + "' is not true or false");
       break;
     }
@@ -265,8 +272,9 @@ void fill(Params::Value& out, const ParamDecl& d, const ConfigNode& n, const std
     case ParamType::Vec2:
     case ParamType::RealList: {
       if (!n.is_sequence())
-        throw InputError(n.loc(), d.name, std::string("expected a list like [1 ") + (d.unit.empty() ? "" : d.unit) +
-                                              ", 2 " + d.unit + "], got " + n.kind_name());
+        throw InputError(n.loc(), d.name, std::string("expected a list like ") +
+                                              (d.unit.empty() ? "[1, 2]" : "[1 " + d.unit + ", 2 " + d.unit + "]") +
+                                              ", got " + n.kind_name());
       if (d.type == ParamType::Vec2 && n.items().size() != 2)
         throw InputError(n.loc(), d.name, "expected 2 components [x, y], got " + std::to_string(n.items().size()));
       for (const auto& item : n.items()) out.reals.push_back(parse_real_node(d, item));

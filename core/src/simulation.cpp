@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "gouge/units.hpp"
 
@@ -19,10 +20,27 @@ const ParamList& scene_params() {
                      {
                          Param::real("period_x", "m", "periodic length along x; 0 = not periodic").def("0 m").at_least(0),
                          Param::real("period_y", "m", "periodic length along y; 0 = not periodic").def("0 m").at_least(0),
+                         Param::records("flat_walls",
+                                        {
+                                            Param::string("name", "name of the wall (in published quantities)"),
+                                            Param::vec2("point", "m", "a point on the wall line"),
+                                            Param::vec2("normal", "", "normal pointing into the domain (normalised on load)"),
+                                            Param::vec2("velocity", "m/s", "imposed velocity of the wall").def("[0 m/s, 0 m/s]"),
+                                        },
+                                        "smooth straight walls (for tests; gouge walls are rows of disks)")
+                             .def("[]"),
                      },
                      "the simulation cell")
           .def("{}"),
-      Param::section("time", {Param::real("dt", "s", "timestep").above(0)}, "time stepping"),
+      Param::section("time",
+                     {
+                         Param::real("dt", "s", "timestep; absent: dt_safety x the critical timestep at load").opt().above(0),
+                         Param::real("dt_safety", "", "fraction of the critical timestep used when dt is absent").def("0.2").above(0).at_most(1),
+                         Param::boolean("allow_supercritical_dt",
+                                        "run even if dt exceeds the critical timestep (for stability studies)")
+                             .def("false"),
+                     },
+                     "time stepping"),
       Param::raw("particles", "particle sources, in order: a list of {type: <generator>, ...}"),
       Param::raw("engines", "the ordered engine list: a list of {type: <engine>, label: ..., ...}"),
       Param::section(
@@ -282,7 +300,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
       if (!item.is_scalar() || item.text().empty()) throw InputError(item.loc(), "plugins", "expected a plugin name");
       try {
         std::string name = item.text();
-        if (name.find('/') != std::string::npos && fs::path(name).is_relative())
+        if (name.find('/') != std::string::npos && fs::path(name).is_relative() && item.loc().line > 0)
           name = (fs::path(item.loc().file).parent_path() / name).string();
         plugin_names.push_back(plugins.load(name).name);
       } catch (const InputError&) {
@@ -297,13 +315,27 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   const Params& dom = core.section("domain");
   scene.cell.period[0] = dom.real("period_x");
   scene.cell.period[1] = dom.real("period_y");
-  scene.dt = core.section("time").real("dt");
+  for (const auto& w : dom.records("flat_walls")) {
+    FlatWall fw;
+    fw.name = w.str("name");
+    auto pt = w.vec2("point"), nrm = w.vec2("normal"), vel = w.vec2("velocity");
+    double len = std::hypot(nrm[0], nrm[1]);
+    if (!(len > 0)) throw w.error("normal", "the normal must not be zero");
+    fw.point[0] = pt[0];
+    fw.point[1] = pt[1];
+    fw.normal[0] = nrm[0] / len;
+    fw.normal[1] = nrm[1] / len;
+    fw.velocity[0] = vel[0];
+    fw.velocity[1] = vel[1];
+    scene.flat_walls.push_back(fw);
+  }
+  const Params& tp = core.section("time");
+  allow_supercritical_ = tp.boolean("allow_supercritical_dt");
+  if (tp.has("dt")) scene.dt = tp.real("dt");
 
   const Params& r = core.section("run");
   if (r.has("steps")) run.steps = r.integer("steps");
   if (r.has("time")) run.end_time = r.real("time");
-  if (!run.steps && !run.end_time)
-    throw InputError(r.where(), "run", "say when to stop: give run.steps or run.time");
   run.threads = options.threads > 0 ? options.threads : static_cast<int>(r.integer("threads"));
   run.guard_every = r.integer("guard_every");
   scene.threads = run.threads;
@@ -363,6 +395,27 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
       throw InputError(e.loc, e.label, "engine '" + e.label + "': " + ex.what());
     }
   }
+  if (!run.steps && !run.end_time) {
+    bool can_stop = false;
+    for (const auto& e : engines) can_stop = can_stop || (!e.dead && e.engine->may_stop_run());
+    if (!can_stop)
+      throw InputError(r.where(), "run",
+                       "say when to stop: give run.steps or run.time (no engine of this scene ends the run by itself)");
+  }
+
+  // Timestep: given, or a safety fraction of the critical one; never above
+  // critical unless the scene says so.
+  double crit = critical_timestep();
+  if (!tp.has("dt")) {
+    if (!std::isfinite(crit))
+      throw InputError(tp.where(), "dt", "no engine of this scene gives a critical timestep; give time.dt");
+    scene.dt = tp.real("dt_safety") * crit;
+  } else if (scene.dt > crit && !allow_supercritical_) {
+    throw InputError(tp.loc("dt"), "dt",
+                     "dt = " + format_in(scene.dt, "s") + " is above the critical timestep " + format_in(crit, "s") +
+                         " (dt/dt_crit = " + std::to_string(scene.dt / crit) +
+                         "); lower it, omit it to use dt_safety x dt_crit, or set time.allow_supercritical_dt: true");
+  }
 
   // Measurements and writers.
   measurements = build_list<Measurement, MeasurementSlot>(o.raw("measure"), "output.measure",
@@ -408,7 +461,15 @@ void Simulation::step() {
   scene.step += 1;
 }
 
+double Simulation::critical_timestep() const {
+  double crit = std::numeric_limits<double>::infinity();
+  for (const auto& e : engines)
+    if (!e.dead) crit = std::min(crit, e.engine->critical_timestep(scene));
+  return crit;
+}
+
 bool Simulation::finished() const {
+  if (!scene.stop_request.empty()) return true;
   if (run.steps && scene.step >= *run.steps) return true;
   // Half a step of tolerance so round-off in time += dt cannot add a step.
   if (run.end_time && scene.time >= *run.end_time - 0.5 * scene.dt) return true;
@@ -454,12 +515,23 @@ void Simulation::guard() const {
                     "); the timestep is probably too large for the stiffness");
     ++c;
   }
+  if (!allow_supercritical_) {
+    double crit = critical_timestep();
+    if (scene.dt > crit)
+      throw Error("stability guard: dt/dt_crit = " + std::to_string(scene.dt / crit) + " at step " +
+                  std::to_string(scene.step) + " (contact stiffness or coordination grew); lower time.dt or time.dt_safety");
+  }
 }
 
 Report Simulation::derived() const {
   Report r;
   r.add("particles", static_cast<double>(scene.size()), "", "number of particles");
   r.add("dt", scene.dt, "s", "timestep");
+  double crit = critical_timestep();
+  if (std::isfinite(crit)) {
+    r.add("dt_crit", crit, "s", "critical timestep from the current contact stiffnesses and masses");
+    r.add("dt/dt_crit", scene.dt / crit, "", "must stay below 1; 0.1-0.3 is usual");
+  }
   for (const auto& e : engines) e.engine->report(scene, r);
   return r;
 }

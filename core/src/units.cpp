@@ -138,6 +138,8 @@ Unit parse_unit(std::string_view text) {
   if (slash == std::string_view::npos) return parse_product(t, text);
   if (t.find('/', slash + 1) != std::string_view::npos)
     throw Error("unit '" + std::string(text) + "' has more than one '/'; write e.g. 'kg/m^3' or 'm s^-2'");
+  if (trim(t.substr(0, slash)).empty())
+    throw Error("unit '" + std::string(text) + "' has nothing before '/'; write e.g. '1/s'");
   Unit num = parse_product(trim(t.substr(0, slash)), text);
   Unit den = parse_product(trim(t.substr(slash + 1)), text);
   if (trim(t.substr(slash + 1)).empty()) throw Error("unit '" + std::string(text) + "' has nothing after '/'");

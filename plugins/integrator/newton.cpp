@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "gouge/checkpoint.hpp"
+#include "gouge/reduce.hpp"
+
 namespace gouge::integrator {
 
 const ParamList& Newton::params() {
@@ -10,13 +13,35 @@ const ParamList& Newton::params() {
           .def("0")
           .bounds(0, 1),
       Param::real("rotational_damping", "", "local damping of rotations; absent: same as `damping`").opt().bounds(0, 1),
+      Param::real("rolling", "", "fraction of free rolling, 1 (free) to 0 (rotations fixed), as Morgan's % rolling")
+          .def("1")
+          .bounds(0, 1),
+      Param::enumeration("rolling_method", {"damping", "scaling"},
+                         "how rolling < 1 restricts rotation: local damping 1 - rolling, or scaling each rotation "
+                         "increment by rolling")
+          .def("damping"),
+      Param::string("rolling_group", "group the rolling restriction applies to; empty: all particles").def(""),
   };
   return p;
 }
 
-Newton::Newton(const Params& p, Scene&)
+Newton::Newton(const Params& p, Scene& s)
     : damping_(p.real("damping")),
-      rot_damping_(p.has("rotational_damping") ? p.real("rotational_damping") : p.real("damping")) {}
+      rot_damping_(p.has("rotational_damping") ? p.real("rotational_damping") : p.real("damping")),
+      rolling_(p.real("rolling")),
+      method_(p.str("rolling_method") == "scaling" ? Rolling::Scaling : Rolling::Damping) {
+  if (rolling_ < 1.0 && method_ == Rolling::Damping && p.has("rotational_damping"))
+    throw p.error("rotational_damping",
+                  "with rolling < 1 and rolling_method damping, the rotational damping is 1 - rolling; do not give both");
+  const std::string& g = p.str("rolling_group");
+  if (!g.empty()) {
+    rolling_group_ = s.group_id(g);
+    if (rolling_group_ < 0) throw p.error("rolling_group", "no particle group '" + g + "'");
+  }
+  // Published in the constructor so measurements and other engines can find it.
+  dissipation_q_ = s.publish("newton.damping_dissipation", "J",
+                             "energy removed by local damping and the rolling restriction since the start", "newton");
+}
 
 Contract Newton::contract() const {
   return {{res::force, Access::ReadFinal},
@@ -49,22 +74,60 @@ void Newton::step(Scene& s) {
   const double* m = P.col(s.p.mass).data();
   const double* I = P.col(s.p.inertia).data();
   const std::int32_t* dofs = P.col(s.p.dofs).data();
-  const double lt = damping_, lr = rot_damping_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  const std::int32_t* grp = P.col(s.p.group).data();
+  const double lt = damping_, lr = rot_damping_, f = rolling_;
+  const bool scaling = method_ == Rolling::Scaling;
+  const std::int32_t rg = rolling_group_;
+
+  // One translational DOF: returns the energy the damping removed.
+  auto translate = [dt](double F, double mass, double lambda, double& v) {
+    const double a = F / mass;
+    const double ad = damped(a, v, dt, lambda);
+    const double v_old = v;
+    v += dt * ad;
+    return -mass * (ad - a) * 0.5 * (v_old + v) * dt;
+  };
+
+  const double removed = fixed_order_sum(n, [&](std::size_t i) {
     const std::int32_t b = dofs[i];
-    if (!(b & dof::x)) vx[i] += dt * damped(fx[i] / m[i], vx[i], dt, lt);
-    if (!(b & dof::y)) vy[i] += dt * damped(fy[i] / m[i], vy[i], dt, lt);
-    if (!(b & dof::rz)) w[i] += dt * damped(tq[i] / I[i], w[i], dt, lr);
+    double e = 0.0;
+    if (!(b & dof::x)) e += translate(fx[i], m[i], lt, vx[i]);
+    if (!(b & dof::y)) e += translate(fy[i], m[i], lt, vy[i]);
+    if (!(b & dof::rz)) {
+      const bool restricted = f < 1.0 && (rg < 0 || grp[i] == rg);
+      const double a = tq[i] / I[i];
+      const double w_old = w[i];
+      if (restricted && f == 0.0) {
+        // No rolling: rotation fixed; the kinetic energy of spin (zero after
+        // the first step) is removed.
+        w[i] = 0.0;
+        e += 0.5 * I[i] * w_old * w_old;
+      } else if (restricted && scaling) {
+        const double ad = damped(a, w_old, dt, lr);
+        const double w_free = w_old + dt * ad;
+        e += -I[i] * (ad - a) * 0.5 * (w_old + w_free) * dt;
+        w[i] = f * w_free;
+        e += 0.5 * I[i] * (w_free * w_free - w[i] * w[i]);
+      } else {
+        e += translate(tq[i], I[i], restricted ? 1.0 - f : lr, w[i]);
+      }
+    }
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     th[i] += dt * w[i];
-  }
+    return e;
+  });
+  s.quantities[dissipation_q_].value += removed;
 }
 
 void Newton::report(const Scene&, Report& r) const {
   r.add("damping", damping_, "", "Cundall local damping of translations");
-  r.add("rotational_damping", rot_damping_, "", "Cundall local damping of rotations");
+  r.add("rolling", rolling_, "", std::string("fraction of free rolling (method ") +
+                                     (method_ == Rolling::Scaling ? "scaling" : "damping") + ")");
+  if (rolling_ == 1.0) r.add("rotational_damping", rot_damping_, "", "Cundall local damping of rotations");
 }
+
+void Newton::save_state(StateStore&) const {}
+void Newton::load_state(const StateStore&) {}
 
 }  // namespace gouge::integrator

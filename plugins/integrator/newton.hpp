@@ -1,12 +1,22 @@
 // newton: the leapfrog integrator of YADE's NewtonIntegrator, reduced to 2D
-// (docs/formulation.md, ../shared design notes):
+// (docs/formulation.md):
 //
 //   a = F/m;  a <- a (1 - λ sign(a (v + dt a / 2)))   (Cundall local damping, per DOF)
 //   v <- v + dt a;  x <- x + dt v
 //
-// and the same about z with T/I, λ_rot and ω. A blocked DOF gets no
-// acceleration and keeps the velocity it was given (that is how
-// velocity-driven walls move). sign(0) = 0.
+// and the same about z with T/I and ω. A blocked DOF gets no acceleration and
+// keeps the velocity it was given (that is how velocity-driven walls move).
+// sign(0) = 0.
+//
+// Rolling restriction (Morgan's "% rolling", a proxy for grain angularity),
+// `rolling` = f from 1 (free rolling) to 0 (no rolling):
+//   method damping: rotational local damping λ_rot = 1 - f
+//   method scaling: ω <- f (ω + dt a_rot), i.e. every rotation increment scaled by f
+//   f = 0 (either method): rotations fixed, ω = 0.
+//
+// It publishes `<label>.damping_dissipation`: the energy the local damping
+// and the rolling restriction removed, Σ -F_d · (v_old + v_new)/2 dt, which
+// makes the kinetic-energy bookkeeping of the leapfrog exact.
 #pragma once
 
 #include "gouge/engine.hpp"
@@ -15,15 +25,22 @@ namespace gouge::integrator {
 
 class Newton final : public Engine {
  public:
+  enum class Rolling { Damping, Scaling };
   static const ParamList& params();
-  Newton(const Params& p, Scene&);
+  Newton(const Params& p, Scene& s);
   Contract contract() const override;
   void step(Scene& s) override;
   void report(const Scene& s, Report& r) const override;
+  void save_state(StateStore& st) const override;
+  void load_state(const StateStore& st) override;
 
  private:
   double damping_;
-  double rot_damping_;
+  double rot_damping_;  // Cundall damping of rotations outside the rolling restriction
+  double rolling_;
+  Rolling method_;
+  std::int32_t rolling_group_ = -1;  // -1: all particles
+  std::size_t dissipation_q_ = 0;
 };
 
 }  // namespace gouge::integrator

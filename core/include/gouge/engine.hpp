@@ -4,6 +4,7 @@
 // scene loads, before step 0, and names both engines when it is wrong.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ bool is_core(const std::string& r);
 
 enum class Access {
   Read,        // reads the value as it is (may be last step's)
+  ReadOptional,  // reads it if some engine of the scene provides it
   ReadFinal,   // needs this step's final value: every writer must come before
   Reset,       // sets it to a known state (e.g. forces to zero)
   Accumulate,  // adds to it: needs a Reset before, in the same step
@@ -49,14 +51,22 @@ class Engine : public Component {
  public:
   // What this engine reads and writes each step.
   virtual Contract contract() const = 0;
-  // Called once after the whole engine list is built and validated: look up
-  // columns, add plugin columns, publish quantities.
+  // Called once after every engine of the list is constructed and the order
+  // validated: look up other engines' columns and quantities here. Add your
+  // own columns and publish your quantities in the constructor, so that
+  // engines earlier in the list see them in their setup.
   virtual void setup(Scene&) {}
   // One step. Must not throw for conditions a scene can cause without a bug;
   // physics errors (a blow-up) throw gouge::Error with context.
   virtual void step(Scene&) = 0;
   // Derived numbers printed at start and stored in the output (dt/dt_crit, κ, ...).
   virtual void report(const Scene&, Report&) const {}
+  // The largest stable timestep this engine allows in the current state
+  // (e.g. 2 sqrt(m/K) from contact stiffnesses); +inf if it sets no limit.
+  // Checked when the scene loads and by the stability guard.
+  virtual double critical_timestep(const Scene&) const { return std::numeric_limits<double>::infinity(); }
+  // True if this engine may end the run by setting Scene::stop_request.
+  virtual bool may_stop_run() const { return false; }
   // Engine-internal state needed for an exact restart.
   virtual void save_state(StateStore&) const {}
   virtual void load_state(const StateStore&) {}

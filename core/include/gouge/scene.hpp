@@ -29,6 +29,17 @@ struct Cell {
   bool periodic(int axis) const { return period[axis] > 0.0; }
 };
 
+// A smooth straight wall: the line through `point` with unit `normal`
+// pointing into the domain. Contacts with it go through the same contact law
+// as disk-disk contacts; in the contact table its id2 is -(index + 1).
+struct FlatWall {
+  std::string name;
+  double point[2] = {0.0, 0.0};
+  double normal[2] = {0.0, 1.0};
+  double velocity[2] = {0.0, 0.0};  // imposed; the wall moves rigidly
+  double force[2] = {0.0, 0.0};     // force the particles exert on it this step
+};
+
 // A named scalar that an engine publishes each step (e.g. a wall's force)
 // for measurements to sample. Looked up by name once, read by index.
 struct PublishedQuantity {
@@ -55,6 +66,14 @@ class Scene {
   } c;
 
   Cell cell;
+  std::vector<FlatWall> flat_walls;
+  // Incremented whenever the contact list is rebuilt (rows added, removed or
+  // reordered), so engines that index contacts can refresh their indices.
+  std::uint64_t contacts_generation = 0;
+  // Set by an engine to end the run after this step (e.g. the end of a wall
+  // velocity program); the reason is printed and stored.
+  std::string stop_request;
+
   double time = 0.0;   // s
   double dt = 0.0;     // s
   std::int64_t step = 0;

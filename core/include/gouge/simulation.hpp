@@ -88,11 +88,15 @@ class Simulation {
   void guard() const;
   Report derived() const;
 
+  // The smallest critical timestep any engine reports (+inf if none).
+  double critical_timestep() const;
+
   // Sections that must match between a checkpoint and the scene resuming it.
   std::string state_defining_yaml() const;
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
+  bool allow_supercritical_ = false;
 };
 
 // The core's own top-level scene keys (for `gouge describe scene`).
