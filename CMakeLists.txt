@@ -11,7 +11,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GOUGE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(GOUGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 
 include(GNUInstallDirs)
 # Build tree mirrors the install tree, so the runner finds its plugins the same
@@ -31,18 +30,12 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED)
 
 find_package(Git QUIET)
-set(GOUGE_GIT_COMMIT "unknown")
-if(GIT_FOUND AND EXISTS "${CMAKE_SOURCE_DIR}/.git")
-  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse HEAD
-                  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
-                  OUTPUT_VARIABLE GOUGE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                  ERROR_QUIET)
-  if(NOT GOUGE_GIT_COMMIT)
-    set(GOUGE_GIT_COMMIT "unknown")
-  endif()
-endif()
 
 set(GOUGE_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 warns falsely on "literal" + std::string (GCC bug 105651).
+  list(APPEND GOUGE_WARNINGS -Wno-restrict)
+endif()
 
 include(cmake/GougePlugin.cmake)
 
@@ -52,9 +45,6 @@ add_subdirectory(plugins)
 if(GOUGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(GOUGE_BUILD_BENCHMARKS)
-  add_subdirectory(validation/bench)
 endif()
 
 # ---- install and CMake package config (find_package(gouge)) ----

@@ -2,7 +2,14 @@
 # output and checkpoints. Physics lives in plugins/, never here.
 configure_file(include/gouge/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/gouge/version.hpp" @ONLY)
 
+add_custom_target(gouge_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -DDST=${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp -P ${CMAKE_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp
+  COMMENT "Recording the git commit")
+
 add_library(gouge_core SHARED
+  ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp
   src/error.cpp
   src/units.cpp
   src/config.cpp
@@ -18,6 +25,7 @@ add_library(gouge_core SHARED
   src/checkpoint.cpp
   src/run_loop.cpp
 )
+add_dependencies(gouge_core gouge_git_commit)
 target_include_directories(gouge_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"

@@ -45,7 +45,7 @@ output:
     - type: kinetic_energy
       group: gouge
     - type: quantity
-      names: [body_force.gouge.work]
+      names: [body_force.work]
 )";
 
 RunOutcome run(const std::string& scene, const std::string& out, std::vector<std::string> sets,
@@ -84,7 +84,7 @@ TEST(Output, RoundTripOfSeriesSnapshotsAndAttributes) {
   auto step = series(out, "step");
   auto time = series(out, "time");
   ASSERT_EQ(step.size(), 41u);
-  for (const char* n : {"kinetic_energy", "rotational_energy", "momentum_x", "momentum_y", "body_force.gouge.work"})
+  for (const char* n : {"kinetic_energy", "rotational_energy", "momentum_x", "momentum_y", "body_force.work"})
     EXPECT_EQ(series(out, n).size(), step.size()) << n;
   for (std::size_t k = 0; k < step.size(); ++k) {
     EXPECT_EQ(step[k], 10.0 * static_cast<double>(k));
@@ -137,7 +137,7 @@ TEST(Output, CheckpointAndResumeReproduceTheContinuousRunBitForBit) {
   ASSERT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
   EXPECT_EQ(r.steps_done, 225);
 
-  for (const char* n : {"time", "step", "kinetic_energy", "momentum_x", "body_force.gouge.work"}) {
+  for (const char* n : {"time", "step", "kinetic_energy", "momentum_x", "body_force.work"}) {
     auto a = series(whole, n), b = series(split, n);
     // The split run has one extra sample (its first half ended at step 175).
     std::vector<double> b_no175;

@@ -95,7 +95,7 @@ int cmd_run(const Args& a) {
   PluginManager pm;
   Simulation sim(a.positional[0], load_options(a), pm);
   if (!a.quiet) {
-    std::cout << "gouge " << GOUGE_VERSION << " (commit " << GOUGE_GIT_COMMIT << ")\n";
+    std::cout << "gouge " << GOUGE_VERSION << " (commit " << gouge::git_commit() << ")\n";
     print_setup(std::cout, sim);
     std::cout.flush();
   }
@@ -119,7 +119,8 @@ int cmd_run(const Args& a) {
   if (!a.quiet) std::cout << os.str();
   switch (r.status) {
     case RunOutcome::Status::Finished:
-      if (!a.quiet) std::cout << "finished\n";
+      if (!a.quiet)
+        std::cout << "finished" << (sim.scene.stop_request.empty() ? "" : ": " + sim.scene.stop_request) << "\n";
       return kOk;
     case RunOutcome::Status::Interrupted:
       std::fprintf(stderr, "gouge: stopped by signal %d at step %lld; checkpoint written to %s (resume with --resume)\n",

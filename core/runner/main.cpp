@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     return kOk;
   }
   if (a.command == "--version") {
-    std::printf("gouge %s (commit %s)\n", GOUGE_VERSION, GOUGE_GIT_COMMIT);
+    std::printf("gouge %s (commit %s)\n", GOUGE_VERSION, gouge::git_commit());
     return kOk;
   }
   for (int i = 2; i < argc; ++i) {

@@ -86,7 +86,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
     h5::attr(f, "format", std::string("gouge-checkpoint"));
     h5::attr(f, "checkpoint_version", kCheckpointVersion);
     h5::attr(f, "gouge_version", std::string(GOUGE_VERSION));
-    h5::attr(f, "git_commit", std::string(GOUGE_GIT_COMMIT));
+    h5::attr(f, "git_commit", std::string(gouge::git_commit()));
     h5::attr(f, "scene_path", sim.source.path);
     h5::attr(f, "scene_state", sim.state_defining_yaml());
     h5::attr(f, "scene_resolved", sim.resolved_yaml);
@@ -105,6 +105,10 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
       qn.push_back(q.name);
       qv.push_back(q.value);
     }
+    std::vector<double> walls;
+    for (const auto& w : sim.scene.flat_walls)
+      walls.insert(walls.end(), {w.point[0], w.point[1], w.normal[0], w.normal[1], w.velocity[0], w.velocity[1]});
+    h5::write_array(f, "flat_walls", walls);
     h5::write_strings(f, "quantity_names", qn);
     h5::write_array(f, "quantity_values", qv);
     h5::Id eg = h5::create_group(f, "engines");
@@ -114,6 +118,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
       h5::Id g = h5::create_group(eg, e.label);
       h5::attr(g, "type", e.type);
       h5::attr(g, "calls", e.calls);
+      h5::attr(g, "seconds", e.seconds);
       for (const auto& [k, v] : st.reals()) h5::write_array(g, k, v);
       for (const auto& [k, v] : st.integers()) h5::write_array(g, k, v);
     }
@@ -154,6 +159,19 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
     sim.scene.step = h5::read_attr_int(f, "step");
     sim.scene.time = h5::read_attr_double(f, "time");
     sim.scene.dt = h5::read_attr_double(f, "dt");
+    auto walls = h5::read_array<double>(f, "flat_walls");
+    if (walls.size() != 6 * sim.scene.flat_walls.size())
+      throw InputError(where, "flat_walls", "the checkpoint has a different number of flat walls");
+    for (std::size_t w = 0; w < sim.scene.flat_walls.size(); ++w) {
+      FlatWall& fw = sim.scene.flat_walls[w];
+      const double* wv = walls.data() + 6 * w;
+      fw.point[0] = wv[0];
+      fw.point[1] = wv[1];
+      fw.normal[0] = wv[2];
+      fw.normal[1] = wv[3];
+      fw.velocity[0] = wv[4];
+      fw.velocity[1] = wv[5];
+    }
     auto qn = h5::read_strings(f, "quantity_names");
     auto qv = h5::read_array<double>(f, "quantity_values");
     for (std::size_t i = 0; i < qn.size() && i < qv.size(); ++i)
@@ -172,6 +190,7 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
           st.put(name, h5::read_array<double>(g, name));
       }
       e.calls = h5::read_attr_int(g, "calls");
+      e.seconds = h5::read_attr_double(g, "seconds");
       e.engine->load_state(st);
     }
     CheckpointInfo info;

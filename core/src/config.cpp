@@ -184,7 +184,18 @@ void load_recursive(const std::string& path, const SourceLoc& from, std::vector<
     }
     here.erase("include");
   }
+  // `set:` applies key-path overrides after the includes, like --set, so a
+  // scene can change one engine parameter of its base without repeating the
+  // engine list.
+  ConfigNode sets;
+  if (const ConfigNode::Entry* st = here.find_entry("set")) {
+    if (!st->value.is_map()) throw InputError(st->key_loc, "set", "expected a mapping of key paths to values");
+    sets = st->value;
+    here.erase("set");
+  }
   merge_into(merged, here);
+  if (sets.is_map())
+    for (const auto& e : sets.entries()) set_path(merged, e.key, e.value, e.key_loc);
   out = std::move(merged);
   stack.pop_back();
 }
@@ -219,6 +230,11 @@ void merge_into(ConfigNode& base, const ConfigNode& over) {
   if (base.is_map() && over.is_map()) {
     for (const auto& e : over.entries()) {
       ConfigNode* b = base.find(e.key);
+      // An explicit null removes an inherited key ("key: null" or "key: ~").
+      if (e.value.is_null() && b) {
+        base.erase(e.key);
+        continue;
+      }
       if (b && b->is_map() && e.value.is_map())
         merge_into(*b, e.value);
       else
@@ -259,6 +275,11 @@ void apply_override(ConfigNode& root, const std::string& assignment) {
   std::string value = assignment.substr(eq + 1);
   ConfigNode v = at_origin(parse_yaml(value, where.file), where);
   if (v.is_null()) v = ConfigNode::scalar("", where);
+  set_path(root, path, v, where);
+}
+
+void set_path(ConfigNode& root, const std::string& path, const ConfigNode& v, const SourceLoc& where) {
+  if (path.empty()) throw InputError(where, path, "empty key path");
   // getline drops a trailing empty segment, so "box.=1" would silently set box.
   if (path.back() == '.') throw InputError(where, path, "empty segment in key path");
   std::vector<std::string> segs;

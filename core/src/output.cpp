@@ -39,8 +39,10 @@ void write_params(hid_t group, const Params& params) {
       }
     }
     if (!d.unit.empty() && (d.type == ParamType::Real || d.type == ParamType::Vec2 || d.type == ParamType::RealList)) {
-      // The value is SI; record the SI unit of the declared dimension.
-      h5::attr(group, name + ".unit", parse_unit(d.unit).dim.str());
+      // The value is SI: record the declared unit when it is SI (factor 1, as
+      // "m/s" or "kg/m^3"), else the SI dimension.
+      const Unit u = parse_unit(d.unit);
+      h5::attr(group, name + ".unit", u.factor == 1.0 ? d.unit : u.dim.str());
     }
   }
 }
@@ -117,7 +119,7 @@ void H5Output::write_header() {
   h5::attr(file_, "format", std::string("gouge-output"));
   h5::attr(file_, "format_version", static_cast<std::int64_t>(1));
   h5::attr(file_, "gouge_version", std::string(GOUGE_VERSION));
-  h5::attr(file_, "git_commit", std::string(GOUGE_GIT_COMMIT));
+  h5::attr(file_, "git_commit", std::string(gouge::git_commit()));
   h5::attr(file_, "created", now_text());
   h5::attr(file_, "threads", static_cast<std::int64_t>(sim_.run.threads));
   h5::attr(file_, "scene_path", sim_.source.path);

@@ -177,6 +177,45 @@ std::string Params::format(const Value& v) {
   return "?";
 }
 
+std::string Params::canonical() const {
+  std::string out;
+  char buf[64];
+  for (const auto& [name, v] : values_) {
+    out += name + "=";
+    if (!v.present) {
+      out += "(absent)\n";
+      continue;
+    }
+    switch (v.decl->type) {
+      case ParamType::Real:
+        std::snprintf(buf, sizeof buf, "%.17g", v.real);
+        out += buf;
+        break;
+      case ParamType::Int: out += std::to_string(v.integer); break;
+      case ParamType::Bool: out += v.boolean ? "true" : "false"; break;
+      case ParamType::String:
+      case ParamType::Enum:
+      case ParamType::Path: out += v.text; break;
+      case ParamType::Vec2:
+      case ParamType::RealList:
+        for (double r : v.reals) {
+          std::snprintf(buf, sizeof buf, "%.17g,", r);
+          out += buf;
+        }
+        break;
+      case ParamType::Section:
+      case ParamType::Records:
+        out += "{\n";
+        for (const auto& rec : v.records) out += rec.canonical() + ";\n";
+        out += "}";
+        break;
+      case ParamType::Raw: out += v.raw.to_yaml(); break;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------------------
 namespace {
 

@@ -132,7 +132,8 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   out.wall_seconds = wall();
   out.steps_done = sim.scene.step - first_step;
   report(true);
-  std::string status = out.status == RunOutcome::Status::Finished      ? "finished"
+  std::string status = out.status == RunOutcome::Status::Finished
+                           ? (sim.scene.stop_request.empty() ? "finished" : "finished: " + sim.scene.stop_request)
                        : out.status == RunOutcome::Status::Interrupted ? "interrupted by signal " + std::to_string(out.signal)
                                                                        : "failed: " + out.message;
   h5out.close(out.wall_seconds, status);

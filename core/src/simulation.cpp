@@ -203,10 +203,14 @@ const ComponentSpec* find_component(const PluginManager& pm, ComponentKind kind,
     msg += ": it is provided by plugin '" + provider + "', which this scene does not load; add it to `plugins:`";
   } else {
     std::string near = nearest(name, names);
-    if (!near.empty()) msg += "; did you mean '" + near + "'?";
-    msg += names.empty() ? " (the loaded plugins provide none)" : "; loaded plugins provide:";
-    if (near.empty())
+    if (!near.empty()) {
+      msg += "; did you mean '" + near + "'?";
+    } else if (names.empty()) {
+      msg += " (the loaded plugins provide none)";
+    } else {
+      msg += "; the loaded plugins provide:";
       for (const auto& n : names) msg += " " + n;
+    }
   }
   throw InputError(type_node.loc(), "type", msg);
 }
@@ -253,6 +257,7 @@ std::vector<SlotT> build_list(const ConfigNode& list, const std::string& what, C
     }
     std::string ctx = std::string(to_string(kind)) + " '" + slot.label + "'";
     slot.params = parse_params(item, *spec->params, ctx, reserved);
+    slot.params.set_label(slot.label);
     try {
       auto obj = spec->create(slot.params, scene);
       T* typed = dynamic_cast<T*>(obj.get());
@@ -271,8 +276,12 @@ std::vector<SlotT> build_list(const ConfigNode& list, const std::string& what, C
         if (!ev->is_scalar() || *end || slot.every < 1)
           throw InputError(ev->loc(), "every", "expected a whole number of steps >= 1");
       }
-      if (const ConfigNode* dv = item.find("dead"))
-        slot.dead = dv->is_scalar() && (dv->text() == "true" || dv->text() == "yes");
+      if (const ConfigNode* dv = item.find("dead")) {
+        static const ParamList dead_decl = {Param::boolean("dead", "skip this engine")};
+        ConfigNode m = ConfigNode::map(item.loc());
+        m.set("dead", dv->loc(), *dv);
+        slot.dead = parse_params(m, dead_decl, ctx).boolean("dead");
+      }
     }
     out.push_back(std::move(slot));
   }
@@ -399,7 +408,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     bool can_stop = false;
     for (const auto& e : engines) can_stop = can_stop || (!e.dead && e.engine->may_stop_run());
     if (!can_stop)
-      throw InputError(r.where(), "run",
+      throw InputError(r.where().line > 0 ? r.where() : root.loc(), "run",
                        "say when to stop: give run.steps or run.time (no engine of this scene ends the run by itself)");
   }
 
@@ -480,6 +489,8 @@ double Simulation::progress() const {
   double f = 0.0;
   if (run.steps && *run.steps > 0) f = std::max(f, static_cast<double>(scene.step) / static_cast<double>(*run.steps));
   if (run.end_time && *run.end_time > 0) f = std::max(f, scene.time / *run.end_time);
+  for (const auto& e : engines)
+    if (!e.dead && e.engine->may_stop_run()) f = std::max(f, e.engine->progress(scene));
   return std::min(1.0, f);
 }
 
@@ -530,17 +541,23 @@ Report Simulation::derived() const {
   double crit = critical_timestep();
   if (std::isfinite(crit)) {
     r.add("dt_crit", crit, "s", "critical timestep from the current contact stiffnesses and masses");
-    r.add("dt/dt_crit", scene.dt / crit, "", "must stay below 1; 0.1-0.3 is usual");
+    r.add("dt/dt_crit", scene.dt / crit, "", "must stay below 1 (dt_crit is the conservative sqrt(m/K) estimate)");
   }
   for (const auto& e : engines) e.engine->report(scene, r);
   return r;
 }
 
 std::string Simulation::state_defining_yaml() const {
-  ConfigNode n = ConfigNode::map(source.root.loc());
-  for (const char* key : {"plugins", "domain", "time", "particles", "engines"})
-    if (const ConfigNode* v = source.root.find(key)) n.set(key, SourceLoc{}, *v);
-  return n.to_yaml();
+  // In SI, from the parsed parameters: equal exactly when the scenes mean the same.
+  std::string s = "plugins:";
+  for (const auto& p : plugin_names) s += " " + p;
+  s += "\ndomain:\n" + core.section("domain").canonical();
+  s += "time:\n" + core.section("time").canonical();
+  for (const auto& g : generators) s += "particles " + g.type + " " + g.label + ":\n" + g.params.canonical();
+  for (const auto& e : engines)
+    s += "engine " + e.type + " " + e.label + " every " + std::to_string(e.every) + (e.dead ? " dead" : "") + ":\n" +
+         e.params.canonical();
+  return s;
 }
 
 }  // namespace gouge

@@ -22,7 +22,7 @@ const ParamList& KineticEnergy::params() {
   return p;
 }
 
-KineticEnergy::KineticEnergy(const Params& p, Scene& s) : prefix_(p.str("prefix")), group_(resolve_group(p, s)) {}
+KineticEnergy::KineticEnergy(const Params& p, const Scene& s) : prefix_(p.str("prefix")), group_(resolve_group(p, s)) {}
 
 std::vector<SeriesSpec> KineticEnergy::series() const {
   return {{prefix_ + "kinetic_energy", "J", "translational kinetic energy ½ Σ m v² (leapfrog half-step velocities)"},

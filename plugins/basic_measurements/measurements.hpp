@@ -12,7 +12,7 @@ std::int32_t resolve_group(const Params& p, const Scene& s);
 class KineticEnergy final : public Measurement {
  public:
   static const ParamList& params();
-  KineticEnergy(const Params& p, Scene& s);
+  KineticEnergy(const Params& p, const Scene& s);
   std::vector<SeriesSpec> series() const override;
   void sample(const Scene& s, double* out) const override;
 
@@ -24,7 +24,7 @@ class KineticEnergy final : public Measurement {
 class Probe final : public Measurement {
  public:
   static const ParamList& params();
-  Probe(const Params& p, Scene& s);
+  Probe(const Params& p, const Scene& s);
   std::vector<SeriesSpec> series() const override;
   void sample(const Scene& s, double* out) const override;
 
@@ -36,7 +36,7 @@ class Probe final : public Measurement {
 class QuantitySampler final : public Measurement {
  public:
   static const ParamList& params();
-  QuantitySampler(const Params& p, Scene& s);
+  QuantitySampler(const Params& p, const Scene& s);
   void setup(const Scene& s) override;
   std::vector<SeriesSpec> series() const override;
   void sample(const Scene& s, double* out) const override;

@@ -10,7 +10,7 @@ const ParamList& Probe::params() {
   return p;
 }
 
-Probe::Probe(const Params& p, Scene& s) : index_(static_cast<std::size_t>(p.integer("particle"))) {
+Probe::Probe(const Params& p, const Scene& s) : index_(static_cast<std::size_t>(p.integer("particle"))) {
   if (index_ >= s.size())
     throw p.error("particle", "particle " + std::to_string(index_) + " does not exist (the scene has " +
                                   std::to_string(s.size()) + ")");

@@ -10,7 +10,7 @@ const ParamList& QuantitySampler::params() {
   return p;
 }
 
-QuantitySampler::QuantitySampler(const Params& p, Scene&) : params_(p) {
+QuantitySampler::QuantitySampler(const Params& p, const Scene&) : params_(p) {
   const ConfigNode& n = p.raw("names");
   if (!n.is_sequence() || n.items().empty()) throw p.error("names", "expected a list of quantity names");
   for (const auto& item : n.items()) {

@@ -28,13 +28,10 @@ class BodyForce final : public Engine {
       throw p.error("group", "no particle group '" + group_name_ + "' in this scene (groups:" + groups + ")");
     }
     group_ = group_name_.empty() ? -1 : s.group_id(group_name_);
+    work_q_ = s.publish(p.label() + ".work", "J", "work done by the body force since the start", p.label());
   }
   Contract contract() const override {
     return {{res::force, Access::Accumulate}, {res::mass, Access::Read}, {res::velocity, Access::Read}};
-  }
-  void setup(Scene& s) override {
-    std::string who = "body_force" + (group_name_.empty() ? std::string() : "." + group_name_);
-    work_q_ = s.publish(who + ".work", "J", "work done by the body force since the start", who);
   }
   void step(Scene& s) override {
     auto& P = s.particles;

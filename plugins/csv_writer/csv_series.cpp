@@ -23,7 +23,7 @@ class CsvSeries final : public Writer {
     };
     return p;
   }
-  CsvSeries(const Params& p, Scene&) : file_(p.str("file")), sep_(p.str("separator")) {
+  CsvSeries(const Params& p, const Scene&) : file_(p.str("file")), sep_(p.str("separator")) {
     if (sep_.empty()) throw p.error("separator", "the separator must not be empty");
   }
   ~CsvSeries() override {

@@ -39,8 +39,8 @@ Newton::Newton(const Params& p, Scene& s)
     if (rolling_group_ < 0) throw p.error("rolling_group", "no particle group '" + g + "'");
   }
   // Published in the constructor so measurements and other engines can find it.
-  dissipation_q_ = s.publish("newton.damping_dissipation", "J",
-                             "energy removed by local damping and the rolling restriction since the start", "newton");
+  dissipation_q_ = s.publish(p.label() + ".damping_dissipation", "J",
+                             "energy removed by local damping and the rolling restriction since the start", p.label());
 }
 
 Contract Newton::contract() const {
@@ -118,6 +118,11 @@ void Newton::step(Scene& s) {
     return e;
   });
   s.quantities[dissipation_q_].value += removed;
+  // Flat walls move rigidly with their imposed velocity.
+  for (auto& fw : s.flat_walls) {
+    fw.point[0] += dt * fw.velocity[0];
+    fw.point[1] += dt * fw.velocity[1];
+  }
 }
 
 void Newton::report(const Scene&, Report& r) const {

@@ -65,12 +65,27 @@ class ComponentRegistry {
   }
   template <class T>
   void add_engine(std::string name, std::string summary) { add<T>(ComponentKind::Engine, std::move(name), std::move(summary)); }
+  // Measurements and writers are built from a const Scene: they can never
+  // change the state (T(const Params&, const Scene&)).
   template <class T>
-  void add_measurement(std::string name, std::string summary) { add<T>(ComponentKind::Measurement, std::move(name), std::move(summary)); }
+  void add_measurement(std::string name, std::string summary) { add_readonly<T>(ComponentKind::Measurement, std::move(name), std::move(summary)); }
   template <class T>
-  void add_writer(std::string name, std::string summary) { add<T>(ComponentKind::Writer, std::move(name), std::move(summary)); }
+  void add_writer(std::string name, std::string summary) { add_readonly<T>(ComponentKind::Writer, std::move(name), std::move(summary)); }
   template <class T>
   void add_generator(std::string name, std::string summary) { add<T>(ComponentKind::Generator, std::move(name), std::move(summary)); }
+
+  template <class T>
+  void add_readonly(ComponentKind kind, std::string name, std::string summary) {
+    ComponentSpec s;
+    s.kind = kind;
+    s.name = std::move(name);
+    s.summary = std::move(summary);
+    s.params = &T::params();
+    s.create = [](const Params& p, Scene& sc) -> std::unique_ptr<Component> {
+      return std::make_unique<T>(p, static_cast<const Scene&>(sc));
+    };
+    specs_.push_back(std::move(s));
+  }
 
   std::vector<ComponentSpec>& specs() { return specs_; }
   const std::vector<ComponentSpec>& specs() const { return specs_; }

@@ -82,13 +82,17 @@ struct SceneSource {
 // maps merge key by key, anything else is replaced. Include cycles are errors.
 SceneSource load_scene_file(const std::string& path);
 
-// Recursively merges `over` onto `base` (maps merge; other kinds replace).
+// Recursively merges `over` onto `base` (maps merge; other kinds replace; an
+// explicit null removes the key from `base`).
 void merge_into(ConfigNode& base, const ConfigNode& over);
 
 // Applies a command-line override "a.b.c=value". The value is parsed as YAML
 // (so "[1 mm, 2 mm]" works). In a sequence, a path segment selects the item
 // whose `label` (or else `type`) equals it, or an index.
 void apply_override(ConfigNode& root, const std::string& assignment);
+
+// Sets the value at a key path "a.b.c" (the same path rules as apply_override).
+void set_path(ConfigNode& root, const std::string& path, const ConfigNode& value, const SourceLoc& where);
 
 // Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);

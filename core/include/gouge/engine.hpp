@@ -67,6 +67,9 @@ class Engine : public Component {
   virtual double critical_timestep(const Scene&) const { return std::numeric_limits<double>::infinity(); }
   // True if this engine may end the run by setting Scene::stop_request.
   virtual bool may_stop_run() const { return false; }
+  // How far this engine has got towards ending the run, 0..1; < 0 if it does
+  // not know (used for the progress bar).
+  virtual double progress(const Scene&) const { return -1.0; }
   // Engine-internal state needed for an exact restart.
   virtual void save_state(StateStore&) const {}
   virtual void load_state(const StateStore&) {}

@@ -109,6 +109,10 @@ class Params {
   const SourceLoc& loc(const std::string& name) const;
   const SourceLoc& where() const { return where_; }  // the mapping itself
   const std::string& context() const { return context_; }
+  // The label of the component these parameters belong to (engines,
+  // measurements, ...): name your published quantities "<label>.<name>".
+  const std::string& label() const { return label_; }
+  void set_label(std::string l) { label_ = std::move(l); }
 
   const std::vector<std::pair<std::string, Value>>& values() const { return values_; }
 
@@ -118,6 +122,10 @@ class Params {
 
   // Human/YAML text of a value in its declared unit ("9 mm").
   static std::string format(const Value& v);
+  // Every value in SI at full precision, one "name=value" per line, so two
+  // parameter sets compare equal exactly when they mean the same ("1 ms" and
+  // "0.001 s" agree).
+  std::string canonical() const;
 
  private:
   friend Params parse_params(const ConfigNode&, const ParamList&, const std::string&,
@@ -126,6 +134,7 @@ class Params {
   std::vector<std::pair<std::string, Value>> values_;
   SourceLoc where_;
   std::string context_;
+  std::string label_;
 };
 
 // Parses a mapping against declarations. Unknown keys are errors with a

@@ -4,7 +4,7 @@
 //
 // returning a versioned description. The loader refuses a library without the
 // entry point, with another ABI version, or built by an incompatible compiler.
-// See docs/plugin-guide.md and plugins/example_gravity/ for the file to copy.
+// See docs/plugin-guide.md; the file to copy is docs/examples/anchor_spring_plugin/anchor_spring.cpp.
 #pragma once
 
 #include <cstdint>

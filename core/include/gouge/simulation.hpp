@@ -91,7 +91,8 @@ class Simulation {
   // The smallest critical timestep any engine reports (+inf if none).
   double critical_timestep() const;
 
-  // Sections that must match between a checkpoint and the scene resuming it.
+  // What must match between a checkpoint and the scene resuming it: plugins,
+  // domain, time, particle sources and engines, as SI values.
   std::string state_defining_yaml() const;
 
  private:

@@ -6,7 +6,7 @@
 // Everything a plugin needs is here:
 //   1. a component class with a static parameter list and a (Params, Scene) constructor,
 //   2. its contract (what it reads and writes each step), checked at load,
-//   3. setup() to add columns it needs (here the anchor points),
+//   3. its own particle columns (here the anchor points), added in the constructor,
 //   4. step(), working on whole columns (no lookups per particle),
 //   5. the one extern "C" entry point returning the versioned plugin description.
 #include "gouge/checkpoint.hpp"
@@ -31,16 +31,21 @@ class AnchorSpring final : public Engine {
     const std::string& g = p.str("group");
     if (!g.empty() && s.group_id(g) < 0) throw p.error("group", "no particle group '" + g + "'");
     group_ = g.empty() ? -1 : s.group_id(g);
+    // Plugin columns are added in the constructor, so engines earlier in the
+    // list can find them in their setup(); only scenes using this plugin
+    // carry them, and checkpoints store them.
+    auto& P = s.particles;
+    ax_ = P.add<double>({"anchor_x", ColumnType::Real, "m", "anchor point x of anchor_spring"});
+    ay_ = P.add<double>({"anchor_y", ColumnType::Real, "m", "anchor point y of anchor_spring"});
   }
 
   // Adds to forces (so a force_resetter must come before) and reads positions.
   Contract contract() const override { return {{res::force, Access::Accumulate}, {res::position, Access::Read}}; }
 
+  // setup() runs once, after every engine is constructed and before step 0;
+  // on --resume the checkpoint then overwrites the anchors with its own.
   void setup(Scene& s) override {
-    // Plugin columns: only scenes using this plugin carry them; checkpoints store them.
     auto& P = s.particles;
-    ax_ = P.add<double>({"anchor_x", ColumnType::Real, "m", "anchor point x of anchor_spring"});
-    ay_ = P.add<double>({"anchor_y", ColumnType::Real, "m", "anchor point y of anchor_spring"});
     P.col(ax_) = P.col(s.p.x);
     P.col(ay_) = P.col(s.p.y);
   }

@@ -1,0 +1,163 @@
+#include "pair_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gouge/error.hpp"
+
+namespace gouge::collider {
+namespace {
+
+struct Axis {
+  bool periodic;
+  double period;
+  double lo;    // grid origin (non-periodic axis)
+  int cells;
+  double width;
+};
+
+Axis make_axis(bool periodic, double period, const std::vector<double>& pos, double h) {
+  Axis a{periodic, period, 0.0, 1, 1.0};
+  if (periodic) {
+    a.cells = std::max(1, static_cast<int>(std::floor(period / h)));
+    a.width = period / a.cells;
+    return a;
+  }
+  double lo = pos.empty() ? 0.0 : *std::min_element(pos.begin(), pos.end());
+  double hi = pos.empty() ? 0.0 : *std::max_element(pos.begin(), pos.end());
+  a.lo = lo;
+  a.width = h;
+  a.cells = std::max(1, static_cast<int>(std::floor((hi - lo) / h)) + 1);
+  return a;
+}
+
+// Cell of a coordinate and, for a periodic axis, how many periods it is away
+// from the primary cell (positions are not wrapped).
+inline void locate(const Axis& a, double x, int& cell, std::int32_t& wraps) {
+  if (a.periodic) {
+    double k = std::floor(x / a.period);
+    double xw = x - k * a.period;
+    cell = std::min(a.cells - 1, std::max(0, static_cast<int>(xw / a.width)));
+    wraps = static_cast<std::int32_t>(k);
+  } else {
+    cell = std::min(a.cells - 1, std::max(0, static_cast<int>((x - a.lo) / a.width)));
+    wraps = 0;
+  }
+}
+
+}  // namespace
+
+std::vector<Pair> find_pairs(const Scene& s, double skin) {
+  const auto& P = s.particles;
+  const std::size_t n = P.size();
+  const auto& x = P.col(s.p.x);
+  const auto& y = P.col(s.p.y);
+  const auto& r = P.col(s.p.radius);
+  std::vector<Pair> pairs;
+  if (n == 0) return pairs;
+  const double rmax = *std::max_element(r.begin(), r.end());
+  const double h = 2.0 * rmax + skin;
+  for (int ax = 0; ax < 2; ++ax)
+    if (s.cell.periodic(ax) && s.cell.period[ax] <= h)
+      throw Error(std::string("the periodic length along ") + (ax ? "y" : "x") + " (" + std::to_string(s.cell.period[ax]) +
+                  " m) must exceed the largest diameter plus the skin (" + std::to_string(h) +
+                  " m), or a disk would touch its own image");
+  const Axis X = make_axis(s.cell.periodic(0), s.cell.period[0], x, h);
+  const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
+
+  // Bin particles: counting sort into cells (CSR).
+  std::vector<int> cx(n), cy(n);
+  std::vector<std::int32_t> kx(n), ky(n);
+  const std::size_t ncell = static_cast<std::size_t>(X.cells) * static_cast<std::size_t>(Y.cells);
+  std::vector<std::int32_t> start(ncell + 1, 0), items(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    locate(X, x[i], cx[i], kx[i]);
+    locate(Y, y[i], cy[i], ky[i]);
+    ++start[static_cast<std::size_t>(cy[i]) * X.cells + cx[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
+  {
+    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) items[fill[static_cast<std::size_t>(cy[i]) * X.cells + cx[i]]++] = static_cast<std::int32_t>(i);
+  }
+
+  const double Lx = s.cell.period[0], Ly = s.cell.period[1];
+  // Full 3x3 stencil, keeping each pair once (from its lower id). On a periodic
+  // axis with fewer than 3 cells, the same cell is reached through different
+  // images, which are different pairs.
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      int ny = cy[i] + dy, oy = 0;
+      if (Y.periodic) {
+        oy = ny < 0 ? -1 : (ny >= Y.cells ? 1 : 0);
+        ny -= oy * Y.cells;
+      } else if (ny < 0 || ny >= Y.cells) {
+        continue;
+      }
+      for (int dx = -1; dx <= 1; ++dx) {
+        int nx = cx[i] + dx, ox = 0;
+        if (X.periodic) {
+          ox = nx < 0 ? -1 : (nx >= X.cells ? 1 : 0);
+          nx -= ox * X.cells;
+        } else if (nx < 0 || nx >= X.cells) {
+          continue;
+        }
+        const std::size_t c = static_cast<std::size_t>(ny) * X.cells + nx;
+        for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
+          const std::int32_t j = items[k];
+          if (static_cast<std::size_t>(j) <= i) continue;
+          const std::int32_t sx = X.periodic ? ox + kx[i] - kx[j] : 0;
+          const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
+          const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
+          const double cut = r[i] + r[j] + skin;
+          if (ddx * ddx + ddy * ddy < cut * cut)
+            pairs.push_back(Pair{static_cast<std::int32_t>(i), j, sx, sy});
+        }
+      }
+    }
+    for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
+      const FlatWall& fw = s.flat_walls[w];
+      const double dist = (x[i] - fw.point[0]) * fw.normal[0] + (y[i] - fw.point[1]) * fw.normal[1];
+      if (dist < r[i] + skin) pairs.push_back(Pair{static_cast<std::int32_t>(i), -static_cast<std::int32_t>(w) - 1, 0, 0});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  // With 1 or 2 cells on a periodic axis the same image can be reached twice.
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
+std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
+  const auto& P = s.particles;
+  const std::size_t n = P.size();
+  const auto& x = P.col(s.p.x);
+  const auto& y = P.col(s.p.y);
+  const auto& r = P.col(s.p.radius);
+  const double Lx = s.cell.period[0], Ly = s.cell.period[1];
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      // Every image within reach, found by rounding the separation.
+      const int kx_range = s.cell.periodic(0) ? 1 : 0, ky_range = s.cell.periodic(1) ? 1 : 0;
+      const std::int32_t bx = s.cell.periodic(0) ? static_cast<std::int32_t>(std::lround((x[i] - x[j]) / Lx)) : 0;
+      const std::int32_t by = s.cell.periodic(1) ? static_cast<std::int32_t>(std::lround((y[i] - y[j]) / Ly)) : 0;
+      for (int ax = -kx_range; ax <= kx_range; ++ax)
+        for (int ay = -ky_range; ay <= ky_range; ++ay) {
+          const std::int32_t sx = bx + ax, sy = by + ay;
+          const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
+          const double cut = r[i] + r[j] + skin;
+          if (ddx * ddx + ddy * ddy < cut * cut)
+            pairs.push_back(Pair{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), sx, sy});
+        }
+    }
+    for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
+      const FlatWall& fw = s.flat_walls[w];
+      const double dist = (x[i] - fw.point[0]) * fw.normal[0] + (y[i] - fw.point[1]) * fw.normal[1];
+      if (dist < r[i] + skin) pairs.push_back(Pair{static_cast<std::int32_t>(i), -static_cast<std::int32_t>(w) - 1, 0, 0});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+}  // namespace gouge::collider

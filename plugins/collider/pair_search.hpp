@@ -1,0 +1,34 @@
+// Candidate pairs within a cutoff: a cell grid over the (per-axis periodic)
+// domain. Positions are never wrapped; each pair carries the periodic image
+// of its second particle, as YADE's cellDist. Used by verlet_collider and, in
+// the tests, compared against a brute-force search.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gouge/scene.hpp"
+
+namespace gouge::collider {
+
+struct Pair {
+  std::int32_t id1, id2;  // id1 < id2 for disks; id2 = -(w+1) for flat wall w
+  std::int32_t sx, sy;    // image of particle 2: x2 + sx·period_x
+  bool operator<(const Pair& o) const {
+    if (id1 != o.id1) return id1 < o.id1;
+    if (id2 != o.id2) return id2 < o.id2;
+    if (sx != o.sx) return sx < o.sx;
+    return sy < o.sy;
+  }
+  bool operator==(const Pair& o) const = default;
+};
+
+// Every disk pair (and disk-wall pair) whose surfaces are closer than
+// `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy).
+// O(N) for a bounded radius ratio.
+std::vector<Pair> find_pairs(const Scene& s, double skin);
+
+// The same by brute force over all pairs and images (for tests).
+std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin);
+
+}  // namespace gouge::collider

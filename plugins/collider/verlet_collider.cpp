@@ -1,0 +1,127 @@
+#include "verlet_collider.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gouge/checkpoint.hpp"
+#include "gouge/error.hpp"
+#include "gouge/units.hpp"
+
+namespace gouge::collider {
+
+const ParamList& VerletCollider::params() {
+  static const ParamList p = {
+      Param::real("skin", "m", "Verlet distance added to the contact distance; absent: skin_factor x smallest radius")
+          .opt()
+          .above(0),
+      Param::real("skin_factor", "", "skin as a fraction of the smallest radius (YADE verletDist = -0.5)").def("0.5").above(0),
+  };
+  return p;
+}
+
+VerletCollider::VerletCollider(const Params& p, Scene& s) {
+  if (p.has("skin")) {
+    skin_ = p.real("skin");
+  } else {
+    const auto& r = s.particles.col(s.p.radius);
+    if (r.empty()) throw p.error("skin", "the scene has no particles");
+    skin_ = p.real("skin_factor") * *std::min_element(r.begin(), r.end());
+  }
+  rebuilds_q_ = s.publish("collider.rebuilds", "", "number of pair-list rebuilds so far", "collider");
+}
+
+void VerletCollider::setup(Scene&) {}
+
+bool VerletCollider::needs_rebuild(const Scene& s) const {
+  if (!built_ || ref_x_.size() != s.size() || ref_walls_.size() != 2 * s.flat_walls.size()) return true;
+  const double* x = s.particles.col(s.p.x).data();
+  const double* y = s.particles.col(s.p.y).data();
+  const double lim2 = 0.25 * skin_ * skin_;
+  const std::size_t n = s.size();
+  // Any particle, walls included, that moved more than skin/2 may now touch
+  // one it was not paired with.
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - ref_x_[i], dy = y[i] - ref_y_[i];
+    if (dx * dx + dy * dy > lim2) return true;
+  }
+  for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
+    const double dx = s.flat_walls[w].point[0] - ref_walls_[2 * w], dy = s.flat_walls[w].point[1] - ref_walls_[2 * w + 1];
+    if (dx * dx + dy * dy > lim2) return true;
+  }
+  return false;
+}
+
+void VerletCollider::step(Scene& s) {
+  if (needs_rebuild(s)) rebuild(s);
+}
+
+void VerletCollider::rebuild(Scene& s) {
+  std::vector<Pair> pairs = find_pairs(s, skin_);
+  Table& C = s.contacts;
+  const std::size_t old_n = C.size();
+  const auto& o1 = C.col(s.c.id1);
+  const auto& o2 = C.col(s.c.id2);
+  const auto& osx = C.col(s.c.shift_x);
+  const auto& osy = C.col(s.c.shift_y);
+  // Both lists are sorted by key: merge to find where each new pair was.
+  std::vector<std::int64_t> from(pairs.size(), -1);
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < pairs.size(); ++j) {
+    const Pair& p = pairs[j];
+    while (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} < p) ++k;
+    if (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p) from[j] = static_cast<std::int64_t>(k);
+  }
+  Table fresh = C;  // same columns, in the same order, so ColumnIds stay valid
+  fresh.resize(pairs.size());
+  for (std::size_t c = 0; c < C.column_count(); ++c) {
+    std::visit(
+        [&](auto& dst) {
+          using V = std::decay_t<decltype(dst)>;
+          const V& src = std::get<V>(C.storage(c));
+          for (std::size_t j = 0; j < pairs.size(); ++j)
+            dst[j] = from[j] >= 0 ? src[static_cast<std::size_t>(from[j])] : typename V::value_type{};
+        },
+        fresh.storage(c));
+  }
+  auto& n1 = fresh.col(s.c.id1);
+  auto& n2 = fresh.col(s.c.id2);
+  auto& nsx = fresh.col(s.c.shift_x);
+  auto& nsy = fresh.col(s.c.shift_y);
+  for (std::size_t j = 0; j < pairs.size(); ++j) {
+    n1[j] = pairs[j].id1;
+    n2[j] = pairs[j].id2;
+    nsx[j] = pairs[j].sx;
+    nsy[j] = pairs[j].sy;
+  }
+  C = std::move(fresh);
+  ++s.contacts_generation;
+  ref_x_ = s.particles.col(s.p.x);
+  ref_y_ = s.particles.col(s.p.y);
+  ref_walls_.clear();
+  for (const auto& w : s.flat_walls) {
+    ref_walls_.push_back(w.point[0]);
+    ref_walls_.push_back(w.point[1]);
+  }
+  built_ = true;
+  s.quantities[rebuilds_q_].value += 1.0;
+}
+
+void VerletCollider::report(const Scene&, Report& r) const {
+  r.add("skin", skin_, "m", "Verlet distance of the collider");
+}
+
+void VerletCollider::save_state(StateStore& st) const {
+  st.put("ref_x", ref_x_);
+  st.put("ref_y", ref_y_);
+  st.put("ref_walls", ref_walls_);
+  st.put("built", std::vector<std::int64_t>{built_ ? 1 : 0});
+}
+
+void VerletCollider::load_state(const StateStore& st) {
+  ref_x_ = st.real("ref_x");
+  ref_y_ = st.real("ref_y");
+  ref_walls_ = st.real("ref_walls");
+  built_ = st.ints("built").at(0) != 0;
+}
+
+}  // namespace gouge::collider

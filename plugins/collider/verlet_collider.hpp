@@ -1,0 +1,38 @@
+// verlet_collider: keeps the contact table equal to the list of pairs whose
+// surfaces are within a skin distance (Verlet list), rebuilt only when some
+// particle has moved more than half the skin since the last build. Rows stay
+// sorted by (id1, id2, image), and every contact column, including those
+// plugins add (shear force, contact age, state), is carried over to the new
+// list for pairs that persist: contact history survives rebuilds.
+#pragma once
+
+#include "gouge/engine.hpp"
+#include "pair_search.hpp"
+
+namespace gouge::collider {
+
+class VerletCollider final : public Engine {
+ public:
+  static const ParamList& params();
+  VerletCollider(const Params& p, Scene& s);
+  Contract contract() const override {
+    return {{res::position, Access::Read}, {res::mass, Access::Read}, {res::contacts, Access::Write}};
+  }
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+  void report(const Scene& s, Report& r) const override;
+  void save_state(StateStore& st) const override;
+  void load_state(const StateStore& st) override;
+
+  // Rebuilds the pair list now (public for tests).
+  void rebuild(Scene& s);
+
+ private:
+  bool needs_rebuild(const Scene& s) const;
+  double skin_ = 0.0;
+  std::vector<double> ref_x_, ref_y_, ref_walls_;
+  bool built_ = false;
+  std::size_t rebuilds_q_ = 0;
+};
+
+}  // namespace gouge::collider

@@ -1,0 +1,48 @@
+#include <cstdio>
+#include <filesystem>
+
+#include "gouge/error.hpp"
+#include "packing.hpp"
+
+namespace gouge::packing {
+
+const ParamList& PackingText::params() {
+  static const ParamList p = {
+      Param::string("file", "output file; default: the HDF5 output with .packing.txt (relative: next to it)").def(""),
+      Param::enumeration("format", {"xyr", "yade"}, "xyr: 'x y r group'; yade: 'x y z r' for ymport.text").def("xyr"),
+  };
+  return p;
+}
+
+PackingText::PackingText(const Params& p, const Scene&) : file_(p.str("file")), format_(p.str("format")) {}
+
+void PackingText::open(const Scene&, const RunInfo& info) {
+  namespace fs = std::filesystem;
+  fs::path out(info.output_path);
+  fs::path path = file_.empty() ? fs::path(out).replace_extension(".packing.txt") : fs::path(file_);
+  if (path.is_relative() && !file_.empty()) path = out.parent_path() / path;
+  path_ = path.string();
+}
+
+// Called for every snapshot; the last one (at the end of the run) wins.
+void PackingText::write_snapshot(const Scene& s, std::int64_t) { write(s); }
+
+void PackingText::write(const Scene& s) const {
+  const std::string tmp = path_ + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw Error("packing_text: cannot write '" + tmp + "'");
+  const auto& P = s.particles;
+  std::fprintf(f, "# gouge packing at step %lld, t = %.17g s; %s\n", static_cast<long long>(s.step), s.time,
+               format_ == "yade" ? "x y z r [m]" : "x y r [m] group");
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double x = P.col(s.p.x)[i], y = P.col(s.p.y)[i], r = P.col(s.p.radius)[i];
+    if (format_ == "yade")
+      std::fprintf(f, "%.17g %.17g 0 %.17g\n", x, y, r);
+    else
+      std::fprintf(f, "%.17g %.17g %.17g %s\n", x, y, r, s.group_names[static_cast<std::size_t>(P.col(s.p.group)[i])].c_str());
+  }
+  std::fclose(f);
+  std::filesystem::rename(tmp, path_);
+}
+
+}  // namespace gouge::packing

@@ -1,0 +1,247 @@
+#include <algorithm>
+#include <cmath>
+
+#include "gouge/checkpoint.hpp"
+#include "gouge/error.hpp"
+#include "walls.hpp"
+
+namespace gouge::walls {
+
+const ParamList& WallController::params() {
+  static const ParamList p = {
+      Param::string("wall", "group of the moving wall's disks").def("top_wall"),
+      Param::string("base", "group of the fixed wall's disks").def("bottom_wall"),
+      Param::real("normal_stress", "Pa", "normal stress σn held on the layer (compression > 0)").above(0),
+      Param::enumeration("normal_control", {"servo", "force"},
+                         "servo: wall velocity from the force error; force: a free wall of mass wall_mass under a constant load")
+          .def("servo"),
+      Param::real("servo_gain", "", "fraction of the force error corrected per step, through the wall's contact stiffness")
+          .def("0.05")
+          .above(0)
+          .at_most(1),
+      Param::real("max_normal_velocity", "m/s", "cap on the servo's normal wall velocity").opt().above(0),
+      Param::real("wall_mass", "kg", "mass of the free wall (normal_control: force)").opt().above(0),
+      Param::real("wall_damping", "", "local damping of the free wall's normal motion").def("0").bounds(0, 1),
+      Param::real("thickness", "m", "out-of-plane thickness t: stress = force / (period_x · t)").def("1 m").above(0),
+      Param::records("program", VelocityProgram::segment_params(),
+                     "shear velocity program: segments {velocity, duration | displacement | strain}"),
+      Param::boolean("stop_at_end", "end the run when the program's last segment ends").def("true"),
+  };
+  return p;
+}
+
+WallController::WallController(const Params& p, Scene& s)
+    : sigma_n_(p.real("normal_stress")),
+      thickness_(p.real("thickness")),
+      servo_(p.str("normal_control") == "servo"),
+      gain_(p.real("servo_gain")),
+      vmax_(p.has("max_normal_velocity") ? p.real("max_normal_velocity") : 0.0),
+      wall_mass_(p.has("wall_mass") ? p.real("wall_mass") : 0.0),
+      wall_damping_(p.real("wall_damping")),
+      program_(p.records("program")),
+      stop_at_end_(p.boolean("stop_at_end")) {
+  auto group = [&](const char* key) {
+    std::int32_t g = s.group_id(p.str(key));
+    if (g < 0) {
+      std::string groups;
+      for (const auto& n : s.group_names) groups += " " + n;
+      throw p.error(key, "no particle group '" + p.str(key) + "' (groups:" + groups + ")");
+    }
+    return g;
+  };
+  wall_group_ = group("wall");
+  base_group_ = group("base");
+  if (wall_group_ == base_group_) throw p.error("base", "the wall and the base must be different groups");
+  if (servo_ && !p.has("max_normal_velocity"))
+    throw p.error("max_normal_velocity", "the servo needs a velocity cap (e.g. 10x the shear velocity)");
+  if (!servo_ && !p.has("wall_mass")) throw p.error("wall_mass", "normal_control: force needs the wall's mass");
+  if (!s.cell.periodic(0)) throw p.error("wall", "a sheared layer needs a periodic domain along x (domain.period_x)");
+  if (program_.size() == 0) throw p.error("program", "the velocity program has no segment");
+  length_ = s.cell.period[0];
+  const auto& grp = s.particles.col(s.p.group);
+  const auto& dofs = s.particles.col(s.p.dofs);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (grp[i] == wall_group_) wall_.push_back(static_cast<std::int32_t>(i));
+    if (grp[i] == base_group_) base_.push_back(static_cast<std::int32_t>(i));
+  }
+  for (auto* members : {&wall_, &base_})
+    for (std::int32_t i : *members)
+      if ((dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y))
+        throw p.error("wall", "wall disks must have blocked x and y (they are moved kinematically); particle " +
+                                  std::to_string(i) + " is free");
+  const auto& r = s.particles.col(s.p.radius);
+  for (std::int32_t i : wall_) r_wall_ += r[i] / static_cast<double>(wall_.size());
+  for (std::int32_t i : base_) r_base_ += r[i] / static_cast<double>(base_.size());
+  direction_ = mean_y(s, wall_) > mean_y(s, base_) ? 1.0 : -1.0;
+
+  label_ = p.label();
+  auto pub = [&](const std::string& n, const char* unit, const char* doc) { return s.publish(label_ + "." + n, unit, doc, label_); };
+  q_.fx = pub("force_x", "N", "force of the layer on the moving wall, x");
+  q_.fy = pub("force_y", "N", "force of the layer on the moving wall, y");
+  q_.base_fx = pub("base_force_x", "N", "force of the layer on the base wall, x");
+  q_.base_fy = pub("base_force_y", "N", "force of the layer on the base wall, y");
+  q_.displacement = pub("displacement", "m", "shear displacement of the moving wall since the start");
+  q_.thickness = pub("thickness", "m", "layer thickness between the wall surfaces (centre lines minus mean radii)");
+  q_.strain = pub("shear_strain", "", "shear displacement / initial thickness");
+  q_.work = pub("work", "J", "work done by the moving wall on the layer since the start");
+  q_.v_shear = pub("shear_velocity", "m/s", "current shear velocity of the wall");
+  q_.v_normal = pub("normal_velocity", "m/s", "current normal velocity of the wall, outward > 0");
+  q_.segment = pub("segment", "", "index of the current velocity-program segment");
+  q_.sigma_target = pub("normal_stress_target", "Pa", "the normal stress the controller holds");
+  q_.sigma_n = pub("normal_stress", "Pa", "normal stress on the moving wall, force / (period_x · t)");
+  s.quantities[q_.sigma_target].value = sigma_n_;
+}
+
+Contract WallController::contract() const {
+  return {{res::force, Access::ReadFinal},
+          {res::position, Access::Read},
+          {res::velocity, Access::Write},
+          {res::contacts, Access::Read},
+          {"contact.force", Access::ReadOptional}};
+}
+
+void WallController::setup(Scene& s) {
+  kn_ = s.contacts.find<double>("kn");
+  real_ = s.contacts.find<std::int32_t>("real");
+  if (servo_ && (!kn_.valid() || !real_.valid()))
+    throw Error("the servo needs a contact law that provides contact columns `kn` and `real` (e.g. cundall_strack)");
+}
+
+double WallController::mean_y(const Scene& s, const std::vector<std::int32_t>& members) const {
+  const auto& y = s.particles.col(s.p.y);
+  double sum = 0;
+  for (std::int32_t i : members) sum += y[i];
+  return members.empty() ? 0.0 : sum / static_cast<double>(members.size());
+}
+
+void WallController::step(Scene& s) {
+  auto& P = s.particles;
+  const double dt = s.dt;
+  const double* fx = P.col(s.p.fx).data();
+  const double* fy = P.col(s.p.fy).data();
+  double Fx = 0, Fy = 0, Bx = 0, By = 0;
+  for (std::int32_t i : wall_) {
+    Fx += fx[i];
+    Fy += fy[i];
+  }
+  for (std::int32_t i : base_) {
+    Bx += fx[i];
+    By += fy[i];
+  }
+  const double thickness = direction_ * (mean_y(s, wall_) - mean_y(s, base_)) - r_wall_ - r_base_;
+  if (!started_) {
+    h0_ = thickness;
+    started_ = true;
+  }
+  const double area = length_ * thickness_;
+  const double N = direction_ * Fy;  // the layer pushing the wall outward
+  const double target = sigma_n_ * area;
+
+  double v = v_normal_;
+  if (servo_) {
+    // Stiffness of the wall's contacts: the force error over it is the
+    // displacement that would cancel the error; correct a fraction per step.
+    double K = 0;
+    const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
+    const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
+    const std::int32_t* real = s.contacts.col(real_).data();
+    const double* kn = s.contacts.col(kn_).data();
+    const std::int32_t* grp = P.col(s.p.group).data();
+    for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+      if (real[k] <= 0 || id2[k] < 0) continue;
+      const bool a = grp[id1[k]] == wall_group_, b = grp[id2[k]] == wall_group_;
+      if (a != b) K += kn[k];
+    }
+    v = K > 0 ? gain_ * (N - target) / (K * dt) : -vmax_;
+    v = std::clamp(v, -vmax_, vmax_);
+  } else {
+    double a = (N - target) / wall_mass_;
+    const double sg = (a * (v + 0.5 * dt * a) > 0) - (a * (v + 0.5 * dt * a) < 0);
+    a *= 1.0 - wall_damping_ * sg;
+    v += dt * a;
+  }
+  v_normal_ = v;
+  const double vx = program_.velocity();
+  const double vy = direction_ * v;
+  double* pvx = P.col(s.p.vx).data();
+  double* pvy = P.col(s.p.vy).data();
+  for (std::int32_t i : wall_) {
+    pvx[i] = vx;
+    pvy[i] = vy;
+  }
+  // This step the wall moves by v dt under the force it felt at the start.
+  work_ -= (Fx * vx + Fy * vy) * dt;
+  displacement_ += vx * dt;
+  program_.advance(dt, vx * dt, h0_);
+  if (program_.done() && stop_at_end_ && s.stop_request.empty())
+    s.stop_request = "the velocity program of the wall controller ended";
+
+  auto& q = s.quantities;
+  q[q_.fx].value = Fx;
+  q[q_.fy].value = Fy;
+  q[q_.base_fx].value = Bx;
+  q[q_.base_fy].value = By;
+  q[q_.displacement].value = displacement_;
+  q[q_.thickness].value = thickness;
+  q[q_.strain].value = displacement_ / h0_;
+  q[q_.work].value = work_;
+  q[q_.v_shear].value = vx;
+  q[q_.v_normal].value = v;
+  q[q_.segment].value = static_cast<double>(program_.index());
+  q[q_.sigma_n].value = N / area;
+}
+
+double WallController::progress(const Scene&) const { return program_.fraction(h0_); }
+
+void WallController::report(const Scene& s, Report& r) const {
+  r.add("normal_stress", sigma_n_, "Pa", "σn held by the wall controller");
+  const double h = started_ ? h0_ : direction_ * (mean_y(s, wall_) - mean_y(s, base_)) - r_wall_ - r_base_;
+  r.add("layer_thickness", h, "m", "between the wall surfaces");
+  double vmax = 0;
+  for (const auto& seg : program_.segments()) vmax = std::max(vmax, std::fabs(seg.velocity));
+  r.add("max_shear_velocity", vmax, "m/s", "fastest segment of the velocity program");
+  const double rate = vmax / h;
+  r.add("shear_rate", rate, "1/s", "max shear velocity / thickness");
+  // Inertial number I = γ̇ d / sqrt(σn/ρ), from the free (layer) particles,
+  // with their actual (possibly density-scaled) masses.
+  const auto& P = s.particles;
+  const auto& grp = P.col(s.p.group);
+  const auto& rad = P.col(s.p.radius);
+  const auto& m = P.col(s.p.mass);
+  double msum = 0, asum = 0, dsum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (grp[i] == wall_group_ || grp[i] == base_group_) continue;
+    msum += m[i];
+    asum += M_PI * rad[i] * rad[i] * thickness_;
+    dsum += 2 * rad[i];
+    ++n;
+  }
+  if (n > 0) {
+    const double rho = msum / asum, d = dsum / static_cast<double>(n);
+    r.add("inertial_number", rate * d / std::sqrt(sigma_n_ / rho), "",
+          "I = γ̇ d / sqrt(σn/ρ) at the fastest segment; quasi-static below 1e-3");
+  }
+  std::size_t kq = s.find_quantity("contact_law.kn_typical");
+  if (kq != Scene::npos)
+    r.add("stiffness_number", s.quantities[kq].value / (sigma_n_ * thickness_), "",
+          "κ = kn / (σn t); overlaps ~ d/κ; rigid-grain limit above ~1e4");
+}
+
+void WallController::save_state(StateStore& st) const {
+  st.put("scalars", std::vector<double>{started_ ? 1.0 : 0.0, h0_, displacement_, work_, v_normal_});
+  st.put("program", program_.state());
+}
+
+void WallController::load_state(const StateStore& st) {
+  const auto& v = st.real("scalars");
+  if (v.size() != 5) throw Error("bad wall controller state in checkpoint");
+  started_ = v[0] != 0;
+  h0_ = v[1];
+  displacement_ = v[2];
+  work_ = v[3];
+  v_normal_ = v[4];
+  program_.set_state(st.real("program"));
+}
+
+}  // namespace gouge::walls

@@ -1,0 +1,65 @@
+// Rough walls and the wall controller of a sheared layer.
+#pragma once
+
+#include "gouge/engine.hpp"
+#include "gouge/generator.hpp"
+#include "velocity_program.hpp"
+
+namespace gouge::walls {
+
+class WallRow final : public Generator {
+ public:
+  static const ParamList& params();
+  WallRow(const Params& p, Scene& s);
+  void generate(Scene& s) override;
+
+ private:
+  Params p_;
+};
+
+// wall_controller: drives the moving wall (a group of blocked disks) of a
+// sheared layer against a fixed base wall.
+//   normal: constant normal stress σn, by a servo (velocity proportional to
+//           the force error over the wall's contact stiffness, capped) or by a
+//           constant force on a free wall of given mass;
+//   shear:  a velocity program of segments (velocity with duration,
+//           displacement or strain; 0 is a hold).
+// It publishes the wall's force, displacement, thickness, strain and the work
+// it does on the layer.
+class WallController final : public Engine {
+ public:
+  static const ParamList& params();
+  WallController(const Params& p, Scene& s);
+  Contract contract() const override;
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+  void report(const Scene& s, Report& r) const override;
+  bool may_stop_run() const override { return stop_at_end_; }
+  double progress(const Scene& s) const override;
+  void save_state(StateStore& st) const override;
+  void load_state(const StateStore& st) override;
+
+ private:
+  double mean_y(const Scene& s, const std::vector<std::int32_t>& members) const;
+  std::string label_;
+  std::int32_t wall_group_, base_group_;
+  std::vector<std::int32_t> wall_, base_;  // member rows
+  double sigma_n_, thickness_, length_ = 0;
+  bool servo_;
+  double gain_, vmax_, wall_mass_, wall_damping_;
+  double r_wall_ = 0, r_base_ = 0;  // mean radii, to turn centre lines into surfaces
+  double direction_ = 1;            // +1 if the wall is above the base
+  VelocityProgram program_;
+  bool stop_at_end_;
+  // State
+  bool started_ = false;
+  double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0;
+  ColumnId<double> kn_;
+  ColumnId<std::int32_t> real_;
+  struct Q {
+    std::size_t fx, fy, base_fx, base_fy, displacement, thickness, strain, work, v_shear, v_normal, segment, sigma_target,
+        sigma_n;
+  } q_{};
+};
+
+}  // namespace gouge::walls
