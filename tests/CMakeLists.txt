@@ -35,3 +35,9 @@ add_dependencies(test_runner gouge gouge_test_plugins)
 # The example out-of-tree plugin, built against an installed gouge.
 add_test(NAME out_of_tree_plugin
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+
+# Physics (P2)
+gouge_test(test_contact_physics)
+# The collider's pair search is compiled in directly, to compare it with brute force.
+gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
+target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")

@@ -274,7 +274,8 @@ void apply_override(ConfigNode& root, const std::string& assignment) {
   std::string path = assignment.substr(0, eq);
   std::string value = assignment.substr(eq + 1);
   ConfigNode v = at_origin(parse_yaml(value, where.file), where);
-  if (v.is_null()) v = ConfigNode::scalar("", where);
+  // "key=" sets an empty value; "key=null" (or ~) removes the key.
+  if (v.is_null() && value.find_first_not_of(" \t") == std::string::npos) v = ConfigNode::scalar("", where);
   set_path(root, path, v, where);
 }
 
@@ -327,7 +328,10 @@ void set_path(ConfigNode& root, const std::string& path, const ConfigNode& v, co
     }
     ConfigNode* next = cur->find(seg);
     if (last) {
-      cur->set(seg, where, v);
+      if (v.is_null())
+        cur->erase(seg);  // null removes the key: the declared default applies again
+      else
+        cur->set(seg, where, v);
       return;
     }
     if (!next) {

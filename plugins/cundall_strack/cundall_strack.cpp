@@ -51,7 +51,7 @@ CundallStrack::CundallStrack(const Params& p, Scene& s) {
   c_.sliding = i32("sliding", "1 if |Fs| >= (1 - 1e-6) µ Fn after the Coulomb cap this step");
   c_.nx = real("nx", "", "contact normal x, from particle 1 to 2");
   c_.ny = real("ny", "", "contact normal y");
-  c_.fn = real("fn", "N", "normal force magnitude (repulsive > 0)");
+  c_.fn = real("fn", "N", "normal force (repulsive > 0; slightly negative only with viscous damping as a contact opens)");
   c_.fsx = real("fs_x", "N", "shear force on particle 2, x (YADE's shearForce)");
   c_.fsy = real("fs_y", "N", "shear force on particle 2, y");
   c_.kn = real("kn", "N/m", "normal stiffness, fixed when the contact formed");
@@ -241,14 +241,16 @@ void CundallStrack::step(Scene& s) {
     sy -= ks * (vry - vn * ny) * dt;
     double fn = kn * delta;
     if (beta > 0.0) {
+      // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
+      // may turn slightly attractive as the contact opens, which is what
+      // makes the restitution coefficient come out as specified.
       const double cn = 2.0 * beta * std::sqrt(mstar * kn);
-      const double f_tot = std::max(0.0, fn - cn * vn_plain);
-      dvi[k] = -(f_tot - fn) * vn_plain * dt;
-      fn = f_tot;
+      dvi[k] = cn * vn_plain * vn_plain * dt;
+      fn -= cn * vn_plain;
     }
     const double mu = mu_col ? mu_col[k] : mu_c;
     const double tanphi = yade_tan ? std::tan(std::atan(mu)) : mu;
-    const double max_fs = fn * tanphi;
+    const double max_fs = std::max(fn, 0.0) * tanphi;
     const double fs2 = sx * sx + sy * sy;
     double slip = 0.0;
     if (fs2 > max_fs * max_fs) {

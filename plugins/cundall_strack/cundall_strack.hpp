@@ -6,7 +6,7 @@
 // Per contact (rows of the contact table made by the collider):
 //   geometry  n, δ = r1 + r2 - |d| from positions; a pair becomes a contact
 //             when δ >= 0 and stops being one (all its history erased) when δ < 0
-//   normal    Fn = kn δ  (+ optional viscous damping from a restitution coefficient)
+//   normal    Fn = kn δ  (- cn vn, optional viscous damping set by a restitution coefficient)
 //   shear     Fs rotated with the contact frame, Fs -= ks Δus, capped at µ Fn
 //   forces    on particle 1: f = -Fn n - Fs; on 2: -f; torques (r - δ/2)(n × f)
 //

@@ -51,6 +51,9 @@
 //       profile sampled at slab centres has half increments at both walls, so
 //       it gives PR = B_n² / ((B_n + 1)(B_n - ½)), localization ≈ 0.047 for
 //       10 bins, not exactly 0. NaN if v̄w = v̄b or every slab is empty.
+//       Fluctuations of an instantaneous profile add increments and raise
+//       the index: for a steady value, average the profiles over samples and
+//       apply the definition to the mean profile.
 //
 // energy_balance (needs contact columns real, fn, fs_x, fs_y, kn, ks)
 //   work_in = Σ published quantities named *.work (e.g. wall_controller.work,

@@ -1,0 +1,47 @@
+// Building small simulations from inline scene text for physics tests.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "gouge/simulation.hpp"
+#include "test_util.hpp"
+
+namespace gouge::test {
+
+// A simulation from scene text (written to a temp dir), with real plugins.
+struct Sim {
+  TempDir dir;
+  PluginManager plugins;
+  std::unique_ptr<Simulation> sim;
+  explicit Sim(const std::string& yaml, std::vector<std::string> sets = {}) {
+    std::string path = dir.write("scene.yaml", yaml);
+    LoadOptions lo;
+    lo.overrides = std::move(sets);
+    lo.output = dir.file("out.h5");
+    sim = std::make_unique<Simulation>(path, lo, plugins);
+  }
+  Scene& scene() { return sim->scene; }
+  double& x(std::size_t i) { return scene().particles.col(scene().p.x)[i]; }
+  double& y(std::size_t i) { return scene().particles.col(scene().p.y)[i]; }
+  double& vx(std::size_t i) { return scene().particles.col(scene().p.vx)[i]; }
+  double& vy(std::size_t i) { return scene().particles.col(scene().p.vy)[i]; }
+  double& omega(std::size_t i) { return scene().particles.col(scene().p.omega)[i]; }
+  double mass(std::size_t i) { return scene().particles.col(scene().p.mass)[i]; }
+  double radius(std::size_t i) { return scene().particles.col(scene().p.radius)[i]; }
+  // Contact columns by name (lookups are fine in tests).
+  const std::vector<double>& creal(const std::string& name) {
+    return scene().contacts.col(scene().contacts.find<double>(name));
+  }
+  const std::vector<std::int32_t>& cint(const std::string& name) {
+    return scene().contacts.col(scene().contacts.find<std::int32_t>(name));
+  }
+  void step(std::int64_t n = 1) {
+    for (std::int64_t k = 0; k < n; ++k) sim->step();
+  }
+};
+
+// The physics plugins every contact test loads.
+inline const char* kPhysicsPlugins = "plugins: [integrator, collider, cundall_strack, body_force, walls]\n";
+
+}  // namespace gouge::test
