@@ -33,8 +33,9 @@ set:
   engines.newton.rolling: 1
   output.file: out/consolidate.h5
   output.every: 200
-  output.progress: wall.normal_stress
+  output.progress: normal_stress
   output.measure:
-    - {type: quantity, names: [wall.normal_stress, wall.thickness]}
-    - {type: kinetic_energy, group: gouge}
+    - {type: shear_layer}
+    - {type: spin_energy}
+    - {type: contact_stats}
   output.writers: [{type: packing_text}]

@@ -41,3 +41,4 @@ gouge_test(test_contact_physics)
 # The collider's pair search is compiled in directly, to compare it with brute force.
 gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
 target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")
+gouge_test(test_determinism)

@@ -8,6 +8,15 @@
 namespace gouge::collider {
 namespace {
 
+// Particles whose x, y and rotation are all blocked move only as they are
+// told (wall disks): two of them never need a contact (YADE's mayCollide).
+std::vector<char> kinematic_flags(const Scene& s) {
+  const auto& d = s.particles.col(s.p.dofs);
+  std::vector<char> k(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) k[i] = (d[i] & (dof::x | dof::y | dof::rz)) == (dof::x | dof::y | dof::rz);
+  return k;
+}
+
 struct Axis {
   bool periodic;
   double period;
@@ -55,6 +64,7 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   const auto& r = P.col(s.p.radius);
   std::vector<Pair> pairs;
   if (n == 0) return pairs;
+  const std::vector<char> kinematic = kinematic_flags(s);
   const double rmax = *std::max_element(r.begin(), r.end());
   const double h = 2.0 * rmax + skin;
   for (int ax = 0; ax < 2; ++ax)
@@ -106,6 +116,7 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
         for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
           const std::int32_t j = items[k];
           if (static_cast<std::size_t>(j) <= i) continue;
+          if (kinematic[i] && kinematic[j]) continue;
           const std::int32_t sx = X.periodic ? ox + kx[i] - kx[j] : 0;
           const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
           const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
@@ -135,8 +146,10 @@ std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
   const auto& r = P.col(s.p.radius);
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
   std::vector<Pair> pairs;
+  const std::vector<char> kinematic = kinematic_flags(s);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
+      if (kinematic[i] && kinematic[j]) continue;
       // Every image within reach, found by rounding the separation.
       const int kx_range = s.cell.periodic(0) ? 1 : 0, ky_range = s.cell.periodic(1) ? 1 : 0;
       const std::int32_t bx = s.cell.periodic(0) ? static_cast<std::int32_t>(std::lround((x[i] - x[j]) / Lx)) : 0;

@@ -24,7 +24,8 @@ struct Pair {
 };
 
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
-// `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy).
+// `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy),
+// except pairs of two kinematic particles (x, y and rotation all blocked).
 // O(N) for a bounded radius ratio.
 std::vector<Pair> find_pairs(const Scene& s, double skin);
 

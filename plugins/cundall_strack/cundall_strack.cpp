@@ -63,6 +63,7 @@ CundallStrack::CundallStrack(const Params& p, Scene& s) {
   c_.t2 = real("torque2", "N m", "torque on particle 2 (scratch)", false);
   c_.diss_f = real("dissipation_friction", "J", "frictional dissipation this step (scratch)", false);
   c_.diss_v = real("dissipation_viscous", "J", "viscous dissipation this step (scratch)", false);
+  c_.onset = real("onset_energy", "J", "elastic energy a contact had when it formed this step (scratch)", false);
   // A typical normal stiffness, for the stiffness number κ = kn/(σn t) that
   // the wall controller reports.
   // Named `contact_law.kn_typical` whatever the label: one contact law per scene.
@@ -80,6 +81,10 @@ CundallStrack::CundallStrack(const Params& p, Scene& s) {
                           p.label());
   q_viscous_ = s.publish(p.label() + ".viscous_dissipation", "J",
                          "energy dissipated by viscous normal damping since the start", p.label());
+  q_onset_ = s.publish(p.label() + ".onset_work", "J",
+                       "elastic energy ½ kn δ² that contacts already had when detected (the leapfrog's discrete "
+                       "onset; large at step 1 for a loaded packing)",
+                       p.label());
 }
 
 Contract CundallStrack::contract() const {
@@ -161,6 +166,7 @@ void CundallStrack::step(Scene& s) {
   double* ct2 = C.col(c_.t2).data();
   double* dfr = C.col(c_.diss_f).data();
   double* dvi = C.col(c_.diss_v).data();
+  double* don = C.col(c_.onset).data();
   const double* mu_col = c_.mu.valid() ? C.col(c_.mu).data() : nullptr;
   const FlatWall* walls = s.flat_walls.data();
   const bool young = mode_ == StiffnessMode::Young;
@@ -170,7 +176,8 @@ void CundallStrack::step(Scene& s) {
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m; ++k) {
-    cfx[k] = cfy[k] = ct1[k] = ct2[k] = dfr[k] = dvi[k] = 0.0;
+    cfx[k] = cfy[k] = ct1[k] = ct2[k] = dfr[k] = dvi[k] = don[k] = 0.0;
+    bool onset_pending = false;
     const std::int32_t i = id1[k], j = id2[k];
     const bool wall = j < 0;
     double nx, ny, delta, arm1, arm2, vrx, vry, vn_plain, mstar, r2 = 0.0;
@@ -223,6 +230,7 @@ void CundallStrack::step(Scene& s) {
     double o = 0.0;  // sin of the rotation of the normal since last step
     if (!real[k]) {
       real[k] = 1;
+      onset_pending = true;
       // Stiffness fixed for the life of the contact (YADE's Ip2 runs once).
       const double kn = young ? (wall ? 2.0 * E * r[i] : 2.0 * E * r[i] * r2 / (r[i] + r2)) : kn_c;
       ckn[k] = kn;
@@ -232,6 +240,7 @@ void CundallStrack::step(Scene& s) {
       o = cnx[k] * ny - cny[k] * nx;
     }
     const double kn = ckn[k], ks = cks[k];
+    if (onset_pending) don[k] = 0.5 * kn * delta * delta;
     // Rotate the shear force with the contact frame (YADE's first-order form,
     // not renormalised), then add the elastic increment.
     double sx = fsx[k] - fsy[k] * o;
@@ -322,6 +331,7 @@ void CundallStrack::step(Scene& s) {
   }
   s.quantities[q_friction_].value += fixed_order_sum(m, [&](std::size_t k) { return dfr[k]; });
   if (beta_ > 0.0) s.quantities[q_viscous_].value += fixed_order_sum(m, [&](std::size_t k) { return dvi[k]; });
+  s.quantities[q_onset_].value += fixed_order_sum(m, [&](std::size_t k) { return don[k]; });
 }
 
 double CundallStrack::critical_timestep(const Scene& s) const {

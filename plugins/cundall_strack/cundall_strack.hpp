@@ -43,7 +43,7 @@ class CundallStrack final : public Engine {
   struct Cols {
     ColumnId<std::int32_t> real, sliding;
     ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
-    ColumnId<double> fx, fy, t1, t2, diss_f, diss_v;     // scratch, per step
+    ColumnId<double> fx, fy, t1, t2, diss_f, diss_v, onset;  // scratch, per step
     ColumnId<double> mu;                                  // optional, from a friction plugin
   } c_;
   std::vector<std::size_t> history_columns_;  // erased when a contact opens
@@ -54,7 +54,7 @@ class CundallStrack final : public Engine {
   std::vector<std::int32_t> offsets_, entries_;
   std::vector<std::int8_t> roles_;
 
-  std::size_t q_friction_ = 0, q_viscous_ = 0;
+  std::size_t q_friction_ = 0, q_viscous_ = 0, q_onset_ = 0;
 };
 
 }  // namespace gouge::cundall

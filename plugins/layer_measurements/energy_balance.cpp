@@ -27,7 +27,9 @@ void EnergyBalance::setup(const Scene& s) {
   for (std::size_t i = 0; i < s.quantities.size(); ++i) {
     const std::string& n = s.quantities[i].name;
     published += " " + n;
-    if (ends_with(n, ".work")) {
+    // Inputs: "<label>.work" (walls, body forces) and "<label>.<what>_work"
+    // (e.g. the energy a contact law's discrete contact onset brings in).
+    if (ends_with(n, ".work") || ends_with(n, "_work")) {
       work_ids_.push_back(i);
       work_names_ += (work_names_.empty() ? "" : " + ") + n;
     } else if (ends_with(n, "_dissipation")) {

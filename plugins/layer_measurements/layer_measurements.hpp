@@ -43,14 +43,13 @@
 //   vprofile_kk = (mean vx of layer particles with centre in slab k - v̄b)/(v̄w - v̄b)
 //       (NaN if the slab is empty or v̄w = v̄b); slab k holds
 //       k/B_n <= dir (y - y_base)/h < (k+1)/B_n (the top slab includes 1)
-//   localization: the normalized profile with v = 0 at the base and 1 at the
-//       wall, 0, v_0, ..., v_{B_n-1}, 1 (empty slabs skipped) has B increments
-//       g_k = |v_{k+1} - v_k| (B = B_n + 1 with no empty slab); participation
-//       ratio PR = (Σ g)² / (B Σ g²), localization = (1 - PR)/(1 - 1/B).
-//       1: all the shear in one increment; 0: equal increments. A linear
-//       profile sampled at slab centres has half increments at both walls, so
-//       it gives PR = B_n² / ((B_n + 1)(B_n - ½)), localization ≈ 0.047 for
-//       10 bins, not exactly 0. NaN if v̄w = v̄b or every slab is empty.
+//   localization: the normalized profile with v = 0 at the base (u = 0) and
+//       1 at the wall (u = 1), sampled at slab centres u_k = (k + ½)/B_n
+//       (empty slabs skipped), gives intervals of shear rate g_i = |Δv|/Δu_i;
+//       the participation ratio PR = (Σ g_i Δu_i)² / Σ g_i² Δu_i is 1 for
+//       uniform shear and Δu when all the shear is in one interval;
+//       localization = (1 - PR)/(1 - 1/B_n), clipped to [0, 1]: 0 uniform
+//       shear, 1 all shear within one slab. NaN if v̄w = v̄b or every slab is empty.
 //       Fluctuations of an instantaneous profile add increments and raise
 //       the index: for a steady value, average the profiles over samples and
 //       apply the definition to the mean profile.

@@ -33,8 +33,8 @@ std::vector<SeriesSpec> VelocityProfile::series() const {
                      " from the base: (mean vx of its layer particles - base vx)/(wall vx - base vx)"});
   }
   v.push_back({prefix_ + "localization", "",
-               "(1 - PR)/(1 - 1/B), PR = (Σg)²/(B Σg²) over the B increments g of the normalized profile "
-               "from base (0) to wall (1); 1: all shear in one increment"});
+               "(1 - PR)/(1 - 1/B) clipped to [0, 1], PR = (Σ g Δu)²/Σ g² Δu over the shear rates g of the "
+               "normalized profile between slab centres, base (0) and wall (1): 0 uniform shear, 1 one slab"});
   return v;
 }
 
@@ -60,9 +60,23 @@ void VelocityProfile::sample(const Scene& s, double* out) const {
       ++count[k];
     }
   }
-  // Normalized profile; the increments run 0 (base), non-empty slabs, 1 (wall).
-  double prev = 0.0, sg = 0.0, sg2 = 0.0;
-  std::size_t incs = 0, filled = 0;
+  // Normalized profile, sampled at slab centres u_k = (k + 1/2)/B between
+  // the base (u = 0, v = 0) and the wall (u = 1, v = 1). Shear rate of each
+  // interval g_i = |Δv|/Δu; participation ratio over the height
+  // PR = (Σ g_i Δu_i)² / Σ g_i² Δu_i: 1 for uniform shear, Δu for all the
+  // shear in one interval. localization = (1 - PR)/(1 - 1/B), clipped to [0, 1].
+  double prev_v = 0.0, prev_u = 0.0, s1 = 0.0, s2 = 0.0;
+  std::size_t filled = 0;
+  auto interval = [&](double u, double v) {
+    const double du = u - prev_u;
+    if (du > 0.0) {
+      const double rate = std::fabs(v - prev_v) / du;
+      s1 += rate * du;
+      s2 += rate * rate * du;
+    }
+    prev_u = u;
+    prev_v = v;
+  };
   for (std::size_t k = 0; k < B; ++k) {
     if (count[k] == 0 || vshear == 0.0) {
       out[k] = kNaN;
@@ -70,24 +84,17 @@ void VelocityProfile::sample(const Scene& s, double* out) const {
     }
     const double v = (sum[k] / static_cast<double>(count[k]) - ws.vx_base) / vshear;
     out[k] = v;
-    const double gk = std::fabs(v - prev);
-    sg += gk;
-    sg2 += gk * gk;
-    ++incs;
     ++filled;
-    prev = v;
+    interval((static_cast<double>(k) + 0.5) / static_cast<double>(B), v);
   }
   if (filled == 0) {
     out[B] = kNaN;
     return;
   }
-  const double gk = std::fabs(1.0 - prev);
-  sg += gk;
-  sg2 += gk * gk;
-  ++incs;
-  const double nb = static_cast<double>(incs);
-  const double pr = sg * sg / (nb * sg2);  // sg >= 1 > 0: the increments span 0 to 1
-  out[B] = (1.0 - pr) / (1.0 - 1.0 / nb);
+  interval(1.0, 1.0);
+  const double pr = s2 > 0.0 ? s1 * s1 / s2 : 1.0;
+  const double loc = (1.0 - pr) / (1.0 - 1.0 / static_cast<double>(B));
+  out[B] = std::clamp(loc, 0.0, 1.0);
 }
 
 }  // namespace gouge::layer

@@ -4,7 +4,7 @@
 # stiffness number κ = kn/(σn t) = 2000. Scenes including it change what
 # differs with `set:` (key paths as in --set).
 gouge: 1
-plugins: [integrator, collider, cundall_strack, walls, packing, basic_measurements, csv_writer]
+plugins: [integrator, collider, cundall_strack, walls, packing, layer_measurements, basic_measurements, csv_writer]
 domain:
   period_x: 8 mm
 time:
@@ -31,14 +31,18 @@ engines:
     program:
       - {velocity: 0.1 um/s, strain: 1.0}
   - type: newton
-    damping: 0.1
+    damping: 0.02           # low: local damping drags on grains moving with the wall (µf bias)
     rolling: 0              # Morgan's 0 % rolling: rotations fixed
     rolling_group: gouge
 output:
   every: 500
   flush_interval: 10 s
-  progress: wall.shear_strain
+  progress: friction
   measure:
+    - type: shear_layer          # friction, friction_bottom, stresses, thickness, volume_strain, shear_strain, porosity
+    - type: contact_stats        # coordination, sliding_fraction, contacts
+    - type: spin_energy          # mean_spin, kinetic_energy, inertial_number
+    - type: velocity_profile     # vprofile_00..09, localization
+    - type: energy_balance       # work_in, elastic_energy, dissipation, energy_residual(_relative)
     - type: quantity
-      names: [wall.shear_strain, wall.normal_stress, wall.thickness, wall.force_x, wall.force_y,
-              wall.base_force_x, wall.base_force_y, wall.work]
+      names: [wall.displacement, wall.normal_velocity, wall.segment]
