@@ -42,3 +42,9 @@ gouge_test(test_contact_physics)
 gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
 target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")
 gouge_test(test_determinism)
+
+# Whole-output self-tests of a sheared layer (issue P2 bands for µp = 0.3).
+add_test(NAME shear_layer_no_rolling
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/shear_layer_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>" 0 0.5 0.7)
+add_test(NAME shear_layer_free_rolling
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/shear_layer_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>" 1 0.2 0.35)

@@ -1,0 +1,47 @@
+"""Reading gouge HDF5 outputs: series, snapshots and block-averaged means.
+
+Uses Debian's /usr/bin/python3 with python3-h5py and python3-numpy.
+"""
+import h5py
+import numpy as np
+
+
+def series(path):
+    """All /series datasets of a run as a dict of numpy arrays."""
+    with h5py.File(path, "r") as f:
+        return {k: f["series"][k][:] for k in f["series"]}
+
+
+def attrs(path):
+    with h5py.File(path, "r") as f:
+        return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+
+
+def snapshot(path, index=-1):
+    """Particle columns (and group names) of snapshot `index` (-1: last)."""
+    with h5py.File(path, "r") as f:
+        names = sorted(f["snapshots"], key=int)
+        g = f["snapshots"][names[index]]
+        out = {k: g["particles"][k][:] for k in g["particles"]}
+        out["step"] = int(g.attrs["step"])
+        out["time"] = float(g.attrs["time"])
+        out["groups"] = [n.decode() if isinstance(n, bytes) else n for n in f["groups"][:]]
+        out["period_x"] = float(f["parameters/scene/domain"].attrs["period_x"])
+        return out
+
+
+def block_mean(x, blocks=10):
+    """Mean and standard error from `blocks` contiguous block means.
+
+    Samples of a sheared layer are strongly correlated (and stick-slip makes
+    them more so): the standard error of the raw samples is far too small.
+    Blocks must be longer than the correlation (slip-event) spacing; with
+    10 blocks over 80 % strain each spans 8 % strain here.
+    """
+    x = np.asarray(x, dtype=float)
+    x = x[np.isfinite(x)]
+    n = len(x) // blocks
+    if n < 2:
+        return float(np.mean(x)), float("nan")
+    m = x[: n * blocks].reshape(blocks, n).mean(axis=1)
+    return float(m.mean()), float(m.std(ddof=1) / np.sqrt(blocks))
