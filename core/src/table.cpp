@@ -22,16 +22,16 @@ std::size_t Table::index_of(const std::string& name) const {
 std::size_t Table::add_any(const ColumnSpec& spec) {
   if (std::size_t i = index_of(spec.name); i != npos) {
     const ColumnSpec& old = specs_[i];
-    if (old.type != spec.type || old.unit != spec.unit)
-      throw Error(name_ + " column '" + spec.name + "' is declared twice with different types or units (" +
+    if (old.type != spec.type || old.unit != spec.unit || old.initial != spec.initial)
+      throw Error(name_ + " column '" + spec.name + "' is declared twice with different types, units or initial values (" +
                   to_string(old.type) + " [" + old.unit + "] and " + to_string(spec.type) + " [" + spec.unit + "])");
     return i;
   }
   specs_.push_back(spec);
   switch (spec.type) {
-    case ColumnType::Real: data_.emplace_back(std::vector<double>(size_, 0.0)); break;
-    case ColumnType::Int32: data_.emplace_back(std::vector<std::int32_t>(size_, 0)); break;
-    case ColumnType::Int64: data_.emplace_back(std::vector<std::int64_t>(size_, 0)); break;
+    case ColumnType::Real: data_.emplace_back(std::vector<double>(size_, spec.initial)); break;
+    case ColumnType::Int32: data_.emplace_back(std::vector<std::int32_t>(size_, static_cast<std::int32_t>(spec.initial))); break;
+    case ColumnType::Int64: data_.emplace_back(std::vector<std::int64_t>(size_, static_cast<std::int64_t>(spec.initial))); break;
   }
   return specs_.size() - 1;
 }
@@ -49,8 +49,18 @@ template ColumnId<std::int32_t> Table::require<std::int32_t>(const std::string&,
 template ColumnId<std::int64_t> Table::require<std::int64_t>(const std::string&, const std::string&) const;
 
 void Table::resize(std::size_t n) {
-  for (auto& d : data_) std::visit([n](auto& v) { v.resize(n); }, d);
+  for (std::size_t i = 0; i < data_.size(); ++i) {
+    const double init = specs_[i].initial;
+    std::visit([n, init](auto& v) { v.resize(n, static_cast<typename std::decay_t<decltype(v)>::value_type>(init)); },
+               data_[i]);
+  }
   size_ = n;
+}
+
+void Table::reset_cell(std::size_t i, std::size_t row) {
+  const double init = specs_[i].initial;
+  std::visit([row, init](auto& v) { v[row] = static_cast<typename std::decay_t<decltype(v)>::value_type>(init); },
+             data_[i]);
 }
 
 std::size_t Table::append_rows(std::size_t count) {

@@ -74,12 +74,14 @@ void VerletCollider::rebuild(Scene& s) {
   Table fresh = C;  // same columns, in the same order, so ColumnIds stay valid
   fresh.resize(pairs.size());
   for (std::size_t c = 0; c < C.column_count(); ++c) {
+    const double init = C.spec(c).initial;
     std::visit(
         [&](auto& dst) {
           using V = std::decay_t<decltype(dst)>;
           const V& src = std::get<V>(C.storage(c));
+          const auto fresh_value = static_cast<typename V::value_type>(init);
           for (std::size_t j = 0; j < pairs.size(); ++j)
-            dst[j] = from[j] >= 0 ? src[static_cast<std::size_t>(from[j])] : typename V::value_type{};
+            dst[j] = from[j] >= 0 ? src[static_cast<std::size_t>(from[j])] : fresh_value;
         },
         fresh.storage(c));
   }

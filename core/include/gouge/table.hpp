@@ -37,6 +37,9 @@ struct ColumnSpec {
   std::string unit;  // SI unit text, "" dimensionless; stored as HDF5 attribute
   std::string doc;
   bool checkpointed = true;  // false for scratch recomputed every step (e.g. force)
+  // Value of new rows, and of a contact's history when the contact opens
+  // (e.g. a friction coefficient starts at µ0, not at 0).
+  double initial = 0.0;
 };
 
 template <class T>
@@ -84,6 +87,8 @@ class Table {
   const Storage& storage(std::size_t i) const { return data_[i]; }
   Storage& storage(std::size_t i) { return data_[i]; }
   std::size_t bytes_per_row() const;
+  // Sets row `row` of column `i` to the column's initial value.
+  void reset_cell(std::size_t i, std::size_t row);
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 

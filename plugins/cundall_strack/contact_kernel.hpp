@@ -1,0 +1,324 @@
+// What every 2D disk contact law shares, as inline code for the laws' own
+// fused per-contact loops (YADE's Ig2 geometry and Ip2 stiffness; the Law2
+// part differs per law):
+//   - the contact columns every law provides (real, sliding, normal, forces, stiffness),
+//   - disk-disk and disk-flat-wall geometry with YADE's relative velocity,
+//   - the shear-force rotation with the contact frame,
+//   - the stiffness rule and its parameters,
+//   - the per-particle force reduction in a fixed order (thread-count independent),
+//   - the critical-timestep estimate from the contact stiffnesses.
+// plugins/cundall_strack/cundall_strack.cpp and plugins/rate_state/rate_state.cpp
+// are the two laws built on it; a new law copies one of them.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "gouge/params.hpp"
+#include "gouge/scene.hpp"
+
+namespace gouge::contact {
+
+// ---- parameters shared by the laws ------------------------------------------
+inline ParamList stiffness_params() {
+  return {
+      Param::real("young", "Pa", "YADE-style stiffness: kn = 2 E r1 r2/(r1 + r2) (disk-wall: 2 E r); give this or kn")
+          .opt()
+          .above(0),
+      Param::real("kn", "N/m", "constant normal stiffness; give this or young").opt().above(0),
+      Param::real("ks_ratio", "", "ks/kn (YADE's FrictMat.poisson)").def("1").at_least(0),
+      Param::real("restitution", "", "normal restitution coefficient of viscous damping; absent: no viscous damping")
+          .opt()
+          .above(0)
+          .at_most(1),
+  };
+}
+
+// kn fixed when a contact forms (YADE's Ip2 runs once); ks = ratio · kn.
+struct Stiffness {
+  bool young = false;
+  double E = 0, kn = 0, ks_ratio = 1;
+  double beta = 0;  // viscous damping ratio from the restitution coefficient; 0: none
+
+  explicit Stiffness(const Params& p) {
+    const bool has_e = p.has("young"), has_k = p.has("kn");
+    if (has_e == has_k) throw p.error(has_e ? "kn" : "young", "give exactly one of `young` (YADE-style) or `kn` (constant)");
+    young = has_e;
+    E = has_e ? p.real("young") : 0.0;
+    kn = has_k ? p.real("kn") : 0.0;
+    ks_ratio = p.real("ks_ratio");
+    if (p.has("restitution")) {
+      const double e = p.real("restitution");
+      const double le = std::log(e);
+      beta = e >= 1.0 ? 0.0 : -le / std::sqrt(M_PI * M_PI + le * le);
+    }
+  }
+  double normal(double r1, double r2, bool wall) const {
+    if (!young) return kn;
+    return wall ? 2.0 * E * r1 : 2.0 * E * r1 * r2 / (r1 + r2);
+  }
+  // Normal stiffness of a contact with an equal disk (for estimates).
+  double self(double r) const { return young ? E * r : kn; }
+};
+
+// ---- the contact columns every law provides ---------------------------------
+struct Columns {
+  ColumnId<std::int32_t> real, sliding;
+  ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
+  ColumnId<double> fx, fy, t1, t2, diss_f, diss_v, onset;  // scratch, per step
+
+  void add(Table& C) {
+    auto i32 = [&](const char* n, const char* doc) { return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true}); };
+    auto real_col = [&](const char* n, const char* unit, const char* doc, bool ckpt = true) {
+      return C.add<double>({n, ColumnType::Real, unit, doc, ckpt});
+    };
+    real = i32("real", "1 while the pair is in contact (overlap >= 0), 0 otherwise");
+    sliding = i32("sliding", "1 if the contact slid this step (see the law for the criterion)");
+    nx = real_col("nx", "", "contact normal x, from particle 1 to 2");
+    ny = real_col("ny", "", "contact normal y");
+    fn = real_col("fn", "N", "normal force (repulsive > 0; slightly negative only with viscous damping as a contact opens)");
+    fsx = real_col("fs_x", "N", "shear force on particle 2, x (YADE's shearForce)");
+    fsy = real_col("fs_y", "N", "shear force on particle 2, y");
+    kn = real_col("kn", "N/m", "normal stiffness, fixed when the contact formed");
+    ks = real_col("ks", "N/m", "shear stiffness, fixed when the contact formed");
+    slip = real_col("slip", "m", "plastic slip this step");
+    fx = real_col("f_x", "N", "contact force on particle 1, x (scratch)", false);
+    fy = real_col("f_y", "N", "contact force on particle 1, y (scratch)", false);
+    t1 = real_col("torque1", "N m", "torque on particle 1 (scratch)", false);
+    t2 = real_col("torque2", "N m", "torque on particle 2 (scratch)", false);
+    diss_f = real_col("dissipation_friction", "J", "frictional dissipation this step (scratch)", false);
+    diss_v = real_col("dissipation_viscous", "J", "viscous dissipation this step (scratch)", false);
+    onset = real_col("onset_energy", "J", "elastic energy a contact had when it formed this step (scratch)", false);
+  }
+};
+
+// Columns reset when a contact opens: everything but the pair and its image,
+// and the per-step scratch. Call in setup(), after every plugin added its own.
+inline std::vector<std::size_t> history_columns(const Table& C) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < C.column_count(); ++i) {
+    const ColumnSpec& cs = C.spec(i);
+    const bool core = cs.name == "id1" || cs.name == "id2" || cs.name == "shift_x" || cs.name == "shift_y";
+    if (!core && cs.checkpointed) out.push_back(i);
+  }
+  return out;
+}
+
+// ---- geometry -----------------------------------------------------------------
+// Raw pointers to the particle state, fetched once per step.
+struct ParticleView {
+  const double *x, *y, *vx, *vy, *w, *r, *m;
+  const std::int32_t* dofs;
+  double Lx, Ly;
+  const FlatWall* walls;
+  explicit ParticleView(const Scene& s)
+      : x(s.particles.col(s.p.x).data()),
+        y(s.particles.col(s.p.y).data()),
+        vx(s.particles.col(s.p.vx).data()),
+        vy(s.particles.col(s.p.vy).data()),
+        w(s.particles.col(s.p.omega).data()),
+        r(s.particles.col(s.p.radius).data()),
+        m(s.particles.col(s.p.mass).data()),
+        dofs(s.particles.col(s.p.dofs).data()),
+        Lx(s.cell.period[0]),
+        Ly(s.cell.period[1]),
+        walls(s.flat_walls.data()) {}
+};
+
+struct Geometry {
+  double nx, ny;      // normal, from 1 to 2
+  double delta;       // overlap
+  double arm1, arm2;  // torque arms r - δ/2 (arm2 = 0 for a wall)
+  double vrx, vry;    // YADE's relative velocity at the contact
+  double vn_plain;    // (v2 - v1)·n, for viscous damping
+  double mstar;       // reduced mass (a blocked particle counts as infinitely heavy)
+  double r2;          // radius of 2 (0 for a wall)
+  bool wall;
+};
+
+enum class Touch { None, Erase, Contact };
+
+// A pair becomes a contact when (r1 + r2)² - |d|² >= 0 and stops being one
+// when δ < 0 (YADE). `was_real`: the pair was a contact last step.
+inline Touch geometry(const ParticleView& P, std::int32_t i, std::int32_t j, std::int32_t sx, std::int32_t sy,
+                      bool was_real, Geometry& g) {
+  g.wall = j < 0;
+  if (!g.wall) {
+    const double dx = P.x[j] + sx * P.Lx - P.x[i], dy = P.y[j] + sy * P.Ly - P.y[i];
+    const double R = P.r[i] + P.r[j];
+    const double d2 = dx * dx + dy * dy;
+    if (!was_real && R * R - d2 < 0) return Touch::None;
+    const double d = std::sqrt(d2);
+    g.nx = dx / d;
+    g.ny = dy / d;
+    g.delta = R - d;
+    if (was_real && g.delta < 0) return Touch::Erase;
+    g.r2 = P.r[j];
+    g.arm1 = P.r[i] - 0.5 * g.delta;
+    g.arm2 = P.r[j] - 0.5 * g.delta;
+    // α (v2 - v1) + (r1 ω1 + r2 ω2)(n_y, -n_x), α = (r1 + r2)/(r1 + r2 - δ)
+    // (YADE's avoidGranularRatcheting); rotational branch r, not r - δ/2.
+    const double alpha = R / d;
+    const double rw = P.r[i] * P.w[i] + P.r[j] * P.w[j];
+    g.vrx = alpha * (P.vx[j] - P.vx[i]) + rw * g.ny;
+    g.vry = alpha * (P.vy[j] - P.vy[i]) - rw * g.nx;
+    g.vn_plain = (P.vx[j] - P.vx[i]) * g.nx + (P.vy[j] - P.vy[i]) * g.ny;
+    const bool free1 = (P.dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y);
+    const bool free2 = (P.dofs[j] & (dof::x | dof::y)) != (dof::x | dof::y);
+    g.mstar = free1 && free2 ? P.m[i] * P.m[j] / (P.m[i] + P.m[j]) : (free1 ? P.m[i] : P.m[j]);
+    return Touch::Contact;
+  }
+  const FlatWall& W = P.walls[-j - 1];
+  const double h = (P.x[i] - W.point[0]) * W.normal[0] + (P.y[i] - W.point[1]) * W.normal[1];
+  g.delta = P.r[i] - h;
+  if (!was_real && g.delta < 0) return Touch::None;
+  if (was_real && g.delta < 0) return Touch::Erase;
+  g.nx = -W.normal[0];  // from the particle (1) towards the wall (2)
+  g.ny = -W.normal[1];
+  g.r2 = 0.0;
+  g.arm1 = P.r[i] - 0.5 * g.delta;
+  g.arm2 = 0.0;
+  const double rw = P.r[i] * P.w[i];
+  g.vrx = (W.velocity[0] - P.vx[i]) + rw * g.ny;
+  g.vry = (W.velocity[1] - P.vy[i]) - rw * g.nx;
+  g.vn_plain = (W.velocity[0] - P.vx[i]) * g.nx + (W.velocity[1] - P.vy[i]) * g.ny;
+  g.mstar = P.m[i];
+  return Touch::Contact;
+}
+
+// YADE's first-order rotation of the shear force with the contact frame,
+// Fs <- Fs - Fs × (0, 0, o), o = n_old × n; not renormalised.
+inline void rotate_shear(double& fsx, double& fsy, double o) {
+  const double x = fsx - fsy * o, y = fsy + fsx * o;
+  fsx = x;
+  fsy = y;
+}
+
+// Force on 1 and torques from the normal force and the shear force (on 2).
+inline void forces(const Geometry& g, double fn, double fsx, double fsy, double& fx, double& fy, double& t1, double& t2) {
+  fx = -fn * g.nx - fsx;
+  fy = -fn * g.ny - fsy;
+  const double cross = g.nx * fy - g.ny * fx;
+  t1 = g.arm1 * cross;
+  t2 = g.arm2 * cross;
+}
+
+// ---- the per-particle reduction ------------------------------------------------
+// Each particle sums its contacts in contact-table order: the same bits for any
+// number of threads. Rebuilt when the collider changes the contact list.
+class ForceReduction {
+ public:
+  void refresh(const Scene& s) {
+    if (generation_ == s.contacts_generation && offsets_.size() == s.size() + 1) return;
+    const std::size_t n = s.size(), m = s.contacts.size();
+    const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
+    const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
+    offsets_.assign(n + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) {
+      ++offsets_[static_cast<std::size_t>(id1[k]) + 1];
+      if (id2[k] >= 0) ++offsets_[static_cast<std::size_t>(id2[k]) + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
+    entries_.assign(static_cast<std::size_t>(offsets_[n]), 0);
+    std::vector<std::int32_t> fill(offsets_.begin(), offsets_.end() - 1);
+    walls_.clear();
+    for (std::size_t k = 0; k < m; ++k) {
+      // Entry = contact index, negated-minus-one when the particle is id2.
+      entries_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id1[k])]++)] = static_cast<std::int32_t>(k);
+      if (id2[k] >= 0)
+        entries_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id2[k])]++)] = -static_cast<std::int32_t>(k) - 1;
+      else
+        walls_.push_back(static_cast<std::int32_t>(k));
+    }
+    generation_ = s.contacts_generation;
+  }
+
+  // Adds the contacts' forces and torques to the particles (and flat walls).
+  void apply(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* ct2) const {
+    double* fx = s.particles.col(s.p.fx).data();
+    double* fy = s.particles.col(s.p.fy).data();
+    double* tq = s.particles.col(s.p.torque).data();
+    const std::size_t n = s.size();
+    const std::int32_t* off = offsets_.data();
+    const std::int32_t* ent = entries_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t p = 0; p < n; ++p) {
+      double sx = 0, sy = 0, st = 0;
+      for (std::int32_t e = off[p]; e < off[p + 1]; ++e) {
+        const std::int32_t k = ent[e];
+        if (k >= 0) {
+          sx += cfx[k];
+          sy += cfy[k];
+          st += ct1[k];
+        } else {
+          const std::int32_t kk = -k - 1;
+          sx -= cfx[kk];
+          sy -= cfy[kk];
+          st += ct2[kk];
+        }
+      }
+      fx[p] += sx;
+      fy[p] += sy;
+      tq[p] += st;
+    }
+    const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
+    for (auto& W : s.flat_walls) W.force[0] = W.force[1] = 0.0;
+    for (std::int32_t k : walls_) {
+      FlatWall& W = s.flat_walls[static_cast<std::size_t>(-id2[k] - 1)];
+      W.force[0] -= cfx[k];
+      W.force[1] -= cfy[k];
+    }
+  }
+
+ private:
+  std::uint64_t generation_ = ~std::uint64_t{0};
+  std::vector<std::int32_t> offsets_, entries_, walls_;
+};
+
+// ---- timestep -----------------------------------------------------------------
+// Per particle: dt_i = min(sqrt(m/K_t), sqrt(I/K_r)) with K summed over its
+// contacts (YADE's GlobalStiffnessTimeStepper convention), and at least the
+// stiffness of 4 contacts with an equal disk, so a loose packing that will
+// densify is not given a timestep it cannot keep.
+inline double critical_timestep(const Scene& s, const Columns& c, const Stiffness& k) {
+  const auto& P = s.particles;
+  const auto& C = s.contacts;
+  const std::size_t n = s.size(), m = C.size();
+  std::vector<double> kx(n, 0.0), ky(n, 0.0), kr(n, 0.0);
+  const auto& id1 = C.col(s.c.id1);
+  const auto& id2 = C.col(s.c.id2);
+  const auto& real = C.col(c.real);
+  const auto& cnx = C.col(c.nx);
+  const auto& cny = C.col(c.ny);
+  const auto& ckn = C.col(c.kn);
+  const auto& cks = C.col(c.ks);
+  const auto& r = P.col(s.p.radius);
+  for (std::size_t q = 0; q < m; ++q) {
+    if (real[q] <= 0) continue;
+    const double nx2 = cnx[q] * cnx[q], ny2 = cny[q] * cny[q];
+    for (std::int32_t p : {id1[q], id2[q]}) {
+      if (p < 0) continue;
+      kx[p] += ckn[q] * nx2 + cks[q] * ny2;
+      ky[p] += ckn[q] * ny2 + cks[q] * nx2;
+      kr[p] += cks[q] * r[p] * r[p];
+    }
+  }
+  const auto& mass = P.col(s.p.mass);
+  const auto& inertia = P.col(s.p.inertia);
+  const auto& dofs = P.col(s.p.dofs);
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double kself = k.self(r[i]);
+    const double k_floor = 4.0 * kself * (1.0 + k.ks_ratio);
+    if ((dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y))
+      dt = std::min(dt, std::sqrt(mass[i] / std::max({kx[i], ky[i], k_floor})));
+    if (!(dofs[i] & dof::rz) && k.ks_ratio > 0.0)
+      dt = std::min(dt, std::sqrt(inertia[i] / std::max(kr[i], 4.0 * kself * k.ks_ratio * r[i] * r[i])));
+  }
+  return dt;
+}
+
+}  // namespace gouge::contact
