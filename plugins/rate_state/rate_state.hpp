@@ -1,0 +1,48 @@
+// rate_state_contacts: a contact law with Dieterich-Ruina rate-and-state
+// friction at every contact (rsf.hpp), on the same geometry, stiffness and
+// normal force as cundall_strack (contact_kernel.hpp). There is no static
+// Coulomb cap: every loaded contact slips at the rate its friction law gives,
+// however small.
+//
+// Per step, with T_old = |Fs| at the start (rotated with the frame) and
+// T = |Fs*| the elastic trial (T_old plus ks Δus), the slip rate V over the
+// step solves, in the trial direction,
+//   F_new = T - ks Δt V,   µ(V, θ_mid) = (T_old + F_new) / (2 Fn),
+// with θ_mid the state after Δt/2 at rate V: a trapezoidal (second-order)
+// update of the shear force, implicit in V, solved per contact by a
+// safeguarded Newton iteration in ln V. The state then advances exactly over
+// Δt at rate V (rsf.hpp). Contacts store θ, V and µ.
+#pragma once
+
+#include "contact_kernel.hpp"
+#include "gouge/engine.hpp"
+#include "rsf.hpp"
+
+namespace gouge::ratestate {
+
+// The slip rate over a step (see above). Public for tests.
+double solve_slip_rate(const rsf::Law& law, double t_old, double t_trial, double fn, double ks, double dt, double theta,
+                       double v_guess);
+
+class RateStateContacts final : public Engine {
+ public:
+  static const ParamList& params();
+  RateStateContacts(const Params& p, Scene& s);
+  Contract contract() const override;
+  void setup(Scene& s) override;
+  void step(Scene& s) override;
+  double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
+  void report(const Scene& s, Report& r) const override;
+
+ private:
+  contact::Stiffness k_;
+  rsf::Law law_;
+  double theta0_;
+  contact::Columns c_;
+  ColumnId<double> theta_, rate_, mu_;
+  std::vector<std::size_t> history_columns_;
+  contact::ForceReduction reduction_;
+  std::size_t q_friction_ = 0, q_viscous_ = 0, q_onset_ = 0;
+};
+
+}  // namespace gouge::ratestate
