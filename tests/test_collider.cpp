@@ -103,9 +103,9 @@ run: {steps: 1}
   s.step(20000);
   const double before = s.creal("fs_x")[0];
   EXPECT_NEAR(before, 1.0, 1e-6);  // the shear spring holds the tangential load
-  const double rebuilds0 = s.scene().quantities[s.scene().find_quantity("collider.rebuilds")].value;
+  const double rebuilds0 = s.scene().quantities[s.scene().find_quantity("verlet_collider.rebuilds")].value;
   s.step(2000);
-  const double rebuilds = s.scene().quantities[s.scene().find_quantity("collider.rebuilds")].value;
+  const double rebuilds = s.scene().quantities[s.scene().find_quantity("verlet_collider.rebuilds")].value;
   EXPECT_GT(rebuilds, rebuilds0 + 10) << "the fast disks should force rebuilds";
   std::size_t k = 0;
   while (s.cint("id2")[k] != -1) ++k;  // the disk-floor contact

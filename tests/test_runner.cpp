@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "gouge/h5.hpp"
+#include "gouge/plugin.hpp"
 #include "test_util.hpp"
 
 namespace {
@@ -94,7 +95,7 @@ TEST(Runner, PluginsListsEachPluginAsASeparateLibrary) {
   ASSERT_EQ(test::run_gouge({"plugins", "--json"}, out, dir.file("log")), 0) << out;
   for (const char* n : {"integrator", "body_force", "basic_measurements", "csv_writer"})
     EXPECT_NE(out.find(std::string("/gouge_") + n + ".so\""), std::string::npos) << n << "\n" << out;
-  EXPECT_NE(out.find("\"abi_version\": 1"), std::string::npos);
+  EXPECT_NE(out.find("\"abi_version\": " + std::to_string(kPluginAbiVersion)), std::string::npos);
 }
 
 TEST(Runner, DescribeShowsParametersWithUnitsDefaultsAndBounds) {

@@ -94,6 +94,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
     h5::attr(f, "time", sim.scene.time);
     h5::attr(f, "dt", sim.scene.dt);
     h5::attr(f, "period", std::vector<double>{sim.scene.cell.period[0], sim.scene.cell.period[1]});
+    h5::attr(f, "stop_request", sim.scene.stop_request);
     h5::attr(f, "output_samples", info.samples);
     h5::attr(f, "output_snapshots", info.snapshots);
     h5::write_strings(f, "groups", sim.scene.group_names);
@@ -159,6 +160,7 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
     sim.scene.step = h5::read_attr_int(f, "step");
     sim.scene.time = h5::read_attr_double(f, "time");
     sim.scene.dt = h5::read_attr_double(f, "dt");
+    sim.scene.stop_request = h5::read_attr_string(f, "stop_request");
     auto walls = h5::read_array<double>(f, "flat_walls");
     if (walls.size() != 6 * sim.scene.flat_walls.size())
       throw InputError(where, "flat_walls", "the checkpoint has a different number of flat walls");

@@ -40,7 +40,8 @@ const ParamList& scene_params() {
                                         "run even if dt exceeds the critical timestep (for stability studies)")
                              .def("false"),
                      },
-                     "time stepping"),
+                     "time stepping")
+          .def("{}"),
       Param::raw("particles", "particle sources, in order: a list of {type: <generator>, ...}"),
       Param::raw("engines", "the ordered engine list: a list of {type: <engine>, label: ..., ...}"),
       Param::section(

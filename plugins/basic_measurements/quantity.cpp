@@ -20,7 +20,7 @@ QuantitySampler::QuantitySampler(const Params& p, const Scene&) : params_(p) {
 }
 
 void QuantitySampler::setup(const Scene& s) {
-  // Engines publish in their setup, which runs before measurements' setup.
+  // Engines publish in their constructors (or setup), all before measurements' setup.
   std::vector<std::string> known;
   for (const auto& q : s.quantities) known.push_back(q.name);
   const ConfigNode& n = params_.raw("names");

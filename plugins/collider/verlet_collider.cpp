@@ -19,18 +19,23 @@ const ParamList& VerletCollider::params() {
   return p;
 }
 
-VerletCollider::VerletCollider(const Params& p, Scene& s) {
-  if (p.has("skin")) {
-    skin_ = p.real("skin");
-  } else {
-    const auto& r = s.particles.col(s.p.radius);
-    if (r.empty()) throw p.error("skin", "the scene has no particles");
-    skin_ = p.real("skin_factor") * *std::min_element(r.begin(), r.end());
-  }
-  rebuilds_q_ = s.publish("collider.rebuilds", "", "number of pair-list rebuilds so far", "collider");
+VerletCollider::VerletCollider(const Params& p, Scene& s)
+    : skin_(p.has("skin") ? p.real("skin") : 0.0), skin_factor_(p.real("skin_factor")) {
+  rebuilds_q_ = s.publish(p.label() + ".rebuilds", "", "number of pair-list rebuilds so far", p.label());
 }
 
-void VerletCollider::setup(Scene&) {}
+void VerletCollider::setup(Scene& s) {
+  const auto& r = s.particles.col(s.p.radius);
+  if (r.empty()) throw Error("the scene has no particles");
+  if (skin_ == 0.0) skin_ = skin_factor_ * *std::min_element(r.begin(), r.end());
+  // Checked at load, not at the first step: a disk must not touch its own image.
+  const double h = 2.0 * *std::max_element(r.begin(), r.end()) + skin_;
+  for (int ax = 0; ax < 2; ++ax)
+    if (s.cell.periodic(ax) && s.cell.period[ax] <= h)
+      throw Error(std::string("the periodic length along ") + (ax ? "y" : "x") + " (" + format_in(s.cell.period[ax], "m") +
+                  ") must exceed the largest diameter plus the skin (" + format_in(h, "m") +
+                  "), or a disk would touch its own image");
+}
 
 bool VerletCollider::needs_rebuild(const Scene& s) const {
   if (!built_ || ref_x_.size() != s.size() || ref_walls_.size() != 2 * s.flat_walls.size()) return true;

@@ -29,7 +29,7 @@ class VerletCollider final : public Engine {
 
  private:
   bool needs_rebuild(const Scene& s) const;
-  double skin_ = 0.0;
+  double skin_ = 0.0, skin_factor_ = 0.5;
   std::vector<double> ref_x_, ref_y_, ref_walls_;
   bool built_ = false;
   std::size_t rebuilds_q_ = 0;

@@ -158,7 +158,10 @@ void CundallStrack::step(Scene& s) {
       sx *= ratio;
       sy *= ratio;
       slip = (trial - cap) / ks;
-      dfr[k] = slip * cap;
+      // The elastic energy the slip released: exact for any drop, so a
+      // static-to-dynamic onset is accounted for too (YADE's slip·cap is its
+      // first-order form).
+      dfr[k] = 0.5 * (trial * trial - cap * cap) / ks;
       sliding[k] = 1;
     } else {
       // At the cap to within 1e-6 counts as sliding (the measurements' criterion).

@@ -129,7 +129,9 @@ void Newton::report(const Scene&, Report& r) const {
   r.add("damping", damping_, "", "Cundall local damping of translations");
   r.add("rolling", rolling_, "", std::string("fraction of free rolling (method ") +
                                      (method_ == Rolling::Scaling ? "scaling" : "damping") + ")");
-  if (rolling_ == 1.0) r.add("rotational_damping", rot_damping_, "", "Cundall local damping of rotations");
+  r.add("rotational_damping", rot_damping_, "",
+        rolling_ < 1.0 && method_ == Rolling::Damping ? "Cundall local damping of rotations outside the rolling group"
+                                                      : "Cundall local damping of rotations");
 }
 
 void Newton::save_state(StateStore&) const {}

@@ -196,4 +196,24 @@ class EnergyBalance final : public Measurement {
   double w0_ = 0, d0_ = 0, el0_ = 0, k0_ = 0;
 };
 
+// contact_average: the mean of per-contact columns over the real contacts
+// (real = 1), e.g. [age, mu] of contact_healing or [theta, slip_rate, mu] of
+// rate_state_contacts. Series `mean_<column>`; NaN when there is no contact.
+class ContactAverage final : public Measurement {
+ public:
+  static const ParamList& params();
+  ContactAverage(const Params& p, const Scene& s);
+  void setup(const Scene& s) override;
+  std::vector<SeriesSpec> series() const override;
+  void sample(const Scene& s, double* out) const override;
+
+ private:
+  std::string prefix_;
+  std::vector<std::string> names_;
+  std::vector<ColumnId<double>> cols_;
+  std::vector<SeriesSpec> specs_;
+  ColumnId<std::int32_t> real_;
+  SourceLoc where_;
+};
+
 }  // namespace gouge::layer

@@ -11,6 +11,7 @@ void register_components(gouge::ComponentRegistry& r) {
   r.add_measurement<SpinEnergy>("spin_energy", "mean spin, kinetic energy and inertial number of the layer");
   r.add_measurement<VelocityProfile>("velocity_profile",
                                      "normalized shear velocity profile across the layer and a localization index");
+  r.add_measurement<ContactAverage>("contact_average", "means of per-contact columns (age, µ, θ, ...) over the contacts");
   r.add_measurement<EnergyBalance>("energy_balance",
                                    "work in, elastic and kinetic energy, dissipation and the energy residual");
 }

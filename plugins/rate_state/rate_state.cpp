@@ -171,7 +171,7 @@ void RateStateContacts::step(Scene& s) {
     rate[k] = v;
     cmu[k] = fn > 0.0 ? f_new / fn : 0.0;
     const double slip = v * dt;
-    dfr[k] = slip * 0.5 * (t_old + f_new);
+    dfr[k] = 0.5 * (trial * trial - f_new * f_new) / ks;  // elastic energy released by the slip
     // "Sliding": most of this step's tangential motion was slip.
     const double du = std::sqrt(dux * dux + duy * duy);
     sliding[k] = du > 0.0 && slip >= 0.5 * du;

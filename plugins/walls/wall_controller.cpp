@@ -93,11 +93,12 @@ WallController::WallController(const Params& p, Scene& s)
 }
 
 Contract WallController::contract() const {
+  // The servo reads the contact stiffnesses (columns kn, real of the law).
   return {{res::force, Access::ReadFinal},
           {res::position, Access::Read},
           {res::velocity, Access::Write},
           {res::contacts, Access::Read},
-          {"contact.force", Access::ReadOptional}};
+          {"contact.force", servo_ ? Access::Read : Access::ReadOptional}};
 }
 
 void WallController::setup(Scene& s) {

@@ -15,7 +15,8 @@
 
 namespace gouge {
 
-inline constexpr std::int64_t kCheckpointVersion = 1;
+// 2: flat walls, engine wall seconds, the stop request, SI scene state.
+inline constexpr std::int64_t kCheckpointVersion = 2;
 
 // Named arrays an engine saves for an exact restart.
 class StateStore {
