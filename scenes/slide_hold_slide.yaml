@@ -14,4 +14,4 @@ set:
     - {velocity: 0 m/s, duration: 1000 s}  # hold
     - {velocity: 0.1 um/s, strain: 0.06}  # slide again
   output.file: out/slide_hold_slide.h5
-  output.every: 100
+  output.every: 20           # 5 s: even the 10 s holds have samples

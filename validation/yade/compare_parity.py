@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+"""Step-by-step parity of a gouge run (a snapshot every step) and the YADE
+run of the same scene (yade_scene.py --per-step): the largest relative
+difference per step of positions, velocities and spins, and the horizon (the
+first step where it exceeds the tolerance).
+
+    compare_parity.py GOUGE.h5 YADE.h5 [--tol 1e-9]
+Prints one JSON line.
+"""
+import json
+import sys
+
+import h5py
+import numpy as np
+
+gpath, ypath = sys.argv[1], sys.argv[2]
+tol = float(sys.argv[sys.argv.index("--tol") + 1]) if "--tol" in sys.argv else 1e-9
+with h5py.File(gpath, "r") as f:
+    names = sorted(f["snapshots"], key=int)
+    G = {k: np.array([f["snapshots"][n]["particles"][k][:] for n in names]) for k in ["x", "y", "vx", "vy", "omega", "radius"]}
+    gw = float(f.attrs["wall_seconds"])
+with h5py.File(ypath, "r") as f:
+    Y = {k: f["per_step"][k][:] for k in ["x", "y", "vx", "vy", "omega"]}
+    yw = float(f.attrs["wall_seconds"])
+steps = min(len(G["x"]), len(Y["x"]))
+r = G["radius"][0]
+worst = np.zeros(steps)
+for k in ["x", "y", "vx", "vy", "omega"]:
+    a, b = G[k][:steps], Y[k][:steps]
+    if k in ("x", "y"):
+        # positions: relative to the particle size (a coordinate of 0 has no relative scale)
+        scale = np.broadcast_to(r, a.shape)
+    else:
+        # velocities: relative to the largest speed of that quantity in the scene at that step
+        scale = np.maximum(np.max(np.abs(a), axis=1, keepdims=True), 1e-300)
+    worst = np.maximum(worst, np.max(np.abs(a - b) / scale, axis=1))
+over = np.nonzero(worst > tol)[0]
+print(json.dumps({"scene": gpath, "steps": int(steps - 1), "max_rel_diff": float(worst.max()),
+                  "horizon": int(over[0]) if len(over) else None, "tolerance": tol,
+                  "gouge_seconds": gw, "yade_seconds": yw}))

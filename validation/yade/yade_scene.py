@@ -1,0 +1,281 @@
+# Runs, inside YADE, the scene a gouge run describes, and writes the same
+# HDF5 series layout, so one comparison script reads both codes.
+#
+#   yade -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.h5 [--steps N] [--every K] [--per-step]
+#
+# EXPORT.h5 is a gouge output of the scene run for 0 steps (validation/yade/run.sh
+# makes it): every parameter in SI under /parameters and the particles in
+# /snapshots/0. The YADE scene is the identical one (docs/validation-yade.md):
+#   - spheres kept in the x-y plane (blockedDOFs zXY, plus Z without rotation),
+#     with state.mass and state.inertia set to gouge's disk values;
+#   - constant kn: each body gets its own FrictMat with young = kn/r, so
+#     Ip2_FrictMat_FrictMat_FrictPhys's 2 ka kb/(ka + kb) with ka = E r gives kn
+#     for every pair; poisson = ks/kn; frictionAngle = atan(µ);
+#   - Cundall local damping = newton.damping (rotations fixed or free);
+#   - periodic along x (the cell is periodic in all axes in YADE: y and z are
+#     made much longer than the layer);
+#   - rough walls as clumps of their disks: the base fixed, the top with the
+#     shear velocity along x and, in gouge's normal_control: force mode, free
+#     along y under a ForceEngine load with the clump's mass set to wall_mass.
+import sys
+import math
+
+import h5py
+import yade
+import numpy as np
+from yade import *  # noqa: F401,F403  (YADE's classes)
+from yade import utils
+
+args = sys.argv[1:]
+export, out = args[0], args[1]
+steps = None
+every = None
+per_step = "--per-step" in args
+if "--steps" in args:
+    steps = int(args[args.index("--steps") + 1])
+if "--every" in args:
+    every = int(args[args.index("--every") + 1])
+
+def text(v):
+    return v.decode() if isinstance(v, bytes) else v
+
+# Everything needed, copied out of the export into plain values.
+with h5py.File(export, "r") as f:
+    par = f["parameters"]
+    by_type = {}
+    for name in par["engines"]:
+        g = par["engines"][name]
+        d = {k: (text(v) if isinstance(v, (bytes, str)) else v) for k, v in g.attrs.items()}
+        if "program" in g:
+            d["program"] = [dict(g["program"][i].attrs) for i in sorted(g["program"], key=int)]
+        by_type[d["type"]] = d
+    dt = float(f["derived"].attrs["dt"])
+    period_x = float(par["scene/domain"].attrs["period_x"])
+    every_default = int(par["scene/output"].attrs["every"])
+    groups = [text(g) for g in f["groups"][:]]
+    P = {k: f["snapshots/0/particles"][k][:] for k in f["snapshots/0/particles"]}
+law = by_type["cundall_strack"]
+kn = float(law["kn"])
+ks_ratio = float(law["ks_ratio"])
+mu = float(law["friction"])
+newton = by_type["newton"]
+damping = float(newton["damping"])
+rolling = float(newton["rolling"])
+rolling_group = newton["rolling_group"]
+wallc = by_type.get("wall_controller")
+# A body force's acceleration becomes YADE's gravity (it acts on every free
+# DOF, before the local damping, as in gouge).
+gravity = (0.0, 0.0)
+if "body_force" in by_type:
+    acc = by_type["body_force"]["acceleration"]
+    gravity = (float(acc[0]), float(acc[1]))
+skin = float(by_type["verlet_collider"]["skin"]) if "skin" in by_type.get("verlet_collider", {}) else None
+if every is None:
+    every = every_default
+
+n = len(P["x"])
+y_shift = 0.0
+if period_x > 0:
+    O.periodic = True
+    span_y = P["y"].max() - P["y"].min() + 4 * P["radius"].max()
+    zlen = 20 * P["radius"].max()
+    O.cell.hSize = Matrix3(period_x, 0, 0, 0, 10 * span_y, 0, 0, 0, zlen)
+    y_shift = 5 * span_y - 0.5 * (P["y"].max() + P["y"].min())  # centre the layer in the tall cell
+
+ids = []
+for i in range(n):
+    r = float(P["radius"][i])
+    # One material per body: ka = E r = kn for every pair.
+    mat = O.materials.append(FrictMat(young=kn / r, poisson=ks_ratio, frictionAngle=math.atan(mu), density=1000))
+    b = utils.sphere((float(P["x"][i]), float(P["y"][i]) + y_shift, 0.0), r, material=mat, color=(0.5, 0.5, 0.5))
+    b.state.mass = float(P["mass"][i])
+    I = float(P["inertia"][i])
+    b.state.inertia = Vector3(I, I, I)
+    b.state.vel = Vector3(float(P["vx"][i]), float(P["vy"][i]), 0)
+    b.state.angVel = Vector3(0, 0, float(P["omega"][i]))
+    ids.append(O.bodies.append(b))
+
+def letters(mask):
+    s = ""
+    for bit, ch in ((1, "x"), (2, "y"), (4, "z"), (8, "X"), (16, "Y"), (32, "Z")):
+        if mask & bit:
+            s += ch
+    return s
+
+group_of = [groups[g] for g in P["group"]]
+wall_name = base_name = None
+if wallc is not None:
+    wall_name = wallc["wall"]
+    base_name = wallc["base"]
+free = []
+for i, b in enumerate(ids):
+    body = O.bodies[b]
+    mask = int(P["blocked_dofs"][i])
+    dofs = "zXY" + letters(mask & ~(4 | 8 | 16))
+    if rolling == 0.0 and (rolling_group == "" or group_of[i] == rolling_group) and "Z" not in dofs:
+        dofs += "Z"  # gouge's rolling = 0: rotations fixed
+    body.state.blockedDOFs = dofs
+    if group_of[i] not in (wall_name, base_name):
+        free.append(b)
+
+# Rough walls: clumps of their disks.
+top = base = None
+wall_members = {}
+force_engine = []
+if wallc is not None:
+    for name in (base_name, wall_name):
+        members = [ids[i] for i in range(n) if group_of[i] == name]
+        wall_members[name] = members
+    base = O.bodies.clump(wall_members[base_name])
+    top = O.bodies.clump(wall_members[wall_name])
+    O.bodies[base].state.blockedDOFs = "xyzXYZ"
+    O.bodies[base].state.vel = Vector3(0, 0, 0)
+    v_shear = float(wallc["program"][0]["velocity"])
+    thickness_t = float(wallc["thickness"])
+    sigma = float(wallc["normal_stress"])
+    mode = wallc["normal_control"]
+    direction = 1.0 if np.mean(P["y"][[i for i in range(n) if group_of[i] == wall_name]]) > np.mean(
+        P["y"][[i for i in range(n) if group_of[i] == base_name]]) else -1.0
+    if mode == "force":
+        O.bodies[top].state.blockedDOFs = "xzXYZ"
+        O.bodies[top].state.mass = float(wallc["wall_mass"])
+        load = sigma * period_x * thickness_t
+        force_engine = [ForceEngine(ids=[top], force=Vector3(0, -direction * load, 0))]
+    else:
+        O.bodies[top].state.blockedDOFs = "xyzXYZ"  # servo: not reproduced here; the wall only shears
+    O.bodies[top].state.vel = Vector3(v_shear, 0, 0)
+    # YADE copies a clump's velocity to its members only at the end of a
+    # step: give the members the wall velocity at t = 0 too.
+    for m in wall_members[wall_name]:
+        O.bodies[m].state.vel = Vector3(v_shear, 0, 0)
+
+collider = InsertionSortCollider([Bo1_Sphere_Aabb()])
+if skin is not None:
+    collider.verletDist = skin
+O.engines = [
+    ForceResetter(),
+    collider,
+    InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
+] + force_engine + [NewtonIntegrator(damping=damping, gravity=(gravity[0], gravity[1], 0))]
+O.dt = dt
+
+# ---- measurements, with gouge's definitions ---------------------------------
+def wall_force(name):
+    fx = fy = 0.0
+    for m in wall_members[name]:
+        F = O.forces.f(m)
+        fx += F[0]
+        fy += F[1]
+    return fx, fy
+
+def mean_y(name):
+    return float(np.mean([O.bodies[m].state.pos[1] for m in wall_members[name]]))
+
+def mean_r(name):
+    return float(np.mean([O.bodies[m].shape.radius for m in wall_members[name]]))
+
+rows = {k: [] for k in ["time", "step", "friction", "friction_bottom", "normal_stress", "shear_stress", "layer_thickness",
+                        "volume_strain", "shear_strain", "sliding_fraction", "coordination", "kinetic_energy"]}
+h0 = x0 = None
+if wallc is not None:
+    h0 = direction * (mean_y(wall_name) - mean_y(base_name)) - mean_r(wall_name) - mean_r(base_name)
+    x0 = float(np.mean([O.bodies[m].state.pos[0] for m in wall_members[wall_name]]))
+
+per = {k: [] for k in ["x", "y", "vx", "vy", "omega"]} if per_step else None
+
+def record(step, time):
+    rows["time"].append(time)
+    rows["step"].append(float(step))
+    if wallc is not None:
+        fx, fy = wall_force(wall_name)
+        bx, by = wall_force(base_name)
+        N = direction * fy
+        area = period_x * thickness_t
+        rows["friction"].append(-fx / N if N != 0 else float("nan"))
+        Nb = -direction * by
+        rows["friction_bottom"].append(bx / Nb if Nb != 0 else float("nan"))
+        rows["normal_stress"].append(N / area)
+        rows["shear_stress"].append(-fx / area)
+        h = direction * (mean_y(wall_name) - mean_y(base_name)) - mean_r(wall_name) - mean_r(base_name)
+        rows["layer_thickness"].append(h)
+        rows["volume_strain"].append((h - h0) / h0)
+        xw = float(np.mean([O.bodies[m].state.pos[0] for m in wall_members[wall_name]]))
+        rows["shear_strain"].append((xw - x0) / h0)
+    else:
+        for k in ("friction", "friction_bottom", "normal_stress", "shear_stress", "layer_thickness", "volume_strain",
+                  "shear_strain"):
+            rows[k].append(float("nan"))
+    freeset = set(free)
+    real = sliding = 0
+    gouge_contacts = 0.0
+    for it in O.interactions:
+        if not it.isReal:
+            continue
+        a, b = it.id1 in freeset, it.id2 in freeset
+        if not (a or b):
+            continue
+        real += 1
+        gouge_contacts += 2.0 if (a and b) else 1.0
+        fn = it.phys.normalForce.norm()
+        fs = it.phys.shearForce.norm()
+        if fn > 0 and fs >= (1 - 1e-6) * fn * it.phys.tangensOfFrictionAngle:
+            sliding += 1
+    rows["sliding_fraction"].append(sliding / real if real else float("nan"))
+    rows["coordination"].append(gouge_contacts / len(free) if free else float("nan"))
+    ke = 0.0
+    for b in free:
+        s = O.bodies[b].state
+        ke += 0.5 * s.mass * s.vel.squaredNorm() + 0.5 * s.inertia[2] * s.angVel[2] ** 2
+    rows["kinetic_energy"].append(ke)
+
+def record_state():
+    for k in per:
+        per[k].append([])
+    for b in ids:
+        s = O.bodies[b].state
+        per["x"][-1].append(s.pos[0])
+        per["y"][-1].append(s.pos[1] - y_shift)
+        per["vx"][-1].append(s.vel[0])
+        per["vy"][-1].append(s.vel[1])
+        per["omega"][-1].append(s.angVel[2])
+
+if steps is None:
+    # The wall program's strain, as gouge measures it (h0 at the start).
+    strain = float(wallc["program"][0]["strain"])
+    steps = int(math.ceil(strain * h0 / (v_shear * dt)))
+
+import time as _time
+# Recorders run inside YADE's engine loop (after NewtonIntegrator), not as
+# O.run(1) calls from here, which cost milliseconds each. Inside a PyRunner
+# the step is not yet counted: the state is that after step O.iter + 1.
+def record_after_step():
+    record(step=O.iter + 1, time=O.time + O.dt)
+def record_state_after_step():
+    record_state()
+runners = [PyRunner(command="record_after_step()", iterPeriod=every, initRun=False)]
+if per_step:
+    runners.append(PyRunner(command="record_state_after_step()", iterPeriod=1, initRun=True))
+O.engines = O.engines + runners
+record(step=0, time=0.0)
+if per_step:
+    record_state()
+t0 = _time.time()
+O.run(steps, True)
+if int(rows["step"][-1]) != O.iter:
+    record(step=O.iter, time=O.time)
+wall_seconds = _time.time() - t0
+
+with h5py.File(out, "w") as g:
+    g.attrs["format"] = "gouge-output"
+    g.attrs["code"] = "yade " + str(yade.config.version)
+    g.attrs["wall_seconds"] = wall_seconds
+    g.attrs["threads"] = O.numThreads
+    g.attrs["status"] = "finished"
+    s = g.create_group("series")
+    for k, v in rows.items():
+        s[k] = np.array(v, dtype=float)
+    if per_step:
+        st = g.create_group("per_step")
+        for k, v in per.items():
+            st[k] = np.array(v, dtype=float)
+print("yade_scene: %d steps in %.1f s (%d bodies, %d threads) -> %s" % (steps, wall_seconds, len(ids), O.numThreads, out))
