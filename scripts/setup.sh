@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libyaml-cpp-dev
   googletest libgtest-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib
+  yade    # the cross-check code (validation/yade/, and its CI subset)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -50,3 +50,7 @@ add_test(NAME shear_layer_free_rolling
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/shear_layer_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>" 1 0.2 0.35)
 gouge_test(test_contact_memory)
 gouge_test(test_rate_state)
+
+# CI subset of the YADE cross-check (issue P5).
+add_test(NAME yade_parity
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/yade_parity_selftest.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")

@@ -158,10 +158,11 @@ void CundallStrack::step(Scene& s) {
       sx *= ratio;
       sy *= ratio;
       slip = (trial - cap) / ks;
-      // The elastic energy the slip released: exact for any drop, so a
-      // static-to-dynamic onset is accounted for too (YADE's slip·cap is its
-      // first-order form).
-      dfr[k] = 0.5 * (trial * trial - cap * cap) / ks;
+      // YADE's plastic dissipation slip·cap: the form consistent with the
+      // wall work F_n·Δx of the energy bookkeeping (docs/formulation.md §8).
+      // A finite drop of strength (static to dynamic) releases ½ (T - cap)²/ks
+      // more, which the balance then shows as residual.
+      dfr[k] = slip * cap;
       sliding[k] = 1;
     } else {
       // At the cap to within 1e-6 counts as sliding (the measurements' criterion).

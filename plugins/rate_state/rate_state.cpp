@@ -171,7 +171,7 @@ void RateStateContacts::step(Scene& s) {
     rate[k] = v;
     cmu[k] = fn > 0.0 ? f_new / fn : 0.0;
     const double slip = v * dt;
-    dfr[k] = 0.5 * (trial * trial - f_new * f_new) / ks;  // elastic energy released by the slip
+    dfr[k] = slip * f_new;  // as cundall_strack: slip times the force after it
     // "Sliding": most of this step's tangential motion was slip.
     const double du = std::sqrt(dux * dux + duy * duy);
     sliding[k] = du > 0.0 && slip >= 0.5 * du;
