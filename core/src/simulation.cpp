@@ -544,6 +544,7 @@ Report Simulation::derived() const {
     r.add("dt_crit", crit, "s", "critical timestep from the current contact stiffnesses and masses");
     r.add("dt/dt_crit", scene.dt / crit, "", "must stay below 1 (dt_crit is the conservative sqrt(m/K) estimate)");
   }
+  for (const auto& g : generators) g.object->report(scene, r);
   for (const auto& e : engines) e.engine->report(scene, r);
   return r;
 }

@@ -17,6 +17,11 @@ struct Material {
   double density, thickness, density_scale;
   MassModel model;
   std::int32_t dofs;
+  void report(const std::string& label, Report& r) const {
+    if (density_scale != 1.0)
+      r.add("density_scale", density_scale, "",
+            "mass scaling of the particles of '" + label + "' (the inertial number below includes it)");
+  }
   // Appends one particle; returns its row.
   std::size_t add(Scene& s, std::int32_t group, double x, double y, double r) const;
 };
@@ -32,6 +37,7 @@ class RandomDisks final : public Generator {
   static const ParamList& params();
   RandomDisks(const Params& p, Scene& s);
   void generate(Scene& s) override;
+  void report(const Scene&, Report& r) const override { mat_.report(p_.label(), r); }
 
  private:
   Params p_;
@@ -45,6 +51,7 @@ class TextFile final : public Generator {
   static const ParamList& params();
   TextFile(const Params& p, Scene& s);
   void generate(Scene& s) override;
+  void report(const Scene&, Report& r) const override { mat_.report(p_.label(), r); }
 
  private:
   Params p_;
@@ -65,6 +72,10 @@ class Hdf5Snapshot final : public Generator {
   static const ParamList& params();
   Hdf5Snapshot(const Params& p, Scene& s);
   void generate(Scene& s) override;
+  void report(const Scene&, Report& r) const override {
+    if (p_.real("density_scale") != 1.0)
+      r.add("density_scale", p_.real("density_scale"), "", "extra mass scaling of the snapshot's particles");
+  }
 
  private:
   Params p_;

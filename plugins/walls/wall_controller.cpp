@@ -15,8 +15,13 @@ const ParamList& WallController::params() {
       Param::enumeration("normal_control", {"servo", "force"},
                          "servo: wall velocity from the force error; force: a free wall of mass wall_mass under a constant load")
           .def("servo"),
-      Param::real("servo_gain", "", "fraction of the force error corrected per step, through the wall's contact stiffness")
-          .def("0.05")
+      // The layer behind the wall's contacts is much softer than they are, so
+      // a gain of 1 corrects only a fraction of the error per step and is
+      // stable; 0.05 let σn wander by ±20 % in a sheared 2000-disk layer.
+      Param::real("servo_gain", "",
+                  "fraction of the force error the servo would correct per step if the layer were as stiff as the "
+                  "wall's contacts (it is softer: 1 is stable and holds σn to ~1 %)")
+          .def("1")
           .above(0)
           .at_most(1),
       Param::real("max_normal_velocity", "m/s", "cap on the servo's normal wall velocity").opt().above(0),

@@ -26,7 +26,7 @@ engines:
     label: wall
     normal_stress: 40 MPa
     max_normal_velocity: 1 um/s
-    servo_gain: 0.05
+    servo_gain: 1
     thickness: 1 m
     program:
       - {velocity: 0.1 um/s, strain: 1.0}

@@ -72,7 +72,7 @@ def main():
 
     lines = ["# shear_basic: µf with and without rolling", "",
              "Scene `scenes/shear_basic.yaml` (2000 disks from `scenes/packings/layer_2000.txt`, µp = 0.3,",
-             "σn = 40 MPa, 0.1 µm/s, κ = 2000, I ≈ 1e-3, local damping 0.02) sheared to 100 % strain, with",
+             "σn = 40 MPa held by the servo (gain 1), 0.1 µm/s, κ = 2000, I ≈ 1e-3, local damping 0.02) sheared to 100 % strain, with",
              "`engines.newton.rolling` 0 (rotations fixed) and 1 (free rolling). Means over strain > "
              f"{STEADY} with block-averaged standard errors (10 blocks). Produced by `bash validation/shear_basic/run.sh`.", "",
              "| case | µf top | µf bottom | band | volume strain | sliding | coordination | localization | energy residual (end, max after 5 %) | run time |",

@@ -32,7 +32,10 @@ def measure(path):
     i_hold = np.argmax(hold)              # first sample of the hold
     strain_hold = st[i_hold]
     mu_ss = float(np.mean(mu[before & (st > strain_hold - 0.05)]))  # steady value before the hold
-    mu_start = float(mu[i_hold])          # first sample of the hold (the wall has just stopped)
+    # The last sample before the wall stops: right after it, grains coasting
+    # on their inertia (I ~ 1e-3) push the stopped wall and the shear stress
+    # swings for a few hundred seconds.
+    mu_start = float(mu[i_hold - 1])
     mu_end = float(mu[hold][-1])          # at the end of the hold
     window = after & (st <= strain_hold + 0.02)
     mu_peak = float(np.max(mu[window]))
@@ -106,7 +109,7 @@ def main():
              "0.1 µm/s. Healing: µ = µ0 + b ln(t/t0), t0 = 1 s, age reset by slip. Control: b = 0. Each hold time is",
              f"repeated at {len(ats)} points of the shear history ({', '.join(f'{a:g}' for a in ats)} strain): the layer",
              "stick-slips, and one hold says little. Δµ peak = max µf within 2 % strain of reloading minus the mean over",
-             "the 5 % before the hold; relaxation = µf just after the wall stops minus µf at the end of the hold.",
+             "the 5 % before the hold; relaxation = µf when the wall stops minus µf at the end of the hold.",
              "Produced by `bash validation/slide_hold_slide/run.sh`.", "",
              "| b | hold [s] | peak − steady | relaxation | mean contact age at end of hold [s] | run time per run [s] |",
              "|---|---|---|---|---|---|"]
@@ -125,7 +128,16 @@ def main():
     diff = [ens(bs[0], h, "peak")[0] - ens(bs[-1], h, "peak")[0] for h in holds]
     lines.append(f"- healing minus control, peak: {', '.join(f'{x:.3f}' for x in diff)} for holds of "
                  f"{', '.join(f'{h:g}' for h in holds)} s.")
-    lines += ["", "![slide-hold-slide](slide_hold_slide.png)"]
+    lines += ["", "What this shows and what it does not:", "",
+              "- Friction relaxes during every hold and peaks above the steady value on reloading, the more the",
+              "  longer the hold, with healing and without it alike. At b = 0.01 the healing runs are not",
+              "  distinguishable from the control within these ensembles.",
+              "- The hold is dominated by inertia: at an inertial number of 1e-3 the layer carries a kinetic energy",
+              "  comparable to its elastic energy, and when the wall stops the grains near it coast on and push it, so",
+              "  the wall's shear stress swings (even reverses) for a few hundred seconds before the layer settles. The",
+              "  relaxation is then mostly this settling. A more quasi-static layer (smaller mass scaling, I ~ 1e-4, ten",
+              "  times more steps) is the next step, with larger b and more holds per case.",
+              "", "![slide-hold-slide](slide_hold_slide.png)"]
     open(os.path.join(here, "report.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines[10:]))
 

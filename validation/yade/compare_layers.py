@@ -3,7 +3,8 @@
 (block-averaged standard errors), dilatancy, sliding fraction, the µf
 distributions side by side, and run times.
 
-    compare_layers.py out/validation/yade/layers
+    compare_layers.py out/validation/yade/layers [TAG]
+Writes validation/yade/layers[_TAG].png and layers[_TAG]_table.md.
 """
 import glob
 import json
@@ -34,8 +35,9 @@ def summary(path):
 
 
 d = sys.argv[1]
-cases = sorted({re.sub(r"\.(gouge|yade)\.h5$", "", os.path.basename(p)) for p in glob.glob(os.path.join(d, "mu*_roll*.*.h5"))
-                if not p.endswith(".export.h5")})
+tag = "_" + sys.argv[2] if len(sys.argv) > 2 else ""
+cases = sorted({re.sub(r"\.(gouge|yade)\.h5$", "", os.path.basename(p))
+                for p in glob.glob(os.path.join(d, "mu*_roll*.gouge.h5")) + glob.glob(os.path.join(d, "mu*_roll*.yade.h5"))})
 rows = []
 fig, axs = plt.subplots(2, max(1, len(cases)), figsize=(5 * max(1, len(cases)), 7), squeeze=False)
 for c, case in enumerate(cases):
@@ -60,7 +62,7 @@ for c, case in enumerate(cases):
     ax.set_xlabel(f"µf, strain > {STEADY}")
     ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(os.path.join(here, "layers.png"), dpi=120)
+fig.savefig(os.path.join(here, f"layers{tag}.png"), dpi=120)
 
 lines = ["| case | µf gouge | µf YADE | difference | tolerance max(0.02, 2 SE) | dilatancy gouge / YADE | sliding gouge / YADE | run time gouge / YADE |",
          "|---|---|---|---|---|---|---|---|"]
@@ -68,5 +70,5 @@ for case, g, y, diff, tol in rows:
     lines.append(f"| {case} | {g['mu'][0]:.3f} ± {g['mu'][1]:.3f} | {y['mu'][0]:.3f} ± {y['mu'][1]:.3f} | {diff:+.3f} "
                  f"{'✓' if abs(diff) <= tol else '✗'} | {tol:.3f} | {100*g['dilatancy']:.2f} % / {100*y['dilatancy']:.2f} % | "
                  f"{100*g['sliding'][0]:.1f} % / {100*y['sliding'][0]:.1f} % | {g['seconds']:.0f} s / {y['seconds']:.0f} s ({g['steps']} steps) |")
-open(os.path.join(here, "layers_table.md"), "w").write("\n".join(lines) + "\n")
+open(os.path.join(here, f"layers{tag}_table.md"), "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))

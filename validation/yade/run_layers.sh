@@ -3,7 +3,8 @@
 # (validation/yade/layers/layer.yaml), for the µp values and rolling cases
 # given (default: µp 0.3, rotations fixed and free, 30 % strain), each case's
 # gouge and YADE runs side by side on the two cores; then the comparison.
-#   MU="0.1 0.3 0.5 0.8" STRAIN=1.0 bash validation/yade/run_layers.sh   # the full study
+#   MU="0.3 0.5 0.1 0.8" STRAIN=1.0 OUT=out/validation/yade/layers_full TAG=full bash validation/yade/run_layers.sh
+#   (the full study: about 6 min per case on the two cores)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${OUT:-out/validation/yade/layers}
@@ -22,4 +23,4 @@ for mu in $MU; do
     wait
   done
 done
-/usr/bin/python3 validation/yade/compare_layers.py "$out"
+/usr/bin/python3 validation/yade/compare_layers.py "$out" ${TAG:-}

@@ -10,6 +10,8 @@ class Generator : public Component {
  public:
   // Appends particles (and groups) to the scene.
   virtual void generate(Scene&) = 0;
+  // Derived numbers printed at start (e.g. the mass scaling applied).
+  virtual void report(const Scene&, Report&) const {}
 };
 
 // Mass models for disks of radius r and density rho.

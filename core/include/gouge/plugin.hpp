@@ -15,8 +15,8 @@ namespace gouge {
 
 // Bump when anything a plugin sees changes layout or meaning: this struct,
 // Scene, Table, Params, the component interfaces.
-// 2: ColumnSpec gained `initial`.
-inline constexpr std::uint32_t kPluginAbiVersion = 2;
+// 2: ColumnSpec gained `initial`. 3: Generator gained report().
+inline constexpr std::uint32_t kPluginAbiVersion = 3;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x
