@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "gouge/params.hpp"
+#include "gouge/reduce.hpp"
 #include "gouge/scene.hpp"
 
 namespace gouge::contact {
@@ -95,6 +96,62 @@ struct Columns {
   }
 };
 
+// Raw pointers to the pair and the common columns, fetched once per step.
+struct ColumnPointers {
+  const std::int32_t *id1, *id2, *shx, *shy;
+  std::int32_t *real, *sliding;
+  double *nx, *ny, *fn, *fsx, *fsy, *kn, *ks, *slip, *fx, *fy, *t1, *t2, *diss_f, *diss_v, *onset;
+  ColumnPointers(Scene& s, const Columns& c)
+      : id1(s.contacts.col(s.c.id1).data()),
+        id2(s.contacts.col(s.c.id2).data()),
+        shx(s.contacts.col(s.c.shift_x).data()),
+        shy(s.contacts.col(s.c.shift_y).data()),
+        real(s.contacts.col(c.real).data()),
+        sliding(s.contacts.col(c.sliding).data()),
+        nx(s.contacts.col(c.nx).data()),
+        ny(s.contacts.col(c.ny).data()),
+        fn(s.contacts.col(c.fn).data()),
+        fsx(s.contacts.col(c.fsx).data()),
+        fsy(s.contacts.col(c.fsy).data()),
+        kn(s.contacts.col(c.kn).data()),
+        ks(s.contacts.col(c.ks).data()),
+        slip(s.contacts.col(c.slip).data()),
+        fx(s.contacts.col(c.fx).data()),
+        fy(s.contacts.col(c.fy).data()),
+        t1(s.contacts.col(c.t1).data()),
+        t2(s.contacts.col(c.t2).data()),
+        diss_f(s.contacts.col(c.diss_f).data()),
+        diss_v(s.contacts.col(c.diss_v).data()),
+        onset(s.contacts.col(c.onset).data()) {}
+};
+
+// Marks a pair whose contact opened this step; erase_opened() then resets it.
+inline constexpr std::int32_t kOpened = -1;
+
+// The energy quantities every law publishes (`<label>.friction_dissipation`,
+// `.viscous_dissipation`, `.onset_work`) and the `contact_law.kn_typical` the
+// wall controller turns into the stiffness number.
+struct EnergyQuantities {
+  std::size_t friction = 0, viscous = 0, onset = 0;
+  void publish(Scene& s, const Params& p, const Stiffness& k) {
+    const std::string& l = p.label();
+    friction = s.publish(l + ".friction_dissipation", "J", "energy dissipated by slip at contacts since the start", l);
+    viscous = s.publish(l + ".viscous_dissipation", "J", "energy dissipated by viscous normal damping since the start", l);
+    onset = s.publish(l + ".onset_work", "J",
+                      "elastic energy ½ kn δ² that contacts already had when detected (the leapfrog's discrete onset; "
+                      "large at step 1 for a loaded packing)",
+                      l);
+    // One contact law per scene: the name does not carry the label.
+    const std::size_t q_kn = s.publish("contact_law.kn_typical", "N/m", "typical normal stiffness (kn, or E times the mean radius)", l);
+    const auto& r = s.particles.col(s.p.radius);
+    double rsum = 0;
+    for (double ri : r) rsum += ri;
+    s.quantities[q_kn].value = k.self(r.empty() ? 0.0 : rsum / static_cast<double>(r.size()));
+  }
+  // Adds this step's per-contact energies, summed in a fixed order.
+  void add(Scene& s, const ColumnPointers& c, std::size_t m, bool viscous_on) const;
+};
+
 // Columns reset when a contact opens: everything but the pair and its image,
 // and the per-step scratch. Call in setup(), after every plugin added its own.
 inline std::vector<std::size_t> history_columns(const Table& C) {
@@ -105,6 +162,16 @@ inline std::vector<std::size_t> history_columns(const Table& C) {
     if (!core && cs.checkpointed) out.push_back(i);
   }
   return out;
+}
+
+// Resets every history column of the pairs marked kOpened (a contact that
+// opened forgets everything, plugin history included).
+inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
+  for (std::size_t k = 0; k < C.size(); ++k) {
+    if (real[k] != kOpened) continue;
+    for (std::size_t col : history) C.reset_cell(col, k);
+    real[k] = 0;
+  }
 }
 
 // ---- geometry -----------------------------------------------------------------
@@ -319,6 +386,12 @@ inline double critical_timestep(const Scene& s, const Columns& c, const Stiffnes
       dt = std::min(dt, std::sqrt(inertia[i] / std::max(kr[i], 4.0 * kself * k.ks_ratio * r[i] * r[i])));
   }
   return dt;
+}
+
+inline void EnergyQuantities::add(Scene& s, const ColumnPointers& c, std::size_t m, bool viscous_on) const {
+  s.quantities[friction].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_f[k]; });
+  if (viscous_on) s.quantities[viscous].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_v[k]; });
+  s.quantities[onset].value += fixed_order_sum(m, [&](std::size_t k) { return c.onset[k]; });
 }
 
 }  // namespace gouge::contact

@@ -25,23 +25,7 @@ const ParamList& CundallStrack::params() {
 CundallStrack::CundallStrack(const Params& p, Scene& s)
     : k_(p), mu_(p.real("friction")), yade_tan_(p.boolean("yade_friction_angle")) {
   c_.add(s.contacts);
-  // A typical normal stiffness, for the stiffness number κ = kn/(σn t) that
-  // the wall controller reports; named `contact_law.kn_typical` whatever the
-  // label: one contact law per scene.
-  const std::size_t q_kn = s.publish("contact_law.kn_typical", "N/m",
-                                     "typical normal stiffness (kn, or E times the mean radius)", p.label());
-  const auto& r = s.particles.col(s.p.radius);
-  double rsum = 0;
-  for (double ri : r) rsum += ri;
-  s.quantities[q_kn].value = k_.self(r.empty() ? 0.0 : rsum / static_cast<double>(r.size()));
-  q_friction_ = s.publish(p.label() + ".friction_dissipation", "J", "energy dissipated by Coulomb sliding since the start",
-                          p.label());
-  q_viscous_ = s.publish(p.label() + ".viscous_dissipation", "J",
-                         "energy dissipated by viscous normal damping since the start", p.label());
-  q_onset_ = s.publish(p.label() + ".onset_work", "J",
-                       "elastic energy ½ kn δ² that contacts already had when detected (the leapfrog's discrete "
-                       "onset; large at step 1 for a loaded packing)",
-                       p.label());
+  energy_.publish(s, p, k_);
 }
 
 Contract CundallStrack::contract() const {
@@ -66,59 +50,38 @@ void CundallStrack::step(Scene& s) {
   const std::size_t m = C.size();
   const double dt = s.dt;
   const contact::ParticleView P(s);
-  const std::int32_t* id1 = C.col(s.c.id1).data();
-  const std::int32_t* id2 = C.col(s.c.id2).data();
-  const std::int32_t* shx = C.col(s.c.shift_x).data();
-  const std::int32_t* shy = C.col(s.c.shift_y).data();
-  std::int32_t* real = C.col(c_.real).data();
-  std::int32_t* sliding = C.col(c_.sliding).data();
-  double* cnx = C.col(c_.nx).data();
-  double* cny = C.col(c_.ny).data();
-  double* cfn = C.col(c_.fn).data();
-  double* fsx = C.col(c_.fsx).data();
-  double* fsy = C.col(c_.fsy).data();
-  double* ckn = C.col(c_.kn).data();
-  double* cks = C.col(c_.ks).data();
-  double* cslip = C.col(c_.slip).data();
-  double* cfx = C.col(c_.fx).data();
-  double* cfy = C.col(c_.fy).data();
-  double* ct1 = C.col(c_.t1).data();
-  double* ct2 = C.col(c_.t2).data();
-  double* dfr = C.col(c_.diss_f).data();
-  double* dvi = C.col(c_.diss_v).data();
-  double* don = C.col(c_.onset).data();
+  const contact::ColumnPointers c(s, c_);
   const double* mu_col = mu_col_.valid() ? C.col(mu_col_).data() : nullptr;
   const double* mu_slide_col = mu_slide_col_.valid() ? C.col(mu_slide_col_).data() : nullptr;
   const double* coh_col = cohesion_col_.valid() ? C.col(cohesion_col_).data() : nullptr;
   const contact::Stiffness K = k_;
   const double mu_c = mu_;
   const bool yade_tan = yade_tan_;
-  constexpr std::int32_t kErased = -1;
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m; ++k) {
-    cfx[k] = cfy[k] = ct1[k] = ct2[k] = dfr[k] = dvi[k] = don[k] = 0.0;
+    c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = c.diss_f[k] = c.diss_v[k] = c.onset[k] = 0.0;
     contact::Geometry g;
-    const contact::Touch t = contact::geometry(P, id1[k], id2[k], shx[k], shy[k], real[k] != 0, g);
+    const contact::Touch t = contact::geometry(P, c.id1[k], c.id2[k], c.shx[k], c.shy[k], c.real[k] != 0, g);
     if (t == contact::Touch::None) continue;
     if (t == contact::Touch::Erase) {
-      real[k] = kErased;
+      c.real[k] = contact::kOpened;
       continue;
     }
     double o = 0.0;  // sin of the rotation of the normal since last step
-    if (!real[k]) {
+    if (!c.real[k]) {
       // A new contact: stiffness fixed for its life, no shear force yet, and
       // the elastic energy it already has is recorded (discrete onset).
-      real[k] = 1;
-      ckn[k] = K.normal(P.r[id1[k]], g.r2, g.wall);
-      cks[k] = K.ks_ratio * ckn[k];
-      fsx[k] = fsy[k] = 0.0;
-      don[k] = 0.5 * ckn[k] * g.delta * g.delta;
+      c.real[k] = 1;
+      c.kn[k] = K.normal(P.r[c.id1[k]], g.r2, g.wall);
+      c.ks[k] = K.ks_ratio * c.kn[k];
+      c.fsx[k] = c.fsy[k] = 0.0;
+      c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
     } else {
-      o = cnx[k] * g.ny - cny[k] * g.nx;
+      o = c.nx[k] * g.ny - c.ny[k] * g.nx;
     }
-    const double kn = ckn[k], ks = cks[k];
-    double sx = fsx[k], sy = fsy[k];
+    const double kn = c.kn[k], ks = c.ks[k];
+    double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
     const double vn = g.vrx * g.nx + g.vry * g.ny;
     sx -= ks * (g.vrx - vn * g.nx) * dt;
@@ -129,7 +92,7 @@ void CundallStrack::step(Scene& s) {
       // may turn slightly attractive as the contact opens, which is what
       // makes the restitution coefficient come out as specified.
       const double cn = 2.0 * K.beta * std::sqrt(g.mstar * kn);
-      dvi[k] = cn * g.vn_plain * g.vn_plain * dt;
+      c.diss_v[k] = cn * g.vn_plain * g.vn_plain * dt;
       fn -= cn * g.vn_plain;
     }
     const double fn_pos = std::max(fn, 0.0);
@@ -142,7 +105,7 @@ void CundallStrack::step(Scene& s) {
     if (mu_slide_col) {
       // Static/dynamic: slip starts above the static cap and continues at the
       // dynamic one (no cohesion while sliding) until the contact sticks.
-      const bool was_sliding = sliding[k] != 0;
+      const bool was_sliding = c.sliding[k] != 0;
       if (was_sliding || trial > cap_static) {
         cap = fn_pos * mu_slide_col[k];
         slides = trial > cap;
@@ -162,31 +125,24 @@ void CundallStrack::step(Scene& s) {
       // wall work F_n·Δx of the energy bookkeeping (docs/formulation.md §8).
       // A finite drop of strength (static to dynamic) releases ½ (T - cap)²/ks
       // more, which the balance then shows as residual.
-      dfr[k] = slip * cap;
-      sliding[k] = 1;
+      c.diss_f[k] = slip * cap;
+      c.sliding[k] = 1;
     } else {
       // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
-      sliding[k] = cap > 0.0 && trial >= (1.0 - 1e-6) * cap && !mu_slide_col;
+      c.sliding[k] = cap > 0.0 && trial >= (1.0 - 1e-6) * cap && !mu_slide_col;
     }
-    fsx[k] = sx;
-    fsy[k] = sy;
-    cnx[k] = g.nx;
-    cny[k] = g.ny;
-    cfn[k] = fn;
-    cslip[k] = slip;
-    contact::forces(g, fn, sx, sy, cfx[k], cfy[k], ct1[k], ct2[k]);
+    c.fsx[k] = sx;
+    c.fsy[k] = sy;
+    c.nx[k] = g.nx;
+    c.ny[k] = g.ny;
+    c.fn[k] = fn;
+    c.slip[k] = slip;
+    contact::forces(g, fn, sx, sy, c.fx[k], c.fy[k], c.t1[k], c.t2[k]);
   }
 
-  // A contact that opened forgets everything, plugin history included.
-  for (std::size_t k = 0; k < m; ++k) {
-    if (real[k] != kErased) continue;
-    for (std::size_t col : history_columns_) C.reset_cell(col, k);
-    real[k] = 0;
-  }
-  reduction_.apply(s, cfx, cfy, ct1, ct2);
-  s.quantities[q_friction_].value += fixed_order_sum(m, [&](std::size_t k) { return dfr[k]; });
-  if (K.beta > 0.0) s.quantities[q_viscous_].value += fixed_order_sum(m, [&](std::size_t k) { return dvi[k]; });
-  s.quantities[q_onset_].value += fixed_order_sum(m, [&](std::size_t k) { return don[k]; });
+  contact::erase_opened(C, c.real, history_columns_);
+  reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
+  energy_.add(s, c, m, K.beta > 0.0);
 }
 
 void CundallStrack::report(const Scene&, Report& r) const {

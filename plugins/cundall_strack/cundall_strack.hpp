@@ -45,7 +45,7 @@ class CundallStrack final : public Engine {
   ColumnId<double> mu_col_, mu_slide_col_, cohesion_col_;  // optional, from friction plugins
   std::vector<std::size_t> history_columns_;               // erased when a contact opens
   contact::ForceReduction reduction_;
-  std::size_t q_friction_ = 0, q_viscous_ = 0, q_onset_ = 0;
+  contact::EnergyQuantities energy_;
 };
 
 }  // namespace gouge::cundall

@@ -74,14 +74,7 @@ RateStateContacts::RateStateContacts(const Params& p, Scene& s) : k_(p) {
   theta_ = C.add<double>({"theta", ColumnType::Real, "s", "rate-and-state state variable θ", true, theta0_});
   rate_ = C.add<double>({"slip_rate", ColumnType::Real, "m/s", "slip rate V over the last step", true, 0.0});
   mu_ = C.add<double>({"mu", ColumnType::Real, "", "current friction µ(V, θ) = |Fs|/Fn", true, 0.0});
-  const std::size_t q_kn = s.publish("contact_law.kn_typical", "N/m", "typical normal stiffness", p.label());
-  const auto& r = s.particles.col(s.p.radius);
-  double rsum = 0;
-  for (double ri : r) rsum += ri;
-  s.quantities[q_kn].value = k_.self(r.empty() ? 0.0 : rsum / static_cast<double>(r.size()));
-  q_friction_ = s.publish(p.label() + ".friction_dissipation", "J", "energy dissipated by slip since the start", p.label());
-  q_viscous_ = s.publish(p.label() + ".viscous_dissipation", "J", "energy dissipated by viscous normal damping", p.label());
-  q_onset_ = s.publish(p.label() + ".onset_work", "J", "elastic energy contacts had when detected", p.label());
+  energy_.publish(s, p, k_);
 }
 
 Contract RateStateContacts::contract() const {
@@ -98,56 +91,35 @@ void RateStateContacts::step(Scene& s) {
   const std::size_t m = C.size();
   const double dt = s.dt;
   const contact::ParticleView P(s);
-  const std::int32_t* id1 = C.col(s.c.id1).data();
-  const std::int32_t* id2 = C.col(s.c.id2).data();
-  const std::int32_t* shx = C.col(s.c.shift_x).data();
-  const std::int32_t* shy = C.col(s.c.shift_y).data();
-  std::int32_t* real = C.col(c_.real).data();
-  std::int32_t* sliding = C.col(c_.sliding).data();
-  double* cnx = C.col(c_.nx).data();
-  double* cny = C.col(c_.ny).data();
-  double* cfn = C.col(c_.fn).data();
-  double* fsx = C.col(c_.fsx).data();
-  double* fsy = C.col(c_.fsy).data();
-  double* ckn = C.col(c_.kn).data();
-  double* cks = C.col(c_.ks).data();
-  double* cslip = C.col(c_.slip).data();
-  double* cfx = C.col(c_.fx).data();
-  double* cfy = C.col(c_.fy).data();
-  double* ct1 = C.col(c_.t1).data();
-  double* ct2 = C.col(c_.t2).data();
-  double* dfr = C.col(c_.diss_f).data();
-  double* dvi = C.col(c_.diss_v).data();
-  double* don = C.col(c_.onset).data();
+  const contact::ColumnPointers c(s, c_);
   double* theta = C.col(theta_).data();
   double* rate = C.col(rate_).data();
   double* cmu = C.col(mu_).data();
   const contact::Stiffness K = k_;
   const rsf::Law law = law_;
-  constexpr std::int32_t kErased = -1;
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m; ++k) {
-    cfx[k] = cfy[k] = ct1[k] = ct2[k] = dfr[k] = dvi[k] = don[k] = 0.0;
+    c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = c.diss_f[k] = c.diss_v[k] = c.onset[k] = 0.0;
     contact::Geometry g;
-    const contact::Touch t = contact::geometry(P, id1[k], id2[k], shx[k], shy[k], real[k] != 0, g);
+    const contact::Touch t = contact::geometry(P, c.id1[k], c.id2[k], c.shx[k], c.shy[k], c.real[k] != 0, g);
     if (t == contact::Touch::None) continue;
     if (t == contact::Touch::Erase) {
-      real[k] = kErased;
+      c.real[k] = contact::kOpened;
       continue;
     }
     double o = 0.0;
-    if (!real[k]) {
-      real[k] = 1;
-      ckn[k] = K.normal(P.r[id1[k]], g.r2, g.wall);
-      cks[k] = K.ks_ratio * ckn[k];
-      fsx[k] = fsy[k] = 0.0;
-      don[k] = 0.5 * ckn[k] * g.delta * g.delta;
+    if (!c.real[k]) {
+      c.real[k] = 1;
+      c.kn[k] = K.normal(P.r[c.id1[k]], g.r2, g.wall);
+      c.ks[k] = K.ks_ratio * c.kn[k];
+      c.fsx[k] = c.fsy[k] = 0.0;
+      c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
     } else {
-      o = cnx[k] * g.ny - cny[k] * g.nx;
+      o = c.nx[k] * g.ny - c.ny[k] * g.nx;
     }
-    const double kn = ckn[k], ks = cks[k];
-    double sx = fsx[k], sy = fsy[k];
+    const double kn = c.kn[k], ks = c.ks[k];
+    double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
     const double t_old = std::sqrt(sx * sx + sy * sy);
     const double vn = g.vrx * g.nx + g.vry * g.ny;
@@ -157,7 +129,7 @@ void RateStateContacts::step(Scene& s) {
     double fn = kn * g.delta;
     if (K.beta > 0.0) {
       const double cn = 2.0 * K.beta * std::sqrt(g.mstar * kn);
-      dvi[k] = cn * g.vn_plain * g.vn_plain * dt;
+      c.diss_v[k] = cn * g.vn_plain * g.vn_plain * dt;
       fn -= cn * g.vn_plain;
     }
     const double trial = std::sqrt(sx * sx + sy * sy);
@@ -171,27 +143,21 @@ void RateStateContacts::step(Scene& s) {
     rate[k] = v;
     cmu[k] = fn > 0.0 ? f_new / fn : 0.0;
     const double slip = v * dt;
-    dfr[k] = slip * f_new;  // as cundall_strack: slip times the force after it
+    c.diss_f[k] = slip * f_new;  // as cundall_strack: slip times the force after it
     // "Sliding": most of this step's tangential motion was slip.
     const double du = std::sqrt(dux * dux + duy * duy);
-    sliding[k] = du > 0.0 && slip >= 0.5 * du;
-    fsx[k] = sx;
-    fsy[k] = sy;
-    cnx[k] = g.nx;
-    cny[k] = g.ny;
-    cfn[k] = fn;
-    cslip[k] = slip;
-    contact::forces(g, fn, sx, sy, cfx[k], cfy[k], ct1[k], ct2[k]);
+    c.sliding[k] = du > 0.0 && slip >= 0.5 * du;
+    c.fsx[k] = sx;
+    c.fsy[k] = sy;
+    c.nx[k] = g.nx;
+    c.ny[k] = g.ny;
+    c.fn[k] = fn;
+    c.slip[k] = slip;
+    contact::forces(g, fn, sx, sy, c.fx[k], c.fy[k], c.t1[k], c.t2[k]);
   }
-  for (std::size_t k = 0; k < m; ++k) {
-    if (real[k] != kErased) continue;
-    for (std::size_t col : history_columns_) C.reset_cell(col, k);
-    real[k] = 0;
-  }
-  reduction_.apply(s, cfx, cfy, ct1, ct2);
-  s.quantities[q_friction_].value += fixed_order_sum(m, [&](std::size_t k) { return dfr[k]; });
-  if (K.beta > 0.0) s.quantities[q_viscous_].value += fixed_order_sum(m, [&](std::size_t k) { return dvi[k]; });
-  s.quantities[q_onset_].value += fixed_order_sum(m, [&](std::size_t k) { return don[k]; });
+  contact::erase_opened(C, c.real, history_columns_);
+  reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
+  energy_.add(s, c, m, K.beta > 0.0);
 }
 
 void RateStateContacts::report(const Scene&, Report& r) const {

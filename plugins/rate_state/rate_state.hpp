@@ -42,7 +42,7 @@ class RateStateContacts final : public Engine {
   ColumnId<double> theta_, rate_, mu_;
   std::vector<std::size_t> history_columns_;
   contact::ForceReduction reduction_;
-  std::size_t q_friction_ = 0, q_viscous_ = 0, q_onset_ = 0;
+  contact::EnergyQuantities energy_;
 };
 
 }  // namespace gouge::ratestate
