@@ -11,6 +11,9 @@ cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/plugin" -DCMAKE_PRE
 cmake --build "$work/plugin" >/dev/null
 test -f "$work/plugin/gouge_anchor_spring.so"
 cd "$work"
-GOUGE_PLUGIN_PATH="$work/plugin" "$work/prefix/bin/gouge" plugins | grep -q "engine anchor_spring"
+# Capture first: `gouge plugins | grep -q` would fail under pipefail when grep
+# exits at the first match and gouge gets SIGPIPE.
+listing=$(GOUGE_PLUGIN_PATH="$work/plugin" "$work/prefix/bin/gouge" plugins)
+grep -q "engine anchor_spring" <<< "$listing"
 GOUGE_PLUGIN_PATH="$work/plugin" "$work/prefix/bin/gouge" run "$src/docs/examples/anchor_spring_plugin/scene.yaml" --quiet
 /usr/bin/python3 "$src/docs/examples/anchor_spring_plugin/check_period.py" anchor_spring.h5
