@@ -143,6 +143,7 @@ void WallController::step(Scene& s) {
   const double N = direction_ * Fy;  // the layer pushing the wall outward
   const double target = sigma_n_ * area;
 
+  const double v_old = v_normal_, vx_old = vx_prev_;
   double v = v_normal_;
   if (servo_) {
     // Stiffness of the wall's contacts: the force error over it is the
@@ -175,8 +176,13 @@ void WallController::step(Scene& s) {
     pvx[i] = vx;
     pvy[i] = vy;
   }
-  // This step the wall moves by v dt under the force it felt at the start.
-  work_ -= (Fx * vx + Fy * vy) * dt;
+  // Work on the layer with the mid-step velocity (v_old + v_new)/2, as the
+  // integrator's kinetic-energy bookkeeping: exact for a free wall, which is
+  // a leapfrog body too, and the same as v_new for a servo that changes the
+  // velocity slowly.
+  const double vx_mid = 0.5 * (vx_old + vx), vy_mid = 0.5 * direction_ * (v_old + v);
+  work_ -= (Fx * vx_mid + Fy * vy_mid) * dt;
+  vx_prev_ = vx;
   displacement_ += vx * dt;
   program_.advance(dt, vx * dt, h0_);
   if (program_.done() && stop_at_end_ && s.stop_request.empty())
@@ -235,18 +241,19 @@ void WallController::report(const Scene& s, Report& r) const {
 }
 
 void WallController::save_state(StateStore& st) const {
-  st.put("scalars", std::vector<double>{started_ ? 1.0 : 0.0, h0_, displacement_, work_, v_normal_});
+  st.put("scalars", std::vector<double>{started_ ? 1.0 : 0.0, h0_, displacement_, work_, v_normal_, vx_prev_});
   st.put("program", program_.state());
 }
 
 void WallController::load_state(const StateStore& st) {
   const auto& v = st.real("scalars");
-  if (v.size() != 5) throw Error("bad wall controller state in checkpoint");
+  if (v.size() != 6) throw Error("bad wall controller state in checkpoint");
   started_ = v[0] != 0;
   h0_ = v[1];
   displacement_ = v[2];
   work_ = v[3];
   v_normal_ = v[4];
+  vx_prev_ = v[5];
   program_.set_state(st.real("program"));
 }
 

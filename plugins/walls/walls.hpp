@@ -53,7 +53,7 @@ class WallController final : public Engine {
   bool stop_at_end_;
   // State
   bool started_ = false;
-  double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0;
+  double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0, vx_prev_ = 0;
   ColumnId<double> kn_;
   ColumnId<std::int32_t> real_;
   struct Q {
