@@ -112,6 +112,24 @@ TEST(EngineOrder, PluginResourceNeedsAProducer) {
   EXPECT_NO_THROW(validate_engine_order(v));
 }
 
+TEST(EngineOrder, AResetThatSkipsStepsIsRefused) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.back().every = 2;
+  v.push_back(slot("gravity", kAdd, 2));
+  v.push_back(slot("newton", kIntegrate, 3));
+  try {
+    validate_engine_order(v);
+    FAIL() << "a reset every 2 steps was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 1);
+    EXPECT_NE(std::string(e.what()).find("every 2 steps"), std::string::npos) << e.what();
+  }
+  v.front().every = 1;
+  v[1].every = 5;  // a force producer that acts every 5 steps is a choice, not an error
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
 TEST(EngineOrder, DeadEnginesDoNotCount) {
   std::vector<EngineSlot> v;
   v.push_back(slot("reset", kReset, 1));

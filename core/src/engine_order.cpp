@@ -53,6 +53,15 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
   }
 
   for (const auto& [resource, uses] : by_res) {
+    // 0. A reset that skips steps lets the accumulations of the steps in
+    //    between pile up.
+    for (const auto& u : uses) {
+      const EngineSlot& e = engines[u.engine];
+      if (u.access == Access::Reset && e.every != 1)
+        throw InputError(e.loc, e.label,
+                         who(e) + " resets " + resource + " only every " + std::to_string(e.every) +
+                             " steps, so what is added to it in the other steps would pile up; it must run every step");
+    }
     // 1. Accumulate needs a Reset earlier in the same step.
     for (std::size_t k = 0; k < uses.size(); ++k) {
       if (uses[k].access != Access::Accumulate) continue;
