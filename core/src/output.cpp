@@ -123,6 +123,7 @@ void H5Output::write_header() {
   h5::attr(file_, "created", now_text());
   h5::attr(file_, "threads", static_cast<std::int64_t>(sim_.run.threads));
   h5::attr(file_, "scene_path", sim_.source.path);
+  h5::attr(file_, "output_file", path_);  // as run (-o overrides output.file)
   h5::attr(file_, "scene_text", sim_.source.files.empty() ? std::string() : sim_.source.files.front().second);
   std::string all;
   for (const auto& [p, t] : sim_.source.files) all += "# ---- file: " + p + "\n" + t + "\n";

@@ -133,6 +133,9 @@ inline constexpr std::int32_t kOpened = -1;
 // wall controller turns into the stiffness number.
 struct EnergyQuantities {
   std::size_t friction = 0, viscous = 0, onset = 0;
+  // Per flat wall: `<name>.force_x`, `.force_y` and `.work` (the work the wall
+  // does on the particles; a moving flat wall feeds the energy balance).
+  std::vector<std::size_t> wall_fx, wall_fy, wall_work;
   void publish(Scene& s, const Params& p, const Stiffness& k) {
     const std::string& l = p.label();
     friction = s.publish(l + ".friction_dissipation", "J", "energy dissipated by slip at contacts since the start", l);
@@ -141,6 +144,11 @@ struct EnergyQuantities {
                       "elastic energy ½ kn δ² that contacts already had when detected (the leapfrog's discrete onset; "
                       "large at step 1 for a loaded packing)",
                       l);
+    for (const auto& w : s.flat_walls) {
+      wall_fx.push_back(s.publish(w.name + ".force_x", "N", "force of the particles on flat wall " + w.name + ", x", l));
+      wall_fy.push_back(s.publish(w.name + ".force_y", "N", "force of the particles on flat wall " + w.name + ", y", l));
+      wall_work.push_back(s.publish(w.name + ".work", "J", "work flat wall " + w.name + " has done on the particles", l));
+    }
     // One contact law per scene: the name does not carry the label.
     const std::size_t q_kn = s.publish("contact_law.kn_typical", "N/m", "typical normal stiffness (kn, or E times the mean radius)", l);
     const auto& r = s.particles.col(s.p.radius);
@@ -392,6 +400,13 @@ inline void EnergyQuantities::add(Scene& s, const ColumnPointers& c, std::size_t
   s.quantities[friction].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_f[k]; });
   if (viscous_on) s.quantities[viscous].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_v[k]; });
   s.quantities[onset].value += fixed_order_sum(m, [&](std::size_t k) { return c.onset[k]; });
+  // Flat walls move with their imposed velocity this step (newton moves them).
+  for (std::size_t w = 0; w < wall_fx.size(); ++w) {
+    const FlatWall& W = s.flat_walls[w];
+    s.quantities[wall_fx[w]].value = W.force[0];
+    s.quantities[wall_fy[w]].value = W.force[1];
+    s.quantities[wall_work[w]].value -= (W.force[0] * W.velocity[0] + W.force[1] * W.velocity[1]) * s.dt;
+  }
 }
 
 }  // namespace gouge::contact
