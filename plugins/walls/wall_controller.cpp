@@ -107,6 +107,12 @@ Contract WallController::contract() const {
 }
 
 void WallController::setup(Scene& s) {
+  // The wall moves at the program's first velocity from t = 0: the contact
+  // law of step 1 must see it (as YADE's clump members carry it). On
+  // --resume the checkpoint then restores whatever velocity the wall had.
+  double* pvx = s.particles.col(s.p.vx).data();
+  for (std::int32_t i : wall_) pvx[i] = program_.velocity();
+  vx_prev_ = program_.velocity();
   kn_ = s.contacts.find<double>("kn");
   real_ = s.contacts.find<std::int32_t>("real");
   if (servo_ && (!kn_.valid() || !real_.valid()))

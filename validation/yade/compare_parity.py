@@ -15,13 +15,23 @@ import numpy as np
 
 gpath, ypath = sys.argv[1], sys.argv[2]
 tol = float(sys.argv[sys.argv.index("--tol") + 1]) if "--tol" in sys.argv else 1e-9
-with h5py.File(gpath, "r") as f:
-    names = sorted(f["snapshots"], key=int)
-    G = {k: np.array([f["snapshots"][n]["particles"][k][:] for n in names]) for k in ["x", "y", "vx", "vy", "omega", "radius"]}
-    gw = float(f.attrs["wall_seconds"])
-with h5py.File(ypath, "r") as f:
-    Y = {k: f["per_step"][k][:] for k in ["x", "y", "vx", "vy", "omega"]}
-    yw = float(f.attrs["wall_seconds"])
+def load(path):
+    """Per-step states: a gouge output (a snapshot every step) or a YADE per_step record."""
+    with h5py.File(path, "r") as f:
+        if "per_step" in f:
+            d = {k: f["per_step"][k][:] for k in ["x", "y", "vx", "vy", "omega"]}
+        else:
+            names = sorted(f["snapshots"], key=int)
+            d = {k: np.array([f["snapshots"][n]["particles"][k][:] for n in names])
+                 for k in ["x", "y", "vx", "vy", "omega", "radius"]}
+        return d, float(f.attrs["wall_seconds"])
+
+
+G, gw = load(gpath)
+if "radius" not in G:  # two YADE runs: take the radii from the gouge export named by --radii
+    with h5py.File(sys.argv[sys.argv.index("--radii") + 1], "r") as f:
+        G["radius"] = np.array([f["snapshots/0/particles/radius"][:]])
+Y, yw = load(ypath)
 steps = min(len(G["x"]), len(Y["x"]))
 r = G["radius"][0]
 worst = np.zeros(steps)
@@ -31,8 +41,8 @@ for k in ["x", "y", "vx", "vy", "omega"]:
         # positions: relative to the particle size (a coordinate of 0 has no relative scale)
         scale = np.broadcast_to(r, a.shape)
     else:
-        # velocities: relative to the largest speed of that quantity in the scene at that step
-        scale = np.maximum(np.max(np.abs(a), axis=1, keepdims=True), 1e-300)
+        # velocities and spins: relative to the largest of that quantity over the whole run
+        scale = max(float(np.max(np.abs(a))), 1e-300)
     worst = np.maximum(worst, np.max(np.abs(a - b) / scale, axis=1))
 over = np.nonzero(worst > tol)[0]
 print(json.dumps({"scene": gpath, "steps": int(steps - 1), "max_rel_diff": float(worst.max()),

@@ -31,6 +31,9 @@ export, out = args[0], args[1]
 steps = None
 every = None
 per_step = "--per-step" in args
+# --perturb: Young's moduli one ulp up, to measure how fast YADE departs from
+# itself (the chaos horizon two correct codes can hope to agree to).
+perturb = "--perturb" in args
 if "--steps" in args:
     steps = int(args[args.index("--steps") + 1])
 if "--every" in args:
@@ -86,7 +89,10 @@ ids = []
 for i in range(n):
     r = float(P["radius"][i])
     # One material per body: ka = E r = kn for every pair.
-    mat = O.materials.append(FrictMat(young=kn / r, poisson=ks_ratio, frictionAngle=math.atan(mu), density=1000))
+    young = kn / r
+    if perturb:
+        young = float(np.nextafter(young, np.inf))
+    mat = O.materials.append(FrictMat(young=young, poisson=ks_ratio, frictionAngle=math.atan(mu), density=1000))
     b = utils.sphere((float(P["x"][i]), float(P["y"][i]) + y_shift, 0.0), r, material=mat, color=(0.5, 0.5, 0.5))
     b.state.mass = float(P["mass"][i])
     I = float(P["inertia"][i])
