@@ -277,6 +277,47 @@ run: {steps: 1}
   EXPECT_EQ(s.cint("shift_x")[0], 1);
 }
 
+// A flat wall moving at a constant velocity squeezes a disk against a fixed
+// floor: the work it publishes equals the elastic energy stored (plus the
+// disk's kinetic energy), and the fixed floor does none. (Undamped: the
+// dashpot's dissipation, taken with the start-of-step velocity, closes such
+// a balance only to ~1 %.)
+TEST(ContactPhysics, MovingFlatWallWorkEqualsStoredEnergy) {
+  Sim s(std::string(test::kPhysicsPlugins) + R"(
+domain:
+  flat_walls: [{name: piston, point: [0 m, 2 mm], normal: [0, -1], velocity: [0 m/s, -0.01 m/s]},
+               {name: floor, point: [0 m, 0 m], normal: [0, 1]}]
+time: {dt: 1 us}
+particles:
+  - {type: inline, density: 1000 kg/m^3, unit: mm, xyr: [[0, 0.9, 0.9]]}
+engines:
+  - type: force_resetter
+  - type: verlet_collider
+  - type: cundall_strack
+    kn: 1e5 N/m
+    friction: 0.3
+  - type: newton
+run: {steps: 1}
+)");
+  s.step(40000);  // the piston has pushed 0.2 mm into the disk
+  const auto& q = s.scene().quantities;
+  const double work = q[s.scene().find_quantity("piston.work")].value;
+  const double floor_work = q[s.scene().find_quantity("floor.work")].value;
+  double elastic = 0;
+  const auto& fn = s.creal("fn");
+  const auto& kn = s.creal("kn");
+  for (std::size_t k = 0; k < fn.size(); ++k)
+    if (s.cint("real")[k] == 1) elastic += 0.5 * fn[k] * fn[k] / kn[k];
+  const double ke = 0.5 * s.mass(0) * (s.vx(0) * s.vx(0) + s.vy(0) * s.vy(0));
+  const double viscous = q[s.scene().find_quantity("cundall_strack.viscous_dissipation")].value;
+  EXPECT_GT(elastic, 1e-4);
+  EXPECT_EQ(floor_work, 0.0);
+  EXPECT_NEAR(work, elastic + ke + viscous, 2e-3 * work);
+  // The disk (undamped, oscillating slightly) pushes both walls apart about equally.
+  EXPECT_NEAR(q[s.scene().find_quantity("piston.force_y")].value, -q[s.scene().find_quantity("floor.force_y")].value,
+              0.02 * std::fabs(q[s.scene().find_quantity("floor.force_y")].value));
+}
+
 TEST(ContactPhysics, TimestepAboveCriticalIsRefusedUnlessAllowed) {
   const std::string scene = collision_scene(1e-3);  // dt_crit ~ sqrt(m/K) ~ 1e-4 s
   try {
