@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# CI subset of the YADE cross-check: three small scenes step by step in gouge
-# and YADE (Debian's yade), every position, velocity and spin within 1e-9
-# relative at every step.
+# CI subset of the YADE cross-check: three small scenes and a short stretch
+# of a sheared 30-disk assembly (3000 steps, before its round-off horizon near
+# step 5000), step by step in gouge and YADE (Debian's yade): every position,
+# velocity and spin within 1e-9 relative at every step.
 set -euo pipefail
 src=$1 build=$2
 command -v yade >/dev/null || { echo "yade is not installed (bash scripts/setup.sh installs it)"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$src"
-for s in head_on oblique periodic; do
-  "$build/bin/gouge" run "validation/yade/parity/$s.yaml" --quiet -o "$work/$s.gouge.h5"
+for s in head_on oblique periodic sheared_small; do
+  extra=()
+  [ "$s" = sheared_small ] && extra=(--set run.steps=3000)
+  "$build/bin/gouge" run "validation/yade/parity/$s.yaml" --quiet -o "$work/$s.gouge.h5" "${extra[@]}"
   steps=$(/usr/bin/python3 -c "import h5py; print(int(h5py.File('$work/$s.gouge.h5')['series/step'][-1]))")
   yade -n -x validation/yade/yade_scene.py "$work/$s.gouge.h5" "$work/$s.yade.h5" --steps "$steps" --per-step > "$work/$s.log" 2>&1 \
     || { cat "$work/$s.log"; exit 1; }
