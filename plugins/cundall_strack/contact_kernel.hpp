@@ -281,6 +281,34 @@ inline void forces(const Geometry& g, double fn, double fsx, double fsy, double&
   t2 = g.arm2 * cross;
 }
 
+// For a pair that touches this step: a new contact gets its stiffness (fixed
+// for its life, YADE's Ip2 runs once), no shear force yet, and its onset
+// energy recorded, and the rotation is 0; an existing contact returns
+// o = n_old × n, the sine of its normal's rotation since the last step.
+inline double form_or_rotate(const ColumnPointers& c, std::size_t k, const Geometry& g, const Stiffness& K, double r1) {
+  if (!c.real[k]) {
+    c.real[k] = 1;
+    c.kn[k] = K.normal(r1, g.r2, g.wall);
+    c.ks[k] = K.ks_ratio * c.kn[k];
+    c.fsx[k] = c.fsy[k] = 0.0;
+    c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
+    return 0.0;
+  }
+  return c.nx[k] * g.ny - c.ny[k] * g.nx;
+}
+
+// Stores a contact's new state (its normal becomes next step's n_old) and
+// its forces and torques.
+inline void store(const ColumnPointers& c, std::size_t k, const Geometry& g, double fn, double sx, double sy, double slip) {
+  c.fsx[k] = sx;
+  c.fsy[k] = sy;
+  c.nx[k] = g.nx;
+  c.ny[k] = g.ny;
+  c.fn[k] = fn;
+  c.slip[k] = slip;
+  forces(g, fn, sx, sy, c.fx[k], c.fy[k], c.t1[k], c.t2[k]);
+}
+
 // ---- the per-particle reduction ------------------------------------------------
 // Each particle sums its contacts in contact-table order: the same bits for any
 // number of threads. Rebuilt when the collider changes the contact list.

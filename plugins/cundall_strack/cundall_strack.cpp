@@ -68,18 +68,7 @@ void CundallStrack::step(Scene& s) {
       c.real[k] = contact::kOpened;
       continue;
     }
-    double o = 0.0;  // sin of the rotation of the normal since last step
-    if (!c.real[k]) {
-      // A new contact: stiffness fixed for its life, no shear force yet, and
-      // the elastic energy it already has is recorded (discrete onset).
-      c.real[k] = 1;
-      c.kn[k] = K.normal(P.r[c.id1[k]], g.r2, g.wall);
-      c.ks[k] = K.ks_ratio * c.kn[k];
-      c.fsx[k] = c.fsy[k] = 0.0;
-      c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
-    } else {
-      o = c.nx[k] * g.ny - c.ny[k] * g.nx;
-    }
+    const double o = contact::form_or_rotate(c, k, g, K, P.r[c.id1[k]]);
     const double kn = c.kn[k], ks = c.ks[k];
     double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
@@ -131,13 +120,7 @@ void CundallStrack::step(Scene& s) {
       // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
       c.sliding[k] = cap > 0.0 && trial >= (1.0 - 1e-6) * cap && !mu_slide_col;
     }
-    c.fsx[k] = sx;
-    c.fsy[k] = sy;
-    c.nx[k] = g.nx;
-    c.ny[k] = g.ny;
-    c.fn[k] = fn;
-    c.slip[k] = slip;
-    contact::forces(g, fn, sx, sy, c.fx[k], c.fy[k], c.t1[k], c.t2[k]);
+    contact::store(c, k, g, fn, sx, sy, slip);
   }
 
   contact::erase_opened(C, c.real, history_columns_);

@@ -108,16 +108,7 @@ void RateStateContacts::step(Scene& s) {
       c.real[k] = contact::kOpened;
       continue;
     }
-    double o = 0.0;
-    if (!c.real[k]) {
-      c.real[k] = 1;
-      c.kn[k] = K.normal(P.r[c.id1[k]], g.r2, g.wall);
-      c.ks[k] = K.ks_ratio * c.kn[k];
-      c.fsx[k] = c.fsy[k] = 0.0;
-      c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
-    } else {
-      o = c.nx[k] * g.ny - c.ny[k] * g.nx;
-    }
+    const double o = contact::form_or_rotate(c, k, g, K, P.r[c.id1[k]]);
     const double kn = c.kn[k], ks = c.ks[k];
     double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
@@ -147,13 +138,7 @@ void RateStateContacts::step(Scene& s) {
     // "Sliding": most of this step's tangential motion was slip.
     const double du = std::sqrt(dux * dux + duy * duy);
     c.sliding[k] = du > 0.0 && slip >= 0.5 * du;
-    c.fsx[k] = sx;
-    c.fsy[k] = sy;
-    c.nx[k] = g.nx;
-    c.ny[k] = g.ny;
-    c.fn[k] = fn;
-    c.slip[k] = slip;
-    contact::forces(g, fn, sx, sy, c.fx[k], c.fy[k], c.t1[k], c.t2[k]);
+    contact::store(c, k, g, fn, sx, sy, slip);
   }
   contact::erase_opened(C, c.real, history_columns_);
   reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
