@@ -1,6 +1,7 @@
 // Building small simulations from inline scene text for physics tests.
 #pragma once
 
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -40,6 +41,13 @@ struct Sim {
     for (std::int64_t k = 0; k < n; ++k) sim->step();
   }
 };
+
+// A number in scene text at full precision (std::to_string keeps 6 decimals).
+inline std::string num(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
 
 // The physics plugins every contact test loads.
 inline const char* kPhysicsPlugins = "plugins: [integrator, collider, cundall_strack, body_force, walls]\n";

@@ -12,12 +12,8 @@
 namespace {
 using namespace gouge;
 using test::Sim;
+using test::num;
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // A disk of r = 1 mm resting on a flat floor under a normal force N = 10 N,
 // placed at its equilibrium overlap N/kn so nothing moves. Its x velocity is

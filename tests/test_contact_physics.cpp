@@ -12,13 +12,8 @@
 namespace {
 using namespace gouge;
 using test::Sim;
+using test::num;
 
-// Full precision in scene text (std::to_string keeps 6 decimals).
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // Two equal disks (r = 1 mm, ρ = 1000 kg/m³, disk mass model, t = 1 m)
 // approaching head on at ±v.

@@ -12,12 +12,8 @@
 namespace {
 using namespace gouge;
 using test::Sim;
+using test::num;
 
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
 
 // Parameters of the contact (also used by the independent ODE).
 constexpr double kN = 10.0, kKs = 1e5, kA = 0.01, kB = 0.015, kMu0 = 0.6, kV0 = 1e-6, kDc = 1e-6;

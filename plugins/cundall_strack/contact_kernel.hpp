@@ -297,6 +297,23 @@ inline double form_or_rotate(const ColumnPointers& c, std::size_t k, const Geome
   return c.nx[k] * g.ny - c.ny[k] * g.nx;
 }
 
+// The start of every law's per-contact step: clears the row's per-step
+// scratch, computes the geometry, marks a contact that opened (kOpened) and
+// forms or rotates one that touches. Returns false when the pair is not in
+// contact this step; otherwise `o` is the normal's rotation (form_or_rotate).
+inline bool begin_contact(const ColumnPointers& c, std::size_t k, const ParticleView& P, const Stiffness& K, Geometry& g,
+                          double& o) {
+  c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = c.diss_f[k] = c.diss_v[k] = c.onset[k] = 0.0;
+  const Touch t = geometry(P, c.id1[k], c.id2[k], c.shx[k], c.shy[k], c.real[k] != 0, g);
+  if (t == Touch::None) return false;
+  if (t == Touch::Erase) {
+    c.real[k] = kOpened;
+    return false;
+  }
+  o = form_or_rotate(c, k, g, K, P.r[c.id1[k]]);
+  return true;
+}
+
 // Stores a contact's new state (its normal becomes next step's n_old) and
 // its forces and torques.
 inline void store(const ColumnPointers& c, std::size_t k, const Geometry& g, double fn, double sx, double sy, double slip) {

@@ -60,15 +60,9 @@ void CundallStrack::step(Scene& s) {
 
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m; ++k) {
-    c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = c.diss_f[k] = c.diss_v[k] = c.onset[k] = 0.0;
     contact::Geometry g;
-    const contact::Touch t = contact::geometry(P, c.id1[k], c.id2[k], c.shx[k], c.shy[k], c.real[k] != 0, g);
-    if (t == contact::Touch::None) continue;
-    if (t == contact::Touch::Erase) {
-      c.real[k] = contact::kOpened;
-      continue;
-    }
-    const double o = contact::form_or_rotate(c, k, g, K, P.r[c.id1[k]]);
+    double o;
+    if (!contact::begin_contact(c, k, P, K, g, o)) continue;
     const double kn = c.kn[k], ks = c.ks[k];
     double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
