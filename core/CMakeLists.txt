@@ -24,6 +24,7 @@ add_library(gouge_core SHARED
   src/output.cpp
   src/checkpoint.cpp
   src/run_loop.cpp
+  src/memory.cpp
 )
 add_dependencies(gouge_core gouge_git_commit)
 target_include_directories(gouge_core PUBLIC

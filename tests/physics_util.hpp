@@ -23,13 +23,21 @@ struct Sim {
     sim = std::make_unique<Simulation>(path, lo, plugins);
   }
   Scene& scene() { return sim->scene; }
-  double& x(std::size_t i) { return scene().particles.col(scene().p.x)[i]; }
-  double& y(std::size_t i) { return scene().particles.col(scene().p.y)[i]; }
-  double& vx(std::size_t i) { return scene().particles.col(scene().p.vx)[i]; }
-  double& vy(std::size_t i) { return scene().particles.col(scene().p.vy)[i]; }
-  double& omega(std::size_t i) { return scene().particles.col(scene().p.omega)[i]; }
-  double mass(std::size_t i) { return scene().particles.col(scene().p.mass)[i]; }
-  double radius(std::size_t i) { return scene().particles.col(scene().p.radius)[i]; }
+  // Particle `u` by identity (uid: the order the scene file lists them),
+  // wherever the collider's spatial sort has put its row.
+  std::size_t row(std::size_t u) {
+    const auto& uid = scene().particles.col(scene().p.uid);
+    for (std::size_t i = 0; i < uid.size(); ++i)
+      if (uid[i] == static_cast<std::int32_t>(u)) return i;
+    return u;
+  }
+  double& x(std::size_t u) { return scene().particles.col(scene().p.x)[row(u)]; }
+  double& y(std::size_t u) { return scene().particles.col(scene().p.y)[row(u)]; }
+  double& vx(std::size_t u) { return scene().particles.col(scene().p.vx)[row(u)]; }
+  double& vy(std::size_t u) { return scene().particles.col(scene().p.vy)[row(u)]; }
+  double& omega(std::size_t u) { return scene().particles.col(scene().p.omega)[row(u)]; }
+  double mass(std::size_t u) { return scene().particles.col(scene().p.mass)[row(u)]; }
+  double radius(std::size_t u) { return scene().particles.col(scene().p.radius)[row(u)]; }
   // Contact columns by name (lookups are fine in tests).
   const std::vector<double>& creal(const std::string& name) {
     return scene().contacts.col(scene().contacts.find<double>(name));

@@ -1,9 +1,14 @@
 // Same inputs give the same bits whatever the thread count: the sheared
 // 2000-disk layer run with 1 and 2 threads, every series and the final
-// snapshot compared bit for bit.
+// snapshot compared bit for bit. And the collider's spatial sort of the
+// particle rows changes nothing but round-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
+#include <tuple>
 
 #include "gouge/h5.hpp"
 #include "gouge/run_loop.hpp"
@@ -13,16 +18,20 @@
 namespace {
 using namespace gouge;
 
-void run(const std::string& out, int threads) {
+// Runs the layer; returns whether the rows ended in another order than
+// the uids (the collider sorted them).
+bool run(const std::string& out, int threads, std::vector<std::string> extra = {}) {
   PluginManager pm;
   LoadOptions lo;
   lo.output = out;
   lo.threads = threads;
   lo.overrides = {"run.steps=3000", "output.every=100", "output.writers=[]"};
+  lo.overrides.insert(lo.overrides.end(), extra.begin(), extra.end());
   Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
-  ASSERT_EQ(sim.scene.threads, threads);
+  EXPECT_EQ(sim.scene.threads, threads);
   RunOutcome r = run_simulation(sim, {});
-  ASSERT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  return !sim.scene.rows_by_uid().empty();
 }
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
@@ -51,6 +60,51 @@ TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
   h5::Id ca = h5::open_group(fa, "snapshots/1/contacts"), cb = h5::open_group(fb, "snapshots/1/contacts");
   for (const char* c : {"fn", "fs_x", "fs_y"})
     EXPECT_TRUE(same_bits(h5::read_array<double>(ca, c), h5::read_array<double>(cb, c))) << c;
+}
+
+// The collider's spatial sort moves rows, not physics: a run that never
+// sorts and one that sorts at every rebuild differ only by the summation
+// order of the per-particle forces, i.e. by round-off (the layer is chaotic,
+// so it grows, but over 500 steps stays far below a radius), and both
+// write their snapshots in uid order.
+TEST(Determinism, SpatialSortChangesOnlyRoundOff) {
+  test::TempDir dir;
+  const std::string a = dir.file("sorted.h5"), b = dir.file("unsorted.h5");
+  // 500 steps: the round-off difference grows ~10x per 100 steps while the
+  // loaded layer starts to move (1e-15 m at step 500, 1e-7 m at step 3000,
+  // smoothly: no jump at a re-sort, which a lost contact history would give).
+  EXPECT_TRUE(run(a, 1, {"run.steps=500"}));
+  EXPECT_FALSE(run(b, 1, {"run.steps=500", "engines.verlet_collider.sort_every=0"}));
+  h5::Id fa = h5::open_file(a, false), fb = h5::open_file(b, false);
+  h5::Id pa = h5::open_group(fa, "snapshots/1/particles"), pb = h5::open_group(fb, "snapshots/1/particles");
+  auto uid = h5::read_array<std::int32_t>(pa, "uid");
+  for (std::size_t i = 0; i < uid.size(); ++i) ASSERT_EQ(uid[i], static_cast<std::int32_t>(i)) << "snapshot not in uid order";
+  auto xa = h5::read_array<double>(pa, "x"), xb = h5::read_array<double>(pb, "x");
+  auto ya = h5::read_array<double>(pa, "y"), yb = h5::read_array<double>(pb, "y");
+  ASSERT_EQ(xa.size(), xb.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < xa.size(); ++i) worst = std::max({worst, std::abs(xa[i] - xb[i]), std::abs(ya[i] - yb[i])});
+  EXPECT_LT(worst, 1e-12) << "sorting changed more than round-off (radii ~1e-4 m)";
+  EXPECT_FALSE(same_bits(xa, xb)) << "the sort did not change the summation order: the test checks nothing";
+  // The normal forces of the final contacts, matched by (uid1, uid2, image).
+  h5::Id ca = h5::open_group(fa, "snapshots/1/contacts"), cb = h5::open_group(fb, "snapshots/1/contacts");
+  auto key = [](hid_t g) {
+    auto i1 = h5::read_array<std::int32_t>(g, "id1"), i2 = h5::read_array<std::int32_t>(g, "id2");
+    auto sx = h5::read_array<std::int32_t>(g, "shift_x");
+    auto fn = h5::read_array<double>(g, "fn");
+    std::map<std::tuple<int, int, int>, double> m;
+    for (std::size_t k = 0; k < i1.size(); ++k) m[{i1[k], i2[k], sx[k]}] = fn[k];
+    return m;
+  };
+  auto ka = key(ca), kb = key(cb);
+  ASSERT_EQ(ka.size(), kb.size());
+  double fmax = 0, dmax = 0;
+  for (const auto& [k, v] : ka) {
+    ASSERT_TRUE(kb.count(k)) << "contact " << std::get<0>(k) << "-" << std::get<1>(k) << " only in the sorted run";
+    fmax = std::max(fmax, std::abs(v));
+    dmax = std::max(dmax, std::abs(v - kb.at(k)));
+  }
+  EXPECT_LT(dmax, 1e-6 * fmax);
 }
 
 }  // namespace

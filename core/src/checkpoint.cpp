@@ -157,6 +157,10 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
     if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");
     read_table(f, sim.scene.particles, path);
     read_table(f, sim.scene.contacts, path);
+    // The rows may come back in another order than the scene built them
+    // (the collider sorts them): engines keeping rows must find them again.
+    ++sim.scene.particles_generation;
+    ++sim.scene.contacts_generation;
     sim.scene.step = h5::read_attr_int(f, "step");
     sim.scene.time = h5::read_attr_double(f, "time");
     sim.scene.dt = h5::read_attr_double(f, "dt");

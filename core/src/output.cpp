@@ -171,13 +171,29 @@ void H5Output::snapshot(const Scene& scene) {
   PendingSnapshot s;
   s.step = scene.step;
   s.time = scene.time;
+  // Particles in uid order and contacts naming uids, whatever order the
+  // collider keeps the rows in: snapshots of one run line up row by row.
+  const std::vector<std::int32_t> rows = scene.rows_by_uid();
   for (std::size_t i = 0; i < scene.particles.column_count(); ++i) {
-    s.particles.emplace_back(scene.particles.spec(i).name, scene.particles.storage(i));
+    Table::Storage st = scene.particles.storage(i);
+    if (!rows.empty())
+      std::visit(
+          [&](auto& v) {
+            const auto src = v;
+            for (std::size_t u = 0; u < rows.size(); ++u) v[u] = src[static_cast<std::size_t>(rows[u])];
+          },
+          st);
+    s.particles.emplace_back(scene.particles.spec(i).name, std::move(st));
     s.pspec_units.push_back(scene.particles.spec(i).unit);
   }
   if (sim_.output.snapshot_contacts) {
+    const auto& uid = scene.particles.col(scene.p.uid);
     for (std::size_t i = 0; i < scene.contacts.column_count(); ++i) {
-      s.contacts.emplace_back(scene.contacts.spec(i).name, scene.contacts.storage(i));
+      Table::Storage st = scene.contacts.storage(i);
+      if (!rows.empty() && (i == scene.c.id1.index || i == scene.c.id2.index))
+        for (std::int32_t& v : std::get<std::vector<std::int32_t>>(st))
+          if (v >= 0) v = uid[static_cast<std::size_t>(v)];
+      s.contacts.emplace_back(scene.contacts.spec(i).name, std::move(st));
       s.cspec_units.push_back(scene.contacts.spec(i).unit);
     }
   }
@@ -230,6 +246,21 @@ void H5Output::close(double wall_seconds, const std::string& status) {
     h5::attr(t, e.label + ".seconds", e.seconds);
     h5::attr(t, e.label + ".calls", e.calls);
   }
+  // The cost of this process's stepping (docs/output.md, validation/bench/).
+  h5::attr(t, "stepping_seconds", sim_.cost.stepping_seconds);
+  h5::attr(t, "steps", sim_.cost.steps);
+  h5::attr(t, "rss_bytes", sim_.cost.rss_bytes);
+  h5::attr(t, "peak_rss_bytes", sim_.cost.peak_rss_bytes);
+  h5::attr(t, "particles", static_cast<std::int64_t>(sim_.scene.particles.size()));
+  h5::attr(t, "contacts", static_cast<std::int64_t>(sim_.scene.contacts.size()));
+  // Pairs in touch, if a contact law keeps the `real` flag (the list holds more).
+  if (auto real = sim_.scene.contacts.find<std::int32_t>("real"); real.valid()) {
+    std::int64_t touching = 0;
+    for (std::int32_t v : sim_.scene.contacts.col(real)) touching += v != 0;
+    h5::attr(t, "real_contacts", touching);
+  }
+  h5::attr(t, "particle_row_bytes", static_cast<std::int64_t>(sim_.scene.particles.bytes_per_row()));
+  h5::attr(t, "contact_row_bytes", static_cast<std::int64_t>(sim_.scene.contacts.bytes_per_row()));
   h5::attr(file_, "status", status);
   series_.clear();
   H5Fflush(file_, H5F_SCOPE_GLOBAL);

@@ -6,6 +6,7 @@
 
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
+#include "gouge/memory.hpp"
 #include "gouge/output.hpp"
 
 namespace gouge {
@@ -113,6 +114,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
         last_progress = w;
       }
     }
+    sim.cost.rss_bytes = resident_bytes();  // before the final snapshot's buffers
     if (out.status == RunOutcome::Status::Finished) {
       sim.guard();
       if (last_sample_step != sim.scene.step) take_sample();
@@ -130,6 +132,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
     }
   }
   out.wall_seconds = wall();
+  sim.cost.peak_rss_bytes = peak_resident_bytes();
   out.steps_done = sim.scene.step - first_step;
   report(true);
   std::string status = out.status == RunOutcome::Status::Finished

@@ -52,14 +52,44 @@ Scene::Scene() {
   p.group = particles.add<std::int32_t>(ColumnSpec{"group", ColumnType::Int32, "", "group index (see /groups)", true});
   p.dofs = particles.add<std::int32_t>(
       ColumnSpec{"blocked_dofs", ColumnType::Int32, "", "blocked DOFs, YADE bits x=1 y=2 z=4 X=8 Y=16 Z=32", true});
+  p.uid = particles.add<std::int32_t>(ColumnSpec{
+      "uid", ColumnType::Int32, "", "identity: the particle's row when the scene was built (rows are re-sorted in space)",
+      true});
 
   auto i32 = [&](const char* n, const char* doc) {
     return contacts.add<std::int32_t>(ColumnSpec{n, ColumnType::Int32, "", doc, true});
   };
-  c.id1 = i32("id1", "first particle (row index)");
-  c.id2 = i32("id2", "second particle (row index), id1 < id2");
+  c.id1 = i32("id1", "first particle (row; in outputs: its uid)");
+  c.id2 = i32("id2", "second particle (row; in outputs: its uid), uid1 < uid2; -(w + 1) for flat wall w");
   c.shift_x = i32("shift_x", "periodic image of particle 2 along x, in periods");
   c.shift_y = i32("shift_y", "periodic image of particle 2 along y, in periods");
+}
+
+void Scene::permute_particles(const std::vector<std::int32_t>& order) {
+  const std::size_t n = particles.size();
+  particles.permute(order);
+  std::vector<std::int32_t> new_row(n);
+  for (std::size_t i = 0; i < n; ++i) new_row[static_cast<std::size_t>(order[i])] = static_cast<std::int32_t>(i);
+  for (auto id : {c.id1, c.id2})
+    for (std::int32_t& v : contacts.col(id))
+      if (v >= 0) v = new_row[static_cast<std::size_t>(v)];
+  ++particles_generation;
+  ++contacts_generation;
+}
+
+std::vector<std::int32_t> Scene::rows_by_uid() const {
+  const auto& u = particles.col(p.uid);
+  bool identity = true;
+  for (std::size_t i = 0; i < u.size() && identity; ++i) identity = u[i] == static_cast<std::int32_t>(i);
+  if (identity) return {};
+  std::vector<std::int32_t> rows(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) rows[static_cast<std::size_t>(u[i])] = static_cast<std::int32_t>(i);
+  return rows;
+}
+
+void Scene::assign_uids() {
+  auto& u = particles.col(p.uid);
+  for (std::size_t i = 0; i < u.size(); ++i) u[i] = static_cast<std::int32_t>(i);
 }
 
 std::int32_t Scene::group_id(const std::string& name) const {

@@ -378,6 +378,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
       throw InputError(g.loc, g.label, "generator '" + g.label + "': " + e.what());
     }
   }
+  scene.assign_uids();
 
   // Engines: built, order-checked, then set up.
   auto built = build_list<Engine, EngineBuildSlot>(core.raw("engines"), "engines", ComponentKind::Engine,
@@ -460,6 +461,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
 }
 
 void Simulation::step() {
+  const double t_step = omp_get_wtime();
   for (auto& e : engines) {
     if (e.dead || scene.step % e.every != 0) continue;
     double t0 = omp_get_wtime();
@@ -469,6 +471,8 @@ void Simulation::step() {
   }
   scene.time += scene.dt;
   scene.step += 1;
+  cost.stepping_seconds += omp_get_wtime() - t_step;
+  ++cost.steps;
 }
 
 double Simulation::critical_timestep() const {

@@ -2,6 +2,8 @@
 
 #include "gouge/error.hpp"
 
+#include <type_traits>
+
 namespace gouge {
 
 const char* to_string(ColumnType t) {
@@ -79,6 +81,18 @@ void Table::compact(const std::vector<std::uint8_t>& keep) {
     ++out;
   }
   resize(out);
+}
+
+void Table::permute(const std::vector<std::int32_t>& order) {
+  if (order.size() != size_) throw Error("internal: permutation size mismatch on " + name_);
+  for (auto& d : data_)
+    std::visit(
+        [&](auto& v) {
+          std::remove_reference_t<decltype(v)> out(v.size());
+          for (std::size_t i = 0; i < size_; ++i) out[i] = v[static_cast<std::size_t>(order[i])];
+          v.swap(out);
+        },
+        d);
 }
 
 std::size_t Table::bytes_per_row() const {

@@ -30,7 +30,9 @@ class Probe final : public Measurement {
 
  private:
   std::string prefix_;
-  std::size_t index_;
+  std::size_t index_;  // uid
+  mutable std::size_t row_ = 0;  // its row, found again after a re-sort
+  mutable std::uint64_t row_generation_ = ~std::uint64_t{0};
 };
 
 class QuantitySampler final : public Measurement {

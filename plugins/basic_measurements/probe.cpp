@@ -4,7 +4,7 @@ namespace gouge::basic {
 
 const ParamList& Probe::params() {
   static const ParamList p = {
-      Param::integer("particle", "row index of the particle to follow").at_least(0),
+      Param::integer("particle", "the particle to follow: its uid (its row when the scene was built)").at_least(0),
       Param::string("prefix", "prefix of the series names; default: p<index>_").def(""),
   };
   return p;
@@ -25,12 +25,20 @@ std::vector<SeriesSpec> Probe::series() const {
 
 void Probe::sample(const Scene& s, double* out) const {
   const auto& P = s.particles;
-  out[0] = P.col(s.p.x)[index_];
-  out[1] = P.col(s.p.y)[index_];
-  out[2] = P.col(s.p.vx)[index_];
-  out[3] = P.col(s.p.vy)[index_];
-  out[4] = P.col(s.p.omega)[index_];
-  out[5] = P.col(s.p.theta)[index_];
+  const auto& uid = P.col(s.p.uid);
+  // The collider may have re-sorted the rows: find the particle again.
+  if (row_generation_ != s.particles_generation || uid[row_] != static_cast<std::int32_t>(index_)) {
+    for (std::size_t i = 0; i < uid.size(); ++i)
+      if (uid[i] == static_cast<std::int32_t>(index_)) row_ = i;
+    row_generation_ = s.particles_generation;
+  }
+  const std::size_t i = row_;
+  out[0] = P.col(s.p.x)[i];
+  out[1] = P.col(s.p.y)[i];
+  out[2] = P.col(s.p.vx)[i];
+  out[3] = P.col(s.p.vy)[i];
+  out[4] = P.col(s.p.omega)[i];
+  out[5] = P.col(s.p.theta)[i];
 }
 
 }  // namespace gouge::basic

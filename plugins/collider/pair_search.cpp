@@ -54,7 +54,51 @@ inline void locate(const Axis& a, double x, int& cell, std::int32_t& wraps) {
   }
 }
 
+// The pair (i, j) with j's image (sx, sy), written from the lower uid (from
+// the lower row for equal uids: a table built without uids, in tests).
+inline Pair oriented(const std::vector<std::int32_t>& uid, std::int32_t i, std::int32_t j, std::int32_t sx, std::int32_t sy) {
+  const bool keep = uid[i] != uid[j] ? uid[i] < uid[j] : i < j;
+  return keep ? Pair{i, j, sx, sy} : Pair{j, i, -sx, -sy};
+}
+
+// Interleaves the bits of two cell indices (Z-order).
+inline std::uint64_t morton(std::uint32_t a, std::uint32_t b) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0xffffffffULL;
+    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
+    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
+    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
+    v = (v | (v << 2)) & 0x3333333333333333ULL;
+    v = (v | (v << 1)) & 0x5555555555555555ULL;
+    return v;
+  };
+  return spread(a) | (spread(b) << 1);
+}
+
 }  // namespace
+
+std::vector<std::int32_t> spatial_order(const Scene& s, double skin) {
+  const auto& x = s.particles.col(s.p.x);
+  const auto& y = s.particles.col(s.p.y);
+  const auto& r = s.particles.col(s.p.radius);
+  const std::size_t n = x.size();
+  std::vector<std::int32_t> order(n);
+  if (n == 0) return order;
+  const double h = 2.0 * *std::max_element(r.begin(), r.end()) + skin;
+  const Axis X = make_axis(s.cell.periodic(0), s.cell.period[0], x, h);
+  const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
+  std::vector<std::pair<std::uint64_t, std::int32_t>> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx, cy;
+    std::int32_t wx, wy;
+    locate(X, x[i], cx, wx);
+    locate(Y, y[i], cy, wy);
+    key[i] = {morton(static_cast<std::uint32_t>(cx), static_cast<std::uint32_t>(cy)), static_cast<std::int32_t>(i)};
+  }
+  std::sort(key.begin(), key.end());
+  for (std::size_t i = 0; i < n; ++i) order[i] = key[i].second;
+  return order;
+}
 
 std::vector<Pair> find_pairs(const Scene& s, double skin) {
   const auto& P = s.particles;
@@ -62,6 +106,7 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   const auto& x = P.col(s.p.x);
   const auto& y = P.col(s.p.y);
   const auto& r = P.col(s.p.radius);
+  const auto& uid = P.col(s.p.uid);
   std::vector<Pair> pairs;
   if (n == 0) return pairs;
   const std::vector<char> kinematic = kinematic_flags(s);
@@ -121,8 +166,7 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
           const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
           const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
           const double cut = r[i] + r[j] + skin;
-          if (ddx * ddx + ddy * ddy < cut * cut)
-            pairs.push_back(Pair{static_cast<std::int32_t>(i), j, sx, sy});
+          if (ddx * ddx + ddy * ddy < cut * cut) pairs.push_back(oriented(uid, static_cast<std::int32_t>(i), j, sx, sy));
         }
       }
     }
@@ -145,6 +189,7 @@ std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
   const auto& y = P.col(s.p.y);
   const auto& r = P.col(s.p.radius);
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
+  const auto& uid = P.col(s.p.uid);
   std::vector<Pair> pairs;
   const std::vector<char> kinematic = kinematic_flags(s);
   for (std::size_t i = 0; i < n; ++i) {
@@ -160,7 +205,7 @@ std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
           const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
           const double cut = r[i] + r[j] + skin;
           if (ddx * ddx + ddy * ddy < cut * cut)
-            pairs.push_back(Pair{static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), sx, sy});
+            pairs.push_back(oriented(uid, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j), sx, sy));
         }
     }
     for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {

@@ -12,7 +12,9 @@
 namespace gouge::collider {
 
 struct Pair {
-  std::int32_t id1, id2;  // id1 < id2 for disks; id2 = -(w+1) for flat wall w
+  // Rows; for disks uid[id1] < uid[id2] (the orientation YADE's id1 < id2
+  // gives, kept whatever order the rows are in); id2 = -(w+1) for flat wall w.
+  std::int32_t id1, id2;
   std::int32_t sx, sy;    // image of particle 2: x2 + sx·period_x
   bool operator<(const Pair& o) const {
     if (id1 != o.id1) return id1 < o.id1;
@@ -28,6 +30,11 @@ struct Pair {
 // except pairs of two kinematic particles (x, y and rotation all blocked).
 // O(N) for a bounded radius ratio.
 std::vector<Pair> find_pairs(const Scene& s, double skin);
+
+// A spatial order of the particles: the rows sorted by the Morton (Z-order)
+// index of their cell in the same grid find_pairs uses, ties by row. After
+// Scene::permute_particles(order), neighbours sit close in memory.
+std::vector<std::int32_t> spatial_order(const Scene& s, double skin);
 
 // The same by brute force over all pairs and images (for tests).
 std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin);

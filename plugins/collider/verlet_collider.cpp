@@ -15,12 +15,17 @@ const ParamList& VerletCollider::params() {
           .opt()
           .above(0),
       Param::real("skin_factor", "", "skin as a fraction of the smallest radius (YADE verletDist = -0.5)").def("0.5").above(0),
+      Param::integer("sort_every",
+                     "re-sort the particle rows in space every this many rebuilds (0: never; the rows then stay in "
+                     "the order the scene built them, as YADE's bodies do)")
+          .def("1")
+          .at_least(0),
   };
   return p;
 }
 
 VerletCollider::VerletCollider(const Params& p, Scene& s)
-    : skin_(p.has("skin") ? p.real("skin") : 0.0), skin_factor_(p.real("skin_factor")) {
+    : skin_(p.has("skin") ? p.real("skin") : 0.0), skin_factor_(p.real("skin_factor")), sort_every_(p.integer("sort_every")) {
   rebuilds_q_ = s.publish(p.label() + ".rebuilds", "", "number of pair-list rebuilds so far", p.label());
 }
 
@@ -60,7 +65,26 @@ void VerletCollider::step(Scene& s) {
   if (needs_rebuild(s)) rebuild(s);
 }
 
+// Re-sorts the particles in space, then the contact rows (renamed to the new
+// rows) by key again, which the merge in rebuild() relies on.
+void VerletCollider::sort_particles(Scene& s) {
+  s.permute_particles(spatial_order(s, skin_));
+  Table& C = s.contacts;
+  const auto& c1 = C.col(s.c.id1);
+  const auto& c2 = C.col(s.c.id2);
+  const auto& csx = C.col(s.c.shift_x);
+  const auto& csy = C.col(s.c.shift_y);
+  std::vector<std::int32_t> order(C.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::int32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return Pair{c1[a], c2[a], csx[a], csy[a]} < Pair{c1[b], c2[b], csx[b], csy[b]};
+  });
+  C.permute(order);
+}
+
 void VerletCollider::rebuild(Scene& s) {
+  if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_particles(s);
+  ++rebuilds_;
   std::vector<Pair> pairs = find_pairs(s, skin_);
   Table& C = s.contacts;
   const std::size_t old_n = C.size();
@@ -122,6 +146,7 @@ void VerletCollider::save_state(StateStore& st) const {
   st.put("ref_y", ref_y_);
   st.put("ref_walls", ref_walls_);
   st.put("built", std::vector<std::int64_t>{built_ ? 1 : 0});
+  st.put("rebuilds", std::vector<std::int64_t>{rebuilds_});
 }
 
 void VerletCollider::load_state(const StateStore& st) {
@@ -129,6 +154,7 @@ void VerletCollider::load_state(const StateStore& st) {
   ref_y_ = st.real("ref_y");
   ref_walls_ = st.real("ref_walls");
   built_ = st.ints("built").at(0) != 0;
+  rebuilds_ = st.has("rebuilds") ? st.ints("rebuilds").at(0) : 0;
 }
 
 }  // namespace gouge::collider

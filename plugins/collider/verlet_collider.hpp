@@ -3,7 +3,10 @@
 // particle has moved more than half the skin since the last build. Rows stay
 // sorted by (id1, id2, image), and every contact column, including those
 // plugins add (shear force, contact age, state), is carried over to the new
-// list for pairs that persist: contact history survives rebuilds.
+// list for pairs that persist: contact history survives rebuilds. Every
+// `sort_every` rebuilds it first re-sorts the particle rows in space (Morton
+// order of the cell grid), so that neighbours stay close in memory as the
+// layer mixes; particles keep their uid, and outputs are in uid order.
 #pragma once
 
 #include "gouge/engine.hpp"
@@ -29,7 +32,9 @@ class VerletCollider final : public Engine {
 
  private:
   bool needs_rebuild(const Scene& s) const;
+  void sort_particles(Scene& s);
   double skin_ = 0.0, skin_factor_ = 0.5;
+  std::int64_t sort_every_ = 1, rebuilds_ = 0;
   std::vector<double> ref_x_, ref_y_, ref_walls_;
   bool built_ = false;
   std::size_t rebuilds_q_ = 0;

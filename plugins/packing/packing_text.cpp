@@ -34,7 +34,9 @@ void PackingText::write(const Scene& s) const {
   const auto& P = s.particles;
   std::fprintf(f, "# gouge packing at step %lld, t = %.17g s; %s\n", static_cast<long long>(s.step), s.time,
                format_ == "yade" ? "x y z r [m]" : "x y r [m] group");
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  const std::vector<std::int32_t> rows = s.rows_by_uid();  // write in uid order
+  for (std::size_t u = 0; u < P.size(); ++u) {
+    const std::size_t i = rows.empty() ? u : static_cast<std::size_t>(rows[u]);
     const double x = P.col(s.p.x)[i], y = P.col(s.p.y)[i], r = P.col(s.p.radius)[i];
     if (format_ == "yade")
       std::fprintf(f, "%.17g %.17g 0 %.17g\n", x, y, r);

@@ -63,12 +63,8 @@ WallController::WallController(const Params& p, Scene& s)
   if (!s.cell.periodic(0)) throw p.error("wall", "a sheared layer needs a periodic domain along x (domain.period_x)");
   if (program_.size() == 0) throw p.error("program", "the velocity program has no segment");
   length_ = s.cell.period[0];
-  const auto& grp = s.particles.col(s.p.group);
+  find_members(s);
   const auto& dofs = s.particles.col(s.p.dofs);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (grp[i] == wall_group_) wall_.push_back(static_cast<std::int32_t>(i));
-    if (grp[i] == base_group_) base_.push_back(static_cast<std::int32_t>(i));
-  }
   for (auto* members : {&wall_, &base_})
     for (std::int32_t i : *members)
       if ((dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y))
@@ -110,6 +106,7 @@ void WallController::setup(Scene& s) {
   // The wall moves at the program's first velocity from t = 0: the contact
   // law of step 1 must see it (as YADE's clump members carry it). On
   // --resume the checkpoint then restores whatever velocity the wall had.
+  if (members_generation_ != s.particles_generation) find_members(s);
   double* pvx = s.particles.col(s.p.vx).data();
   for (std::int32_t i : wall_) pvx[i] = program_.velocity();
   vx_prev_ = program_.velocity();
@@ -117,6 +114,21 @@ void WallController::setup(Scene& s) {
   real_ = s.contacts.find<std::int32_t>("real");
   if (servo_ && (!kn_.valid() || !real_.valid()))
     throw Error("the servo needs a contact law that provides contact columns `kn` and `real` (e.g. cundall_strack)");
+}
+
+// Member rows in uid order, so the sums over a wall come out the same
+// whichever order the collider keeps the rows in.
+void WallController::find_members(const Scene& s) const {
+  const auto& grp = s.particles.col(s.p.group);
+  const std::vector<std::int32_t> rows = s.rows_by_uid();
+  wall_.clear();
+  base_.clear();
+  for (std::size_t u = 0; u < s.size(); ++u) {
+    const std::int32_t i = rows.empty() ? static_cast<std::int32_t>(u) : rows[u];
+    if (grp[i] == wall_group_) wall_.push_back(i);
+    if (grp[i] == base_group_) base_.push_back(i);
+  }
+  members_generation_ = s.particles_generation;
 }
 
 double WallController::mean_y(const Scene& s, const std::vector<std::int32_t>& members) const {
@@ -127,6 +139,7 @@ double WallController::mean_y(const Scene& s, const std::vector<std::int32_t>& m
 }
 
 void WallController::step(Scene& s) {
+  if (members_generation_ != s.particles_generation) find_members(s);
   auto& P = s.particles;
   const double dt = s.dt;
   const double* fx = P.col(s.p.fx).data();
@@ -212,6 +225,7 @@ void WallController::step(Scene& s) {
 double WallController::progress(const Scene&) const { return program_.fraction(h0_); }
 
 void WallController::report(const Scene& s, Report& r) const {
+  if (members_generation_ != s.particles_generation) find_members(s);
   r.add("normal_stress", sigma_n_, "Pa", "σn held by the wall controller");
   const double h = started_ ? h0_ : direction_ * (mean_y(s, wall_) - mean_y(s, base_)) - r_wall_ - r_base_;
   r.add("layer_thickness", h, "m", "between the wall surfaces");

@@ -41,9 +41,11 @@ class WallController final : public Engine {
 
  private:
   double mean_y(const Scene& s, const std::vector<std::int32_t>& members) const;
+  void find_members(const Scene& s) const;
   std::string label_;
   std::int32_t wall_group_, base_group_;
-  std::vector<std::int32_t> wall_, base_;  // member rows
+  mutable std::vector<std::int32_t> wall_, base_;  // member rows, in uid order
+  mutable std::uint64_t members_generation_ = 0;   // scene.particles_generation they were found at
   double sigma_n_, thickness_, length_ = 0;
   bool servo_;
   double gain_, vmax_, wall_mass_, wall_damping_;

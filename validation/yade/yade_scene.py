@@ -2,6 +2,9 @@
 # HDF5 series layout, so one comparison script reads both codes.
 #
 #   yade -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.h5 [--steps N] [--every K] [--per-step]
+#   yade -jT -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.json --bench W M
+#     (validation/bench/: W untimed steps, then M timed ones; no measurement;
+#      OUT.json gets the stepping time, per-engine times and memory)
 #
 # EXPORT.h5 is a gouge output of the scene run for 0 steps (validation/yade/run.sh
 # makes it): every parameter in SI under /parameters and the particles in
@@ -38,6 +41,10 @@ if "--steps" in args:
     steps = int(args[args.index("--steps") + 1])
 if "--every" in args:
     every = int(args[args.index("--every") + 1])
+bench = None
+if "--bench" in args:
+    i = args.index("--bench")
+    bench = (int(args[i + 1]), int(args[i + 2]))
 
 def text(v):
     return v.decode() if isinstance(v, bytes) else v
@@ -251,6 +258,28 @@ if steps is None:
     steps = int(math.ceil(strain * h0 / (v_shear * dt)))
 
 import time as _time
+
+if bench is not None:
+    import json
+    import resource
+    warm, timed = bench
+    O.timingEnabled = True
+    O.run(warm, True)
+    before = {e.label or type(e).__name__: e.execTime for e in O.engines}
+    t0 = _time.time()
+    O.run(timed, True)
+    seconds = _time.time() - t0
+    engines = {e.label or type(e).__name__: (e.execTime - before[e.label or type(e).__name__]) * 1e-9 for e in O.engines}
+    with open("/proc/self/statm") as f:
+        rss = int(f.read().split()[1]) * resource.getpagesize()
+    result = {"code": "yade " + str(yade.config.version), "threads": O.numThreads, "particles": len(ids),
+              "contacts": sum(1 for it in O.interactions if it.isReal), "pairs": len(O.interactions),
+              "steps": timed, "warmup_steps": warm, "seconds": seconds, "engines": engines, "rss_bytes": rss,
+              "peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}
+    with open(out, "w") as f:
+        json.dump(result, f)
+    print("yade_scene: bench %d steps in %.3f s (%d bodies, %d threads)" % (timed, seconds, len(ids), O.numThreads))
+    sys.exit(0)
 # Recorders run inside YADE's engine loop (after NewtonIntegrator), not as
 # O.run(1) calls from here, which cost milliseconds each. Inside a PyRunner
 # the step is not yet counted: the state is that after step O.iter + 1.

@@ -57,7 +57,7 @@ class Scene {
   // Core particle columns, always present.
   struct ParticleColumns {
     ColumnId<double> x, y, vx, vy, omega, theta, fx, fy, torque, radius, mass, inertia;
-    ColumnId<std::int32_t> group, dofs;
+    ColumnId<std::int32_t> group, dofs, uid;
   } p;
   // Core contact columns, always present: the pair and the periodic image of
   // particle 2 (x2 + shift·period).
@@ -70,6 +70,10 @@ class Scene {
   // Incremented whenever the contact list is rebuilt (rows added, removed or
   // reordered), so engines that index contacts can refresh their indices.
   std::uint64_t contacts_generation = 0;
+  // Incremented whenever particle rows are reordered (the collider sorts
+  // them in space), so engines that keep particle rows can refresh them.
+  // A particle's identity is its `uid`; outputs are written in uid order.
+  std::uint64_t particles_generation = 0;
   // Set by an engine to end the run after this step (e.g. the end of a wall
   // velocity program); the reason is printed and stored.
   std::string stop_request;
@@ -92,6 +96,15 @@ class Scene {
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
   std::size_t size() const { return particles.size(); }
+
+  // Reorders the particles (new row i is old row order[i]) and renames the
+  // contacts' particles to match; bumps both generations.
+  void permute_particles(const std::vector<std::int32_t>& order);
+  // Rows in uid order: rows_by_uid()[u] is the row of the particle with uid u.
+  // Empty when the rows are in uid order already (nothing was sorted).
+  std::vector<std::int32_t> rows_by_uid() const;
+  // Gives every particle its row as uid (after generation).
+  void assign_uids();
 };
 
 }  // namespace gouge

@@ -76,6 +76,15 @@ class Simulation {
   RunSettings run;
   OutputSettings output;
 
+  // What a run cost, for benchmarks (validation/bench/): wall time inside
+  // step() (all engines, this process's steps only, resumed runs included),
+  // and resident memory at the end of stepping and at its peak (bytes).
+  struct Cost {
+    double stepping_seconds = 0.0;
+    std::int64_t steps = 0;
+    std::int64_t rss_bytes = 0, peak_rss_bytes = 0;
+  } cost;
+
   // Advances one step: every live engine whose `every` divides the step, then
   // time += dt, step += 1.
   void step();

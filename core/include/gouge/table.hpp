@@ -79,6 +79,8 @@ class Table {
   std::size_t append_rows(std::size_t count);  // returns the first new row
   // Keeps rows with keep[i] != 0, preserving order.
   void compact(const std::vector<std::uint8_t>& keep);
+  // Reorders every column: new row i is old row order[i] (a permutation).
+  void permute(const std::vector<std::int32_t>& order);
 
   std::size_t column_count() const { return specs_.size(); }
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }
