@@ -37,6 +37,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   list(APPEND GOUGE_WARNINGS -Wno-restrict)
 endif()
 
+# sqrt() without the errno check (a branch and a call in every contact): the
+# results are the same IEEE values, only errno is no longer set.
+add_compile_options(-fno-math-errno)
+
 include(cmake/GougePlugin.cmake)
 
 add_subdirectory(core)
@@ -45,6 +49,10 @@ add_subdirectory(plugins)
 if(GOUGE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+option(GOUGE_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks (validation/bench/micro)" ON)
+if(GOUGE_BUILD_BENCHMARKS)
+  add_subdirectory(validation/bench/micro)
 endif()
 
 # ---- install and CMake package config (find_package(gouge)) ----

@@ -2,6 +2,7 @@
 // periodic images, radius ratios up to 10 and tiny periodic cells; and contact
 // history carried across pair-list rebuilds.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "gouge/random.hpp"
 #include "pair_search.hpp"
@@ -57,6 +58,14 @@ TEST(Collider, MatchesBruteForceOnRandomPackings) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       Scene s = random_scene(seed * 100 + static_cast<std::uint64_t>(c), k.n, k.Lx, k.Ly, k.px, k.py, k.rmin, k.rmax);
       expect_same(s, k.skin, "case " + std::to_string(c) + " seed " + std::to_string(seed));
+      // The parallel search lists per thread; the sorted result must not change.
+      omp_set_num_threads(2);
+      expect_same(s, k.skin, "2 threads, case " + std::to_string(c) + " seed " + std::to_string(seed));
+      // After a spatial re-sort of the rows: the same pairs, oriented by uid.
+      s.assign_uids();
+      s.permute_particles(collider::spatial_order(s, k.skin));
+      expect_same(s, k.skin, "re-sorted, case " + std::to_string(c) + " seed " + std::to_string(seed));
+      omp_set_num_threads(1);
     }
     ++c;
   }

@@ -5,6 +5,8 @@
 
 #include "gouge/error.hpp"
 
+#include <omp.h>
+
 namespace gouge::collider {
 namespace {
 
@@ -140,6 +142,13 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   // Full 3x3 stencil, keeping each pair once (from its lower id). On a periodic
   // axis with fewer than 3 cells, the same cell is reached through different
   // images, which are different pairs.
+  // In parallel, each thread listing into its own vector: the lists are
+  // sorted afterwards, so the result does not depend on the thread count.
+  std::vector<std::vector<Pair>> local(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+  std::vector<Pair>& found = local[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (int dy = -1; dy <= 1; ++dy) {
       int ny = cy[i] + dy, oy = 0;
@@ -166,17 +175,22 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
           const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
           const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
           const double cut = r[i] + r[j] + skin;
-          if (ddx * ddx + ddy * ddy < cut * cut) pairs.push_back(oriented(uid, static_cast<std::int32_t>(i), j, sx, sy));
+          if (ddx * ddx + ddy * ddy < cut * cut) found.push_back(oriented(uid, static_cast<std::int32_t>(i), j, sx, sy));
         }
       }
     }
     for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
       const FlatWall& fw = s.flat_walls[w];
       const double dist = (x[i] - fw.point[0]) * fw.normal[0] + (y[i] - fw.point[1]) * fw.normal[1];
-      if (dist < r[i] + skin) pairs.push_back(Pair{static_cast<std::int32_t>(i), -static_cast<std::int32_t>(w) - 1, 0, 0});
+      if (dist < r[i] + skin) found.push_back(Pair{static_cast<std::int32_t>(i), -static_cast<std::int32_t>(w) - 1, 0, 0});
     }
   }
-  std::sort(pairs.begin(), pairs.end());
+  }
+  std::vector<Pair> listed;
+  for (const auto& l : local) listed.insert(listed.end(), l.begin(), l.end());
+  const std::vector<std::int32_t> order = order_by_pair(listed.size(), n, [&](std::size_t k) { return listed[k]; });
+  pairs.resize(listed.size());
+  for (std::size_t k = 0; k < order.size(); ++k) pairs[k] = listed[static_cast<std::size_t>(order[k])];
   // With 1 or 2 cells on a periodic axis the same image can be reached twice.
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;

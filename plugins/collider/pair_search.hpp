@@ -31,6 +31,30 @@ struct Pair {
 // O(N) for a bounded radius ratio.
 std::vector<Pair> find_pairs(const Scene& s, double skin);
 
+// The order of rows 0..m-1 that sorts their keys key(k) (a Pair) ascending,
+// for keys whose id1 is a particle row below n: a counting sort by id1, then
+// insertion sort within each particle's few pairs. O(m + n).
+template <class KeyAt>
+std::vector<std::int32_t> order_by_pair(std::size_t m, std::size_t n, KeyAt key) {
+  std::vector<std::int32_t> start(n + 1, 0), order(m);
+  for (std::size_t k = 0; k < m; ++k) ++start[static_cast<std::size_t>(key(k).id1) + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < m; ++k) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(key(k).id1)]++)] = static_cast<std::int32_t>(k);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::int32_t a = start[i] + 1; a < start[i + 1]; ++a) {
+      const std::int32_t v = order[a];
+      const Pair kv = key(static_cast<std::size_t>(v));
+      std::int32_t b = a - 1;
+      while (b >= start[i] && kv < key(static_cast<std::size_t>(order[b]))) {
+        order[b + 1] = order[b];
+        --b;
+      }
+      order[b + 1] = v;
+    }
+  return order;
+}
+
 // A spatial order of the particles: the rows sorted by the Morton (Z-order)
 // index of their cell in the same grid find_pairs uses, ties by row. After
 // Scene::permute_particles(order), neighbours sit close in memory.

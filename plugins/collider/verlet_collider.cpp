@@ -50,10 +50,15 @@ bool VerletCollider::needs_rebuild(const Scene& s) const {
   const std::size_t n = s.size();
   // Any particle, walls included, that moved more than skin/2 may now touch
   // one it was not paired with.
+  const double* rx = ref_x_.data();
+  const double* ry = ref_y_.data();
+  bool moved = false;  // an OR: the same answer for any thread count
+#pragma omp parallel for schedule(static) reduction(|| : moved)
   for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - ref_x_[i], dy = y[i] - ref_y_[i];
-    if (dx * dx + dy * dy > lim2) return true;
+    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
+    moved = moved || dx * dx + dy * dy > lim2;
   }
+  if (moved) return true;
   for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
     const double dx = s.flat_walls[w].point[0] - ref_walls_[2 * w], dy = s.flat_walls[w].point[1] - ref_walls_[2 * w + 1];
     if (dx * dx + dy * dy > lim2) return true;
@@ -74,12 +79,7 @@ void VerletCollider::sort_particles(Scene& s) {
   const auto& c2 = C.col(s.c.id2);
   const auto& csx = C.col(s.c.shift_x);
   const auto& csy = C.col(s.c.shift_y);
-  std::vector<std::int32_t> order(C.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::int32_t>(k);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return Pair{c1[a], c2[a], csx[a], csy[a]} < Pair{c1[b], c2[b], csx[b], csy[b]};
-  });
-  C.permute(order);
+  C.permute(order_by_pair(C.size(), s.size(), [&](std::size_t k) { return Pair{c1[k], c2[k], csx[k], csy[k]}; }));
 }
 
 void VerletCollider::rebuild(Scene& s) {

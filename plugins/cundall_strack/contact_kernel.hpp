@@ -5,6 +5,7 @@
 //   - disk-disk and disk-flat-wall geometry with YADE's relative velocity,
 //   - the shear-force rotation with the contact frame,
 //   - the stiffness rule and its parameters,
+//   - the loop over contacts in fixed blocks, with the energies summed per block,
 //   - the per-particle force reduction in a fixed order (thread-count independent),
 //   - the critical-timestep estimate from the contact stiffnesses.
 // plugins/cundall_strack/cundall_strack.cpp and plugins/rate_state/rate_state.cpp
@@ -69,7 +70,7 @@ struct Stiffness {
 struct Columns {
   ColumnId<std::int32_t> real, sliding;
   ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
-  ColumnId<double> fx, fy, t1, t2, diss_f, diss_v, onset;  // scratch, per step
+  ColumnId<double> fx, fy, t1, t2;                         // scratch, per step
 
   void add(Table& C) {
     auto i32 = [&](const char* n, const char* doc) { return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true}); };
@@ -90,9 +91,6 @@ struct Columns {
     fy = real_col("f_y", "N", "contact force on particle 1, y (scratch)", false);
     t1 = real_col("torque1", "N m", "torque on particle 1 (scratch)", false);
     t2 = real_col("torque2", "N m", "torque on particle 2 (scratch)", false);
-    diss_f = real_col("dissipation_friction", "J", "frictional dissipation this step (scratch)", false);
-    diss_v = real_col("dissipation_viscous", "J", "viscous dissipation this step (scratch)", false);
-    onset = real_col("onset_energy", "J", "elastic energy a contact had when it formed this step (scratch)", false);
   }
 };
 
@@ -100,7 +98,7 @@ struct Columns {
 struct ColumnPointers {
   const std::int32_t *id1, *id2, *shx, *shy;
   std::int32_t *real, *sliding;
-  double *nx, *ny, *fn, *fsx, *fsy, *kn, *ks, *slip, *fx, *fy, *t1, *t2, *diss_f, *diss_v, *onset;
+  double *nx, *ny, *fn, *fsx, *fsy, *kn, *ks, *slip, *fx, *fy, *t1, *t2;
   ColumnPointers(Scene& s, const Columns& c)
       : id1(s.contacts.col(s.c.id1).data()),
         id2(s.contacts.col(s.c.id2).data()),
@@ -119,14 +117,45 @@ struct ColumnPointers {
         fx(s.contacts.col(c.fx).data()),
         fy(s.contacts.col(c.fy).data()),
         t1(s.contacts.col(c.t1).data()),
-        t2(s.contacts.col(c.t2).data()),
-        diss_f(s.contacts.col(c.diss_f).data()),
-        diss_v(s.contacts.col(c.diss_v).data()),
-        onset(s.contacts.col(c.onset).data()) {}
+        t2(s.contacts.col(c.t2).data()) {}
 };
 
 // Marks a pair whose contact opened this step; erase_opened() then resets it.
 inline constexpr std::int32_t kOpened = -1;
+
+// This step's energies, summed over contacts (J).
+struct EnergySums {
+  double friction = 0.0;  // slip times the shear force after it
+  double viscous = 0.0;   // the normal dashpot's dissipation
+  double onset = 0.0;     // ½ kn δ² of the contacts that formed this step
+};
+
+// Calls body(k, sums) for every contact k in [0, m): the contacts in fixed
+// blocks of kContactBlock rows, the blocks in parallel, each block's energies
+// summed in row order and the block sums added in block order, so the sums
+// have the same bits for any number of threads. The energies never go
+// through per-contact columns (memory traffic the loop does not need).
+inline constexpr std::size_t kContactBlock = 512;
+template <class Body>
+EnergySums for_each_contact(std::size_t m, std::vector<EnergySums>& partial, Body&& body) {
+  const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
+  partial.assign(blocks, EnergySums{});
+  EnergySums* part = partial.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    EnergySums e;
+    const std::size_t hi = std::min(m, (b + 1) * kContactBlock);
+    for (std::size_t k = b * kContactBlock; k < hi; ++k) body(k, e);
+    part[b] = e;
+  }
+  EnergySums total;
+  for (const EnergySums& e : partial) {
+    total.friction += e.friction;
+    total.viscous += e.viscous;
+    total.onset += e.onset;
+  }
+  return total;
+}
 
 // The energy quantities every law publishes (`<label>.friction_dissipation`,
 // `.viscous_dissipation`, `.onset_work`) and the `contact_law.kn_typical` the
@@ -156,8 +185,8 @@ struct EnergyQuantities {
     for (double ri : r) rsum += ri;
     s.quantities[q_kn].value = k.self(r.empty() ? 0.0 : rsum / static_cast<double>(r.size()));
   }
-  // Adds this step's per-contact energies, summed in a fixed order.
-  void add(Scene& s, const ColumnPointers& c, std::size_t m, bool viscous_on) const;
+  // Adds this step's energies (for_each_contact's sums) and the flat walls' work.
+  void add(Scene& s, const EnergySums& e) const;
 };
 
 // Columns reset when a contact opens: everything but the pair and its image,
@@ -209,7 +238,6 @@ struct Geometry {
   double arm1, arm2;  // torque arms r - δ/2 (arm2 = 0 for a wall)
   double vrx, vry;    // YADE's relative velocity at the contact
   double vn_plain;    // (v2 - v1)·n, for viscous damping
-  double mstar;       // reduced mass (a blocked particle counts as infinitely heavy)
   double r2;          // radius of 2 (0 for a wall)
   bool wall;
 };
@@ -241,9 +269,6 @@ inline Touch geometry(const ParticleView& P, std::int32_t i, std::int32_t j, std
     g.vrx = alpha * (P.vx[j] - P.vx[i]) + rw * g.ny;
     g.vry = alpha * (P.vy[j] - P.vy[i]) - rw * g.nx;
     g.vn_plain = (P.vx[j] - P.vx[i]) * g.nx + (P.vy[j] - P.vy[i]) * g.ny;
-    const bool free1 = (P.dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y);
-    const bool free2 = (P.dofs[j] & (dof::x | dof::y)) != (dof::x | dof::y);
-    g.mstar = free1 && free2 ? P.m[i] * P.m[j] / (P.m[i] + P.m[j]) : (free1 ? P.m[i] : P.m[j]);
     return Touch::Contact;
   }
   const FlatWall& W = P.walls[-j - 1];
@@ -260,8 +285,17 @@ inline Touch geometry(const ParticleView& P, std::int32_t i, std::int32_t j, std
   g.vrx = (W.velocity[0] - P.vx[i]) + rw * g.ny;
   g.vry = (W.velocity[1] - P.vy[i]) - rw * g.nx;
   g.vn_plain = (W.velocity[0] - P.vx[i]) * g.nx + (W.velocity[1] - P.vy[i]) * g.ny;
-  g.mstar = P.m[i];
   return Touch::Contact;
+}
+
+// The reduced mass of a pair (a particle with blocked x and y counts as
+// infinitely heavy; a flat wall too), for the viscous dashpot only: a
+// division the undamped law does not pay.
+inline double reduced_mass(const ParticleView& P, std::int32_t i, std::int32_t j) {
+  if (j < 0) return P.m[i];
+  const bool free1 = (P.dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y);
+  const bool free2 = (P.dofs[j] & (dof::x | dof::y)) != (dof::x | dof::y);
+  return free1 && free2 ? P.m[i] * P.m[j] / (P.m[i] + P.m[j]) : (free1 ? P.m[i] : P.m[j]);
 }
 
 // YADE's first-order rotation of the shear force with the contact frame,
@@ -283,15 +317,16 @@ inline void forces(const Geometry& g, double fn, double fsx, double fsy, double&
 
 // For a pair that touches this step: a new contact gets its stiffness (fixed
 // for its life, YADE's Ip2 runs once), no shear force yet, and its onset
-// energy recorded, and the rotation is 0; an existing contact returns
+// energy counted, and the rotation is 0; an existing contact returns
 // o = n_old × n, the sine of its normal's rotation since the last step.
-inline double form_or_rotate(const ColumnPointers& c, std::size_t k, const Geometry& g, const Stiffness& K, double r1) {
+inline double form_or_rotate(const ColumnPointers& c, std::size_t k, const Geometry& g, const Stiffness& K, double r1,
+                             EnergySums& e) {
   if (!c.real[k]) {
     c.real[k] = 1;
     c.kn[k] = K.normal(r1, g.r2, g.wall);
     c.ks[k] = K.ks_ratio * c.kn[k];
     c.fsx[k] = c.fsy[k] = 0.0;
-    c.onset[k] = 0.5 * c.kn[k] * g.delta * g.delta;
+    e.onset += 0.5 * c.kn[k] * g.delta * g.delta;
     return 0.0;
   }
   return c.nx[k] * g.ny - c.ny[k] * g.nx;
@@ -302,15 +337,15 @@ inline double form_or_rotate(const ColumnPointers& c, std::size_t k, const Geome
 // forms or rotates one that touches. Returns false when the pair is not in
 // contact this step; otherwise `o` is the normal's rotation (form_or_rotate).
 inline bool begin_contact(const ColumnPointers& c, std::size_t k, const ParticleView& P, const Stiffness& K, Geometry& g,
-                          double& o) {
-  c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = c.diss_f[k] = c.diss_v[k] = c.onset[k] = 0.0;
+                          double& o, EnergySums& e) {
+  c.fx[k] = c.fy[k] = c.t1[k] = c.t2[k] = 0.0;
   const Touch t = geometry(P, c.id1[k], c.id2[k], c.shx[k], c.shy[k], c.real[k] != 0, g);
   if (t == Touch::None) return false;
   if (t == Touch::Erase) {
     c.real[k] = kOpened;
     return false;
   }
-  o = form_or_rotate(c, k, g, K, P.r[c.id1[k]]);
+  o = form_or_rotate(c, k, g, K, P.r[c.id1[k]], e);
   return true;
 }
 
@@ -455,10 +490,10 @@ inline double critical_timestep(const Scene& s, const Columns& c, const Stiffnes
   return dt;
 }
 
-inline void EnergyQuantities::add(Scene& s, const ColumnPointers& c, std::size_t m, bool viscous_on) const {
-  s.quantities[friction].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_f[k]; });
-  if (viscous_on) s.quantities[viscous].value += fixed_order_sum(m, [&](std::size_t k) { return c.diss_v[k]; });
-  s.quantities[onset].value += fixed_order_sum(m, [&](std::size_t k) { return c.onset[k]; });
+inline void EnergyQuantities::add(Scene& s, const EnergySums& e) const {
+  s.quantities[friction].value += e.friction;
+  s.quantities[viscous].value += e.viscous;
+  s.quantities[onset].value += e.onset;
   // Flat walls move with their imposed velocity this step (newton moves them).
   for (std::size_t w = 0; w < wall_fx.size(); ++w) {
     const FlatWall& W = s.flat_walls[w];

@@ -58,11 +58,10 @@ void CundallStrack::step(Scene& s) {
   const double mu_c = mu_;
   const bool yade_tan = yade_tan_;
 
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < m; ++k) {
+  const contact::EnergySums e = contact::for_each_contact(m, energy_blocks_, [&](std::size_t k, contact::EnergySums& es) {
     contact::Geometry g;
     double o;
-    if (!contact::begin_contact(c, k, P, K, g, o)) continue;
+    if (!contact::begin_contact(c, k, P, K, g, o, es)) return;
     const double kn = c.kn[k], ks = c.ks[k];
     double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
@@ -74,32 +73,35 @@ void CundallStrack::step(Scene& s) {
       // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
       // may turn slightly attractive as the contact opens, which is what
       // makes the restitution coefficient come out as specified.
-      const double cn = 2.0 * K.beta * std::sqrt(g.mstar * kn);
-      c.diss_v[k] = cn * g.vn_plain * g.vn_plain * dt;
+      const double cn = 2.0 * K.beta * std::sqrt(contact::reduced_mass(P, c.id1[k], c.id2[k]) * kn);
+      es.viscous += cn * g.vn_plain * g.vn_plain * dt;
       fn -= cn * g.vn_plain;
     }
     const double fn_pos = std::max(fn, 0.0);
     const double mu = mu_col ? mu_col[k] : mu_c;
     const double tanphi = yade_tan ? std::tan(std::atan(mu)) : mu;
     const double cap_static = fn_pos * tanphi + (coh_col ? coh_col[k] : 0.0);
-    const double trial = std::sqrt(sx * sx + sy * sy);
+    // Compared squared, as YADE does: the square root only for a contact
+    // that slides (most do not).
+    const double trial2 = sx * sx + sy * sy;
     double cap = cap_static;
     bool slides;
     if (mu_slide_col) {
       // Static/dynamic: slip starts above the static cap and continues at the
       // dynamic one (no cohesion while sliding) until the contact sticks.
       const bool was_sliding = c.sliding[k] != 0;
-      if (was_sliding || trial > cap_static) {
+      if (was_sliding || trial2 > cap_static * cap_static) {
         cap = fn_pos * mu_slide_col[k];
-        slides = trial > cap;
+        slides = trial2 > cap * cap;
       } else {
         slides = false;
       }
     } else {
-      slides = trial > cap_static;
+      slides = trial2 > cap_static * cap_static;
     }
     double slip = 0.0;
     if (slides) {
+      const double trial = std::sqrt(trial2);
       const double ratio = cap / trial;
       sx *= ratio;
       sy *= ratio;
@@ -108,18 +110,19 @@ void CundallStrack::step(Scene& s) {
       // wall work F_n·Δx of the energy bookkeeping (docs/formulation.md §8).
       // A finite drop of strength (static to dynamic) releases ½ (T - cap)²/ks
       // more, which the balance then shows as residual.
-      c.diss_f[k] = slip * cap;
+      es.friction += slip * cap;
       c.sliding[k] = 1;
     } else {
       // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
-      c.sliding[k] = cap > 0.0 && trial >= (1.0 - 1e-6) * cap && !mu_slide_col;
+      constexpr double at_cap = (1.0 - 1e-6) * (1.0 - 1e-6);
+      c.sliding[k] = cap > 0.0 && trial2 >= at_cap * cap * cap && !mu_slide_col;
     }
     contact::store(c, k, g, fn, sx, sy, slip);
-  }
+  });
 
   contact::erase_opened(C, c.real, history_columns_);
   reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
-  energy_.add(s, c, m, K.beta > 0.0);
+  energy_.add(s, e);
 }
 
 void CundallStrack::report(const Scene&, Report& r) const {

@@ -98,11 +98,10 @@ void RateStateContacts::step(Scene& s) {
   const contact::Stiffness K = k_;
   const rsf::Law law = law_;
 
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < m; ++k) {
+  const contact::EnergySums e = contact::for_each_contact(m, energy_blocks_, [&](std::size_t k, contact::EnergySums& es) {
     contact::Geometry g;
     double o;
-    if (!contact::begin_contact(c, k, P, K, g, o)) continue;
+    if (!contact::begin_contact(c, k, P, K, g, o, es)) return;
     const double kn = c.kn[k], ks = c.ks[k];
     double sx = c.fsx[k], sy = c.fsy[k];
     contact::rotate_shear(sx, sy, o);
@@ -113,8 +112,8 @@ void RateStateContacts::step(Scene& s) {
     sy -= ks * duy;
     double fn = kn * g.delta;
     if (K.beta > 0.0) {
-      const double cn = 2.0 * K.beta * std::sqrt(g.mstar * kn);
-      c.diss_v[k] = cn * g.vn_plain * g.vn_plain * dt;
+      const double cn = 2.0 * K.beta * std::sqrt(contact::reduced_mass(P, c.id1[k], c.id2[k]) * kn);
+      es.viscous += cn * g.vn_plain * g.vn_plain * dt;
       fn -= cn * g.vn_plain;
     }
     const double trial = std::sqrt(sx * sx + sy * sy);
@@ -128,15 +127,15 @@ void RateStateContacts::step(Scene& s) {
     rate[k] = v;
     cmu[k] = fn > 0.0 ? f_new / fn : 0.0;
     const double slip = v * dt;
-    c.diss_f[k] = slip * f_new;  // as cundall_strack: slip times the force after it
+    es.friction += slip * f_new;  // as cundall_strack: slip times the force after it
     // "Sliding": most of this step's tangential motion was slip.
     const double du = std::sqrt(dux * dux + duy * duy);
     c.sliding[k] = du > 0.0 && slip >= 0.5 * du;
     contact::store(c, k, g, fn, sx, sy, slip);
-  }
+  });
   contact::erase_opened(C, c.real, history_columns_);
   reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
-  energy_.add(s, c, m, K.beta > 0.0);
+  energy_.add(s, e);
 }
 
 void RateStateContacts::report(const Scene&, Report& r) const {

@@ -42,6 +42,7 @@ class RateStateContacts final : public Engine {
   ColumnId<double> theta_, rate_, mu_;
   std::vector<std::size_t> history_columns_;
   contact::ForceReduction reduction_;
+  std::vector<contact::EnergySums> energy_blocks_;  // for_each_contact's per-block sums
   contact::EnergyQuantities energy_;
 };
 

@@ -16,7 +16,9 @@ namespace gouge {
 // Bump when anything a plugin sees changes layout or meaning: this struct,
 // Scene, Table, Params, the component interfaces.
 // 2: ColumnSpec gained `initial`. 3: Generator gained report().
-inline constexpr std::uint32_t kPluginAbiVersion = 3;
+// 4: Scene gained particles_generation and the `uid` column; rows may be
+//    re-sorted (Table::permute).
+inline constexpr std::uint32_t kPluginAbiVersion = 4;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x

@@ -9,7 +9,7 @@
 
 namespace gouge {
 
-inline constexpr std::size_t kSumBlock = 4096;
+inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
 
 // Σ f(i) for i in [0, n), deterministic for any thread count.
 template <class F>
