@@ -1,4 +1,6 @@
 // gouge: run, check and describe 2D DEM scenes. See `gouge --help`.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +32,12 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Arrays above 256 KiB (the particle and contact columns, the collider's
+  // scratch at a rebuild) come from mmap and go back to the system when
+  // freed. glibc would otherwise raise this threshold after the first large
+  // free and keep every rebuild's freed scratch resident.
+  mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+
   using namespace gouge::cli;
   Args a;
   if (argc < 2) usage_error("no command given");

@@ -83,16 +83,34 @@ void Table::compact(const std::vector<std::uint8_t>& keep) {
   resize(out);
 }
 
+
 void Table::permute(const std::vector<std::int32_t>& order) {
   if (order.size() != size_) throw Error("internal: permutation size mismatch on " + name_);
   for (auto& d : data_)
     std::visit(
         [&](auto& v) {
-          std::remove_reference_t<decltype(v)> out(v.size());
+          using V = std::remove_reference_t<decltype(v)>;
+          V& out = spare_.of<V>();
+          out.resize(v.size());
           for (std::size_t i = 0; i < size_; ++i) out[i] = v[static_cast<std::size_t>(order[i])];
           v.swap(out);
         },
         d);
+}
+
+void Table::remap(const std::vector<std::int64_t>& from) {
+  for (std::size_t c = 0; c < data_.size(); ++c)
+    std::visit(
+        [&](auto& v) {
+          using V = std::remove_reference_t<decltype(v)>;
+          const auto init = static_cast<typename V::value_type>(specs_[c].initial);
+          V& out = spare_.of<V>();
+          out.resize(from.size());
+          for (std::size_t j = 0; j < from.size(); ++j) out[j] = from[j] >= 0 ? v[static_cast<std::size_t>(from[j])] : init;
+          v.swap(out);
+        },
+        data_[c]);
+  size_ = from.size();
 }
 
 std::size_t Table::bytes_per_row() const {

@@ -12,11 +12,10 @@ namespace {
 
 // Particles whose x, y and rotation are all blocked move only as they are
 // told (wall disks): two of them never need a contact (YADE's mayCollide).
-std::vector<char> kinematic_flags(const Scene& s) {
+void kinematic_flags(const Scene& s, std::vector<char>& k) {
   const auto& d = s.particles.col(s.p.dofs);
-  std::vector<char> k(d.size());
+  k.resize(d.size());
   for (std::size_t i = 0; i < d.size(); ++i) k[i] = (d[i] & (dof::x | dof::y | dof::rz)) == (dof::x | dof::y | dof::rz);
-  return k;
 }
 
 struct Axis {
@@ -103,15 +102,23 @@ std::vector<std::int32_t> spatial_order(const Scene& s, double skin) {
 }
 
 std::vector<Pair> find_pairs(const Scene& s, double skin) {
+  PairSearchScratch scratch;
+  std::vector<Pair> pairs;
+  find_pairs(s, skin, scratch, pairs);
+  return pairs;
+}
+
+void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<Pair>& pairs) {
   const auto& P = s.particles;
   const std::size_t n = P.size();
   const auto& x = P.col(s.p.x);
   const auto& y = P.col(s.p.y);
   const auto& r = P.col(s.p.radius);
   const auto& uid = P.col(s.p.uid);
-  std::vector<Pair> pairs;
-  if (n == 0) return pairs;
-  const std::vector<char> kinematic = kinematic_flags(s);
+  pairs.clear();
+  if (n == 0) return;
+  kinematic_flags(s, ws.kinematic);
+  const std::vector<char>& kinematic = ws.kinematic;
   const double rmax = *std::max_element(r.begin(), r.end());
   const double h = 2.0 * rmax + skin;
   for (int ax = 0; ax < 2; ++ax)
@@ -123,10 +130,19 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
 
   // Bin particles: counting sort into cells (CSR).
-  std::vector<int> cx(n), cy(n);
-  std::vector<std::int32_t> kx(n), ky(n);
+  auto& cx = ws.cx;
+  auto& cy = ws.cy;
+  auto& kx = ws.kx;
+  auto& ky = ws.ky;
+  auto& start = ws.start;
+  auto& items = ws.items;
+  cx.resize(n);
+  cy.resize(n);
+  kx.resize(n);
+  ky.resize(n);
+  items.resize(n);
   const std::size_t ncell = static_cast<std::size_t>(X.cells) * static_cast<std::size_t>(Y.cells);
-  std::vector<std::int32_t> start(ncell + 1, 0), items(n);
+  start.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     locate(X, x[i], cx[i], kx[i]);
     locate(Y, y[i], cy[i], ky[i]);
@@ -134,7 +150,8 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   }
   for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
   {
-    std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+    auto& fill = ws.fill;
+    fill.assign(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n; ++i) items[fill[static_cast<std::size_t>(cy[i]) * X.cells + cx[i]]++] = static_cast<std::int32_t>(i);
   }
 
@@ -144,10 +161,14 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   // images, which are different pairs.
   // In parallel, each thread listing into its own vector: the lists are
   // sorted afterwards, so the result does not depend on the thread count.
-  std::vector<std::vector<Pair>> local(static_cast<std::size_t>(omp_get_max_threads()));
+  auto& local = ws.local;
+  local.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
   std::vector<Pair>& found = local[static_cast<std::size_t>(omp_get_thread_num())];
+  found.clear();
+  // A dense 2D packing lists ~2.5 pairs per disk: reserve, do not regrow.
+  found.reserve(3 * n / local.size() + 16);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (int dy = -1; dy <= 1; ++dy) {
@@ -186,14 +207,14 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
     }
   }
   }
-  std::vector<Pair> listed;
+  auto& listed = ws.listed;
+  listed.clear();
   for (const auto& l : local) listed.insert(listed.end(), l.begin(), l.end());
-  const std::vector<std::int32_t> order = order_by_pair(listed.size(), n, [&](std::size_t k) { return listed[k]; });
+  order_by_pair(listed.size(), n, [&](std::size_t k) { return listed[k]; }, ws.order, ws.start, ws.fill);
   pairs.resize(listed.size());
-  for (std::size_t k = 0; k < order.size(); ++k) pairs[k] = listed[static_cast<std::size_t>(order[k])];
+  for (std::size_t k = 0; k < ws.order.size(); ++k) pairs[k] = listed[static_cast<std::size_t>(ws.order[k])];
   // With 1 or 2 cells on a periodic axis the same image can be reached twice.
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
 }
 
 std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
@@ -205,7 +226,8 @@ std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
   const auto& uid = P.col(s.p.uid);
   std::vector<Pair> pairs;
-  const std::vector<char> kinematic = kinematic_flags(s);
+  std::vector<char> kinematic;
+  kinematic_flags(s, kinematic);
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j) {
       if (kinematic[i] && kinematic[j]) continue;

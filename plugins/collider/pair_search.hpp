@@ -25,21 +25,35 @@ struct Pair {
   bool operator==(const Pair& o) const = default;
 };
 
+// The search's working arrays, kept by the collider from one rebuild to the
+// next: at a million disks, fresh arrays cost more in page faults and
+// zero-filling than the search itself.
+struct PairSearchScratch {
+  std::vector<int> cx, cy;
+  std::vector<std::int32_t> kx, ky, start, fill, items, order;
+  std::vector<char> kinematic;
+  std::vector<std::vector<Pair>> local;  // per thread
+  std::vector<Pair> listed;
+};
+
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
 // `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy),
 // except pairs of two kinematic particles (x, y and rotation all blocked).
-// O(N) for a bounded radius ratio.
-std::vector<Pair> find_pairs(const Scene& s, double skin);
+// O(N) for a bounded radius ratio. Written into `pairs`.
+void find_pairs(const Scene& s, double skin, PairSearchScratch& scratch, std::vector<Pair>& pairs);
+std::vector<Pair> find_pairs(const Scene& s, double skin);  // with a scratch of its own
 
 // The order of rows 0..m-1 that sorts their keys key(k) (a Pair) ascending,
 // for keys whose id1 is a particle row below n: a counting sort by id1, then
 // insertion sort within each particle's few pairs. O(m + n).
 template <class KeyAt>
-std::vector<std::int32_t> order_by_pair(std::size_t m, std::size_t n, KeyAt key) {
-  std::vector<std::int32_t> start(n + 1, 0), order(m);
+void order_by_pair(std::size_t m, std::size_t n, KeyAt key, std::vector<std::int32_t>& order,
+                   std::vector<std::int32_t>& start, std::vector<std::int32_t>& fill) {
+  start.assign(n + 1, 0);
+  order.resize(m);
   for (std::size_t k = 0; k < m; ++k) ++start[static_cast<std::size_t>(key(k).id1) + 1];
   for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+  fill.assign(start.begin(), start.end() - 1);
   for (std::size_t k = 0; k < m; ++k) order[static_cast<std::size_t>(fill[static_cast<std::size_t>(key(k).id1)]++)] = static_cast<std::int32_t>(k);
   for (std::size_t i = 0; i < n; ++i)
     for (std::int32_t a = start[i] + 1; a < start[i + 1]; ++a) {
@@ -52,7 +66,6 @@ std::vector<std::int32_t> order_by_pair(std::size_t m, std::size_t n, KeyAt key)
       }
       order[b + 1] = v;
     }
-  return order;
 }
 
 // A spatial order of the particles: the rows sorted by the Morton (Z-order)

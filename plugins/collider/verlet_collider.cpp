@@ -18,7 +18,7 @@ const ParamList& VerletCollider::params() {
       Param::integer("sort_every",
                      "re-sort the particle rows in space every this many rebuilds (0: never; the rows then stay in "
                      "the order the scene built them, as YADE's bodies do)")
-          .def("1")
+          .def("10")
           .at_least(0),
   };
   return p;
@@ -79,13 +79,15 @@ void VerletCollider::sort_particles(Scene& s) {
   const auto& c2 = C.col(s.c.id2);
   const auto& csx = C.col(s.c.shift_x);
   const auto& csy = C.col(s.c.shift_y);
-  C.permute(order_by_pair(C.size(), s.size(), [&](std::size_t k) { return Pair{c1[k], c2[k], csx[k], csy[k]}; }));
+  order_by_pair(C.size(), s.size(), [&](std::size_t k) { return Pair{c1[k], c2[k], csx[k], csy[k]}; }, order_, start_, fill_);
+  C.permute(order_);
 }
 
 void VerletCollider::rebuild(Scene& s) {
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_particles(s);
   ++rebuilds_;
-  std::vector<Pair> pairs = find_pairs(s, skin_);
+  find_pairs(s, skin_, scratch_, pairs_);
+  const std::vector<Pair>& pairs = pairs_;
   Table& C = s.contacts;
   const std::size_t old_n = C.size();
   const auto& o1 = C.col(s.c.id1);
@@ -93,38 +95,25 @@ void VerletCollider::rebuild(Scene& s) {
   const auto& osx = C.col(s.c.shift_x);
   const auto& osy = C.col(s.c.shift_y);
   // Both lists are sorted by key: merge to find where each new pair was.
-  std::vector<std::int64_t> from(pairs.size(), -1);
+  std::vector<std::int64_t>& from = from_;
+  from.assign(pairs.size(), -1);
   std::size_t k = 0;
   for (std::size_t j = 0; j < pairs.size(); ++j) {
     const Pair& p = pairs[j];
     while (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} < p) ++k;
     if (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p) from[j] = static_cast<std::int64_t>(k);
   }
-  Table fresh = C;  // same columns, in the same order, so ColumnIds stay valid
-  fresh.resize(pairs.size());
-  for (std::size_t c = 0; c < C.column_count(); ++c) {
-    const double init = C.spec(c).initial;
-    std::visit(
-        [&](auto& dst) {
-          using V = std::decay_t<decltype(dst)>;
-          const V& src = std::get<V>(C.storage(c));
-          const auto fresh_value = static_cast<typename V::value_type>(init);
-          for (std::size_t j = 0; j < pairs.size(); ++j)
-            dst[j] = from[j] >= 0 ? src[static_cast<std::size_t>(from[j])] : fresh_value;
-        },
-        fresh.storage(c));
-  }
-  auto& n1 = fresh.col(s.c.id1);
-  auto& n2 = fresh.col(s.c.id2);
-  auto& nsx = fresh.col(s.c.shift_x);
-  auto& nsy = fresh.col(s.c.shift_y);
+  C.remap(from);  // carries every column, plugin history included, to the new rows
+  auto& n1 = C.col(s.c.id1);
+  auto& n2 = C.col(s.c.id2);
+  auto& nsx = C.col(s.c.shift_x);
+  auto& nsy = C.col(s.c.shift_y);
   for (std::size_t j = 0; j < pairs.size(); ++j) {
     n1[j] = pairs[j].id1;
     n2[j] = pairs[j].id2;
     nsx[j] = pairs[j].sx;
     nsy[j] = pairs[j].sy;
   }
-  C = std::move(fresh);
   ++s.contacts_generation;
   ref_x_ = s.particles.col(s.p.x);
   ref_y_ = s.particles.col(s.p.y);

@@ -34,8 +34,13 @@ class VerletCollider final : public Engine {
   bool needs_rebuild(const Scene& s) const;
   void sort_particles(Scene& s);
   double skin_ = 0.0, skin_factor_ = 0.5;
-  std::int64_t sort_every_ = 1, rebuilds_ = 0;
+  std::int64_t sort_every_ = 10, rebuilds_ = 0;
   std::vector<double> ref_x_, ref_y_, ref_walls_;
+  // Reused from one rebuild to the next (see PairSearchScratch).
+  PairSearchScratch scratch_;
+  std::vector<Pair> pairs_;
+  std::vector<std::int64_t> from_;
+  std::vector<std::int32_t> order_, start_, fill_;
   bool built_ = false;
   std::size_t rebuilds_q_ = 0;
 };

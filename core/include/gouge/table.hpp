@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -81,6 +82,10 @@ class Table {
   void compact(const std::vector<std::uint8_t>& keep);
   // Reorders every column: new row i is old row order[i] (a permutation).
   void permute(const std::vector<std::int32_t>& order);
+  // Replaces the rows: new row j is old row from[j], or a row of initial
+  // values where from[j] < 0. One column at a time, so the extra memory is
+  // one column, not a copy of the table.
+  void remap(const std::vector<std::int64_t>& from);
 
   std::size_t column_count() const { return specs_.size(); }
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }
@@ -100,6 +105,25 @@ class Table {
   std::vector<ColumnSpec> specs_;
   std::vector<Storage> data_;
   std::size_t size_ = 0;
+  // One spare column per type for permute() and remap(), kept between calls:
+  // fresh memory costs page faults, which dominate a reorder at a million
+  // rows. Not part of the table's value: copies start without one.
+  struct Spares {
+    std::vector<double> d;
+    std::vector<std::int32_t> i32;
+    std::vector<std::int64_t> i64;
+    Spares() = default;
+    Spares(const Spares&) {}
+    Spares& operator=(const Spares&) { return *this; }
+    Spares(Spares&&) noexcept = default;
+    Spares& operator=(Spares&&) noexcept = default;
+    template <class V>
+    V& of() {
+      if constexpr (std::is_same_v<V, std::vector<double>>) return d;
+      else if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) return i32;
+      else return i64;
+    }
+  } spare_;
 };
 
 template <class T>
