@@ -14,6 +14,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib
   yade    # the cross-check code (validation/yade/, and its CI subset)
+  lammps openmpi-bin   # the benchmark's second reference code (validation/bench/)
 )
 missing=()
 for p in "${packages[@]}"; do
