@@ -16,7 +16,9 @@
 namespace gouge {
 
 // 2: flat walls, engine wall seconds, the stop request, SI scene state.
-inline constexpr std::int64_t kCheckpointVersion = 2;
+// 3: particles carry `uid` and may be stored in any row order (the
+//    collider's spatial sort); the contact energy scratch columns are gone.
+inline constexpr std::int64_t kCheckpointVersion = 3;
 
 // Named arrays an engine saves for an exact restart.
 class StateStore {
