@@ -51,6 +51,10 @@ add_test(NAME shear_layer_free_rolling
 gouge_test(test_contact_memory)
 gouge_test(test_rate_state)
 
+# The benchmark harness end to end at 1e3 disks, gouge, YADE and LAMMPS (issue P6).
+add_test(NAME bench_smoke
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+
 # CI subset of the YADE cross-check (issue P5).
 add_test(NAME yade_parity
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/yade_parity_selftest.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")

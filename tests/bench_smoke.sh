@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The benchmark harness end to end, small: a ~1e3-disk layer cut from a
+# briefly sheared 2000-disk layer, stepped 200 timed steps by gouge, YADE and
+# LAMMPS with 1 and 2 threads, once each. The table must have a row per code
+# and thread count and the ratios against both codes. This checks the
+# pipeline (the packing cut, gouge's resumed timing run, the YADE and LAMMPS
+# translators, the summary), not speed: timings belong to
+# validation/bench/run.sh on a quiet machine (docs/performance.md).
+#   bench_smoke.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1
+build=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$build/bin/gouge" run "$src/validation/yade/layers/layer.yaml" --quiet -o "$tmp/source.h5" \
+  --set engines.newton.rolling=1 --set "engines.wall.program=[{velocity: 0.1 um/s, strain: 0.01}]"
+GOUGE_BUILD_DIR="$build" /usr/bin/python3 "$src/validation/bench/bench.py" --sizes 1e3 --rounds 1 --threads 1,2 \
+  --work 1 --warm 50 --out "$tmp" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+status=0
+for code in gouge yade lammps; do
+  for t in 1 2; do
+    grep -Eq "^\| [0-9]+ \| $code \| $t \| [0-9.e+]+ \|" "$tmp/table.md" || { echo "bench_smoke: no row for $code, $t thread(s)"; status=1; }
+  done
+done
+for other in yade lammps; do
+  grep -Eq "gouge / $other = [0-9]" "$tmp/table.md" || { echo "bench_smoke: no gouge / $other ratio"; status=1; }
+done
+[ $status -eq 0 ] || cat "$tmp/log"
+exit $status
