@@ -156,9 +156,16 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
   }
 
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
-  // Full 3x3 stencil, keeping each pair once (from its lower id). On a periodic
-  // axis with fewer than 3 cells, the same cell is reached through different
-  // images, which are different pairs.
+  // A half stencil when every periodic axis has at least 3 cells: the disk's
+  // own cell (pairs from the lower row) and the four forward neighbours, so
+  // each pair of cells is searched once. With 1 or 2 cells along a periodic
+  // axis several offsets reach the same cell through different images (which
+  // are different pairs): then the full 3x3 stencil, from the lower row.
+  constexpr int kHalf[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  constexpr int kFull[9][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const bool half = (!X.periodic || X.cells >= 3) && (!Y.periodic || Y.cells >= 3);
+  const int (*stencil)[2] = half ? kHalf : kFull;
+  const int stencil_size = half ? 5 : 9;
   // In parallel, each thread listing into its own vector: the lists are
   // sorted afterwards, so the result does not depend on the thread count.
   auto& local = ws.local;
@@ -171,7 +178,8 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
   found.reserve(3 * n / local.size() + 16);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (int dy = -1; dy <= 1; ++dy) {
+    for (int t = 0; t < stencil_size; ++t) {
+      const int dx = stencil[t][0], dy = stencil[t][1];
       int ny = cy[i] + dy, oy = 0;
       if (Y.periodic) {
         oy = ny < 0 ? -1 : (ny >= Y.cells ? 1 : 0);
@@ -179,7 +187,7 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
       } else if (ny < 0 || ny >= Y.cells) {
         continue;
       }
-      for (int dx = -1; dx <= 1; ++dx) {
+      {
         int nx = cx[i] + dx, ox = 0;
         if (X.periodic) {
           ox = nx < 0 ? -1 : (nx >= X.cells ? 1 : 0);
@@ -187,10 +195,11 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
         } else if (nx < 0 || nx >= X.cells) {
           continue;
         }
+        const bool lower_row_only = !half || (dx == 0 && dy == 0);
         const std::size_t c = static_cast<std::size_t>(ny) * X.cells + nx;
         for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
           const std::int32_t j = items[k];
-          if (static_cast<std::size_t>(j) <= i) continue;
+          if (lower_row_only && static_cast<std::size_t>(j) <= i) continue;
           if (kinematic[i] && kinematic[j]) continue;
           const std::int32_t sx = X.periodic ? ox + kx[i] - kx[j] : 0;
           const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
