@@ -1,6 +1,7 @@
 #include "gouge/output.hpp"
 
 #include <chrono>
+#include <type_traits>
 #include <ctime>
 #include <filesystem>
 
@@ -175,14 +176,16 @@ void H5Output::snapshot(const Scene& scene) {
   // collider keeps the rows in: snapshots of one run line up row by row.
   const std::vector<std::int32_t> rows = scene.rows_by_uid();
   for (std::size_t i = 0; i < scene.particles.column_count(); ++i) {
-    Table::Storage st = scene.particles.storage(i);
-    if (!rows.empty())
-      std::visit(
-          [&](auto& v) {
-            const auto src = v;
-            for (std::size_t u = 0; u < rows.size(); ++u) v[u] = src[static_cast<std::size_t>(rows[u])];
-          },
-          st);
+    const Table::Storage& col = scene.particles.storage(i);
+    Table::Storage st = rows.empty() ? col
+                                     : std::visit(
+                                           [&](const auto& v) -> Table::Storage {
+                                             std::remove_cvref_t<decltype(v)> out(v.size());
+                                             for (std::size_t u = 0; u < rows.size(); ++u)
+                                               out[u] = v[static_cast<std::size_t>(rows[u])];
+                                             return out;
+                                           },
+                                           col);
     s.particles.emplace_back(scene.particles.spec(i).name, std::move(st));
     s.pspec_units.push_back(scene.particles.spec(i).unit);
   }

@@ -30,10 +30,7 @@ for seed in $SEEDS; do
             --set engines.cundall_strack.friction="$mu" --set engines.newton.rolling="$roll"
             --set "engines.wall.program=[{velocity: 0.1 um/s, strain: $STRAIN}]")
       [ -s "$out/$name.yade.h5" ] && [ -s "$out/$name.gouge.h5" ] && continue
-      build/bin/gouge run validation/yade/layers/layer.yaml --quiet -o "$out/$name.export.h5" "${sets[@]}" --set run.steps=0
-      build/bin/gouge run validation/yade/layers/layer.yaml --quiet -o "$out/$name.gouge.h5" "${sets[@]}" &
-      yade -n -x validation/yade/yade_scene.py "$out/$name.export.h5" "$out/$name.yade.h5" > "$out/$name.yade.log" 2>&1 &
-      wait
+      bash validation/yade/run_case.sh "$out" "$name" "${sets[@]}"
     done
   done
 done
