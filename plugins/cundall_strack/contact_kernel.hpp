@@ -130,22 +130,21 @@ struct EnergySums {
   double onset = 0.0;     // ½ kn δ² of the contacts that formed this step
 };
 
-// Calls body(k, sums) for every contact k in [0, m): the contacts in fixed
-// blocks of kContactBlock rows, the blocks in parallel, each block's energies
-// summed in row order and the block sums added in block order, so the sums
-// have the same bits for any number of threads. The energies never go
-// through per-contact columns (memory traffic the loop does not need).
+// Calls block(lo, hi, sums) for fixed blocks [lo, hi) of kContactBlock rows
+// covering [0, m), the blocks in parallel, each adding its energies to its
+// own sums, and adds the block sums in block order: the sums have the same
+// bits for any number of threads. The energies never go through per-contact
+// columns (memory traffic the loop does not need).
 inline constexpr std::size_t kContactBlock = 512;
-template <class Body>
-EnergySums for_each_contact(std::size_t m, std::vector<EnergySums>& partial, Body&& body) {
+template <class Block>
+EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block) {
   const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
   partial.assign(blocks, EnergySums{});
   EnergySums* part = partial.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     EnergySums e;
-    const std::size_t hi = std::min(m, (b + 1) * kContactBlock);
-    for (std::size_t k = b * kContactBlock; k < hi; ++k) body(k, e);
+    block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
     part[b] = e;
   }
   EnergySums total;
@@ -155,6 +154,15 @@ EnergySums for_each_contact(std::size_t m, std::vector<EnergySums>& partial, Bod
     total.onset += e.onset;
   }
   return total;
+}
+
+// Calls body(k, sums) for every contact k in [0, m), in for_each_block's
+// blocks, each block's energies summed in row order.
+template <class Body>
+EnergySums for_each_contact(std::size_t m, std::vector<EnergySums>& partial, Body&& body) {
+  return for_each_block(m, partial, [&](std::size_t lo, std::size_t hi, EnergySums& e) {
+    for (std::size_t k = lo; k < hi; ++k) body(k, e);
+  });
 }
 
 // The energy quantities every law publishes (`<label>.friction_dissipation`,
@@ -255,8 +263,11 @@ inline Touch geometry(const ParticleView& P, std::int32_t i, std::int32_t j, std
     const double d2 = dx * dx + dy * dy;
     if (!was_real && R * R - d2 < 0) return Touch::None;
     const double d = std::sqrt(d2);
-    g.nx = dx / d;
-    g.ny = dy / d;
+    // One division for the normal and α (YADE divides three times; the
+    // products differ from its quotients by an ulp at most).
+    const double inv_d = 1.0 / d;
+    g.nx = dx * inv_d;
+    g.ny = dy * inv_d;
     g.delta = R - d;
     if (was_real && g.delta < 0) return Touch::Erase;
     g.r2 = P.r[j];
@@ -264,7 +275,7 @@ inline Touch geometry(const ParticleView& P, std::int32_t i, std::int32_t j, std
     g.arm2 = P.r[j] - 0.5 * g.delta;
     // α (v2 - v1) + (r1 ω1 + r2 ω2)(n_y, -n_x), α = (r1 + r2)/(r1 + r2 - δ)
     // (YADE's avoidGranularRatcheting); rotational branch r, not r - δ/2.
-    const double alpha = R / d;
+    const double alpha = R * inv_d;
     const double rw = P.r[i] * P.w[i] + P.r[j] * P.w[j];
     g.vrx = alpha * (P.vx[j] - P.vx[i]) + rw * g.ny;
     g.vry = alpha * (P.vy[j] - P.vy[i]) - rw * g.nx;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contact_batch.hpp"
+#include "lanes.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
 
@@ -44,6 +46,221 @@ void CundallStrack::setup(Scene& s) {
   history_columns_ = contact::history_columns(s.contacts);
 }
 
+namespace {
+
+// Per-contact inputs that are either a column (a friction plugin's) or one
+// value for every contact, as a pointer to the batch's rows.
+struct BatchInputs {
+  const double* mu;        // friction coefficient per contact, or null: mu_value
+  double mu_value;         // (tan(atan µ) with yade_friction_angle)
+  const double* mu_slide;  // static/dynamic only
+  const double* cohesion;  // or null: none
+};
+
+// The law on L::width rows from row i of the batch (contact k0 + i):
+// branch-free, in the same operations (the same bits) as the scalar form
+// docs/formulation.md writes out, whatever the width. Young: kn from E and
+// the radii; Damped: viscous normal dashpot; StaticDynamic: slip continues
+// at mu_slide until the contact sticks.
+// What the law needs of a pair's two particles (or particle and flat wall).
+template <class L>
+struct PairInputs {
+  typename L::V dx, dy, R, r1, r2, h, wnx, wny, dvx, dvy, rw, mred;
+  typename L::M wall;
+};
+
+// From the batch's gathered arrays (scenes with flat walls).
+template <class L, bool Damped>
+inline PairInputs<L> from_batch(const contact::PairBatch& b, std::size_t i) {
+  PairInputs<L> q;
+  q.dx = L::load(b.dx + i), q.dy = L::load(b.dy + i), q.R = L::load(b.R + i);
+  q.r1 = L::load(b.r1 + i), q.r2 = L::load(b.r2 + i), q.h = L::load(b.h + i);
+  q.wnx = L::load(b.wnx + i), q.wny = L::load(b.wny + i);
+  q.dvx = L::load(b.dvx + i), q.dvy = L::load(b.dvy + i), q.rw = L::load(b.rw + i);
+  q.mred = Damped ? L::load(b.mred + i) : L::set(0.0);
+  q.wall = L::ne(L::load(b.wall + i), L::set(0.0));
+  return q;
+}
+
+// Straight from the particle columns (no flat walls: every pair is two
+// disks), in the operations of contact::geometry.
+template <class L, bool Damped>
+inline PairInputs<L> from_particles(const contact::ParticleView& P, const contact::ColumnPointers& c, std::size_t k) {
+  using V = typename L::V;
+  PairInputs<L> q;
+  const std::int32_t *p = c.id1 + k, *o = c.id2 + k;
+  const V x1 = L::gather(P.x, p), y1 = L::gather(P.y, p), x2 = L::gather(P.x, o), y2 = L::gather(P.y, o);
+  q.r1 = L::gather(P.r, p), q.r2 = L::gather(P.r, o);
+  q.dx = x2 + L::load_i32(c.shx + k) * L::set(P.Lx) - x1;
+  q.dy = y2 + L::load_i32(c.shy + k) * L::set(P.Ly) - y1;
+  q.R = q.r1 + q.r2;
+  q.dvx = L::gather(P.vx, o) - L::gather(P.vx, p);
+  q.dvy = L::gather(P.vy, o) - L::gather(P.vy, p);
+  q.rw = q.r1 * L::gather(P.w, p) + q.r2 * L::gather(P.w, o);
+  q.h = q.wnx = q.wny = L::set(0.0);
+  q.wall = L::ne(q.h, q.h);
+  if constexpr (Damped) {
+    typename L::V m;
+    L::for_lanes(m, [&](int l) { return contact::reduced_mass(P, p[l], o[l]); });
+    q.mred = m;
+  } else {
+    q.mred = L::set(0.0);
+  }
+  return q;
+}
+
+// The law on L::width rows from contact k = k0 + i: branch-free, in the
+// same operations (the same bits) as the scalar form docs/formulation.md
+// writes out, whatever the width. Young: kn from E and the radii; Damped:
+// viscous normal dashpot; StaticDynamic: slip continues at mu_slide until
+// the contact sticks.
+template <class L, bool Young, bool Damped, bool StaticDynamic>
+inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const PairInputs<L>& q,
+                     const BatchInputs& in, const contact::Stiffness& K, double dt, contact::PairBatch& b) {
+  using V = typename L::V;
+  using M = typename L::M;
+  const std::size_t k = k0 + i;
+  const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5), vdt = L::set(dt);
+  const V dx = q.dx, dy = q.dy, R = q.R, r1 = q.r1, r2 = q.r2, h = q.h, wnx = q.wnx, wny = q.wny;
+  const V dvx = q.dvx, dvy = q.dvy, rw = q.rw;
+  const M wall = q.wall;
+  const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k), fn_old = L::load(c.fn + k);
+  const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
+  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k), slip_old = L::load(c.slip + k);
+  const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
+  const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
+  const V real_old = L::load_i32(c.real + k), sliding_old = L::load_i32(c.sliding + k);
+  const M was_real = L::ne(real_old, zero);
+  // Geometry (YADE's Ig2): one division for the normal and α.
+  const V d2 = dx * dx + dy * dy;
+  const V d = L::sqrt(d2);
+  const V inv_d = one / d;
+  const V nx = L::select(wall, wnx, dx * inv_d);
+  const V ny = L::select(wall, wny, dy * inv_d);
+  const V delta = L::select(wall, R - h, R - d);
+  const V alpha = L::select(wall, one, R * inv_d);
+  // A pair becomes a contact when (r1 + r2)² - |d|² >= 0 (a wall: δ >= 0)
+  // and stops being one when δ < 0.
+  const M touching = L::ge(delta, zero);
+  const M forms = L::select_m(wall, touching, L::ge(R * R - d2, zero));
+  const M touch = L::select_m(was_real, touching, forms);
+  const M is_new = L::and_(touch, L::not_(was_real));
+  // Stiffness, fixed when the contact forms (YADE's Ip2 runs once).
+  V kn_new = L::set(K.kn);
+  if constexpr (Young) {
+    const V E2 = L::set(2.0 * K.E);
+    kn_new = L::select(wall, E2 * r1, E2 * r1 * r2 / R);
+  }
+  const V kn = L::select(is_new, kn_new, kn_old);
+  const V ks = L::select(is_new, L::set(K.ks_ratio) * kn_new, ks_old);
+  // The shear force, rotated with the contact frame (o = n_old × n), then
+  // incremented by -ks Δus from the tangential relative velocity.
+  const V o = L::select(is_new, zero, nx_old * ny - ny_old * nx);
+  const V fsx0 = L::select(is_new, zero, fsx_old), fsy0 = L::select(is_new, zero, fsy_old);
+  V sx = fsx0 - fsy0 * o, sy = fsy0 + fsx0 * o;
+  const V vrx = alpha * dvx + rw * ny;
+  const V vry = alpha * dvy - rw * nx;
+  const V vn = vrx * nx + vry * ny;
+  sx -= ks * (vrx - vn * nx) * vdt;
+  sy -= ks * (vry - vn * ny) * vdt;
+  V fn = kn * delta;
+  V visc = zero;
+  if constexpr (Damped) {
+    // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
+    // may turn slightly attractive as the contact opens, which is what makes
+    // the restitution coefficient come out as specified.
+    const V vn_plain = dvx * nx + dvy * ny;
+    const V cn = L::set(2.0 * K.beta) * L::sqrt(q.mred * kn);
+    visc = cn * vn_plain * vn_plain * vdt;
+    fn -= cn * vn_plain;
+  }
+  // Coulomb: compared squared, as YADE does.
+  const V fn_pos = L::select(L::lt(fn, zero), zero, fn);
+  const V cap_static = fn_pos * mu + coh;
+  const V trial2 = sx * sx + sy * sy;
+  const M over_static = L::gt(trial2, cap_static * cap_static);
+  V cap = cap_static;
+  M slides = over_static;
+  if constexpr (StaticDynamic) {
+    // Slip starts above the static cap and continues at the dynamic one (no
+    // cohesion while sliding) until the contact sticks.
+    const M dynamic = L::or_(L::ne(sliding_old, zero), over_static);
+    cap = L::select(dynamic, fn_pos * L::load(in.mu_slide + k), cap_static);
+    slides = L::and_(dynamic, L::gt(trial2, cap * cap));
+  }
+  const V trial = L::sqrt(trial2);
+  const V ratio = L::select(slides, cap / trial, one);
+  sx *= ratio;
+  sy *= ratio;
+  const V slip = L::select(slides, (trial - cap) / ks, zero);
+  M at_limit = slides;
+  if constexpr (!StaticDynamic) {
+    // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
+    constexpr double at_cap = (1.0 - 1e-6) * (1.0 - 1e-6);
+    at_limit = L::or_(slides, L::and_(L::gt(cap, zero), L::ge(trial2, L::set(at_cap) * cap * cap)));
+  }
+  // Energies: the onset ½ kn δ², the dashpot's, YADE's plastic slip·cap.
+  L::store(b.e_onset + i, L::select(is_new, half * kn * delta * delta, zero));
+  L::store(b.e_viscous + i, L::select(touch, visc, zero));
+  L::store(b.e_friction + i, L::select(touch, slip * cap, zero));
+  // Forces on particle 1 and the torques, zero for a pair not in contact.
+  const V fx = -fn * nx - sx, fy = -fn * ny - sy;
+  const V cross = nx * fy - ny * fx;
+  const V arm1 = r1 - half * delta, arm2 = L::select(wall, zero, r2 - half * delta);
+  L::store(c.fx + k, L::select(touch, fx, zero));
+  L::store(c.fy + k, L::select(touch, fy, zero));
+  L::store(c.t1 + k, L::select(touch, arm1 * cross, zero));
+  L::store(c.t2 + k, L::select(touch, arm2 * cross, zero));
+  // The new state; a pair not in contact keeps its (reset) state, and one
+  // that opened is marked for erase_opened.
+  L::store_i32(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
+  L::store_i32(c.sliding + k, L::select(touch, L::select(at_limit, one, zero), sliding_old));
+  L::store(c.kn + k, L::select(touch, kn, kn_old));
+  L::store(c.ks + k, L::select(touch, ks, ks_old));
+  L::store(c.nx + k, L::select(touch, nx, nx_old));
+  L::store(c.ny + k, L::select(touch, ny, ny_old));
+  L::store(c.fn + k, L::select(touch, fn, fn_old));
+  L::store(c.fsx + k, L::select(touch, sx, fsx_old));
+  L::store(c.fsy + k, L::select(touch, sy, fsy_old));
+  L::store(c.slip + k, L::select(touch, slip, slip_old));
+}
+
+// The law on the n rows of a batch: two at a time, then the odd one.
+template <bool Walls, bool Young, bool Damped, bool StaticDynamic>
+void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c, std::size_t k0, std::size_t n,
+               contact::PairBatch& b, const BatchInputs& in, const contact::Stiffness& K, double dt) {
+  using lanes::P2;
+  using lanes::S;
+  if constexpr (Walls) contact::gather(P, c, k0, n, Damped, b);
+  std::size_t i = 0;
+  for (; i + P2::width <= n; i += P2::width) {
+    const PairInputs<P2> q = Walls ? from_batch<P2, Damped>(b, i) : from_particles<P2, Damped>(P, c, k0 + i);
+    law_rows<P2, Young, Damped, StaticDynamic>(c, k0, i, q, in, K, dt, b);
+  }
+  for (; i < n; ++i) {
+    const PairInputs<S> q = Walls ? from_batch<S, Damped>(b, i) : from_particles<S, Damped>(P, c, k0 + i);
+    law_rows<S, Young, Damped, StaticDynamic>(c, k0, i, q, in, K, dt, b);
+  }
+}
+
+using LawBatch = void (*)(const contact::ParticleView&, const contact::ColumnPointers&, std::size_t, std::size_t,
+                          contact::PairBatch&, const BatchInputs&, const contact::Stiffness&, double);
+
+template <bool Walls, bool Young, bool Damped>
+LawBatch pick(bool static_dynamic) {
+  return static_dynamic ? law_batch<Walls, Young, Damped, true> : law_batch<Walls, Young, Damped, false>;
+}
+template <bool Walls>
+LawBatch pick(bool young, bool damped, bool static_dynamic) {
+  if (young) return damped ? pick<Walls, true, true>(static_dynamic) : pick<Walls, true, false>(static_dynamic);
+  return damped ? pick<Walls, false, true>(static_dynamic) : pick<Walls, false, false>(static_dynamic);
+}
+LawBatch pick(bool walls, bool young, bool damped, bool static_dynamic) {
+  return walls ? pick<true>(young, damped, static_dynamic) : pick<false>(young, damped, static_dynamic);
+}
+
+}  // namespace
+
 void CundallStrack::step(Scene& s) {
   reduction_.refresh(s);
   auto& C = s.contacts;
@@ -55,69 +272,27 @@ void CundallStrack::step(Scene& s) {
   const double* mu_slide_col = mu_slide_col_.valid() ? C.col(mu_slide_col_).data() : nullptr;
   const double* coh_col = cohesion_col_.valid() ? C.col(cohesion_col_).data() : nullptr;
   const contact::Stiffness K = k_;
-  const double mu_c = mu_;
+  const double mu_c = yade_tan_ ? std::tan(std::atan(mu_)) : mu_;
   const bool yade_tan = yade_tan_;
+  const bool damped = K.beta > 0.0;
+  const LawBatch law = pick(!s.flat_walls.empty(), K.young, damped, mu_slide_col != nullptr);
+  // µ per contact: the friction plugin's column (through tan(atan µ) for
+  // YADE's rounding, into a scratch column), or the law's constant.
+  const double* mu_rows = mu_col;
+  if (mu_col && yade_tan) {
+    mu_tan_.resize(m);
+    for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
+    mu_rows = mu_tan_.data();
+  }
+  const BatchInputs in{mu_rows, mu_c, mu_slide_col, coh_col};
 
-  const contact::EnergySums e = contact::for_each_contact(m, energy_blocks_, [&](std::size_t k, contact::EnergySums& es) {
-    contact::Geometry g;
-    double o;
-    if (!contact::begin_contact(c, k, P, K, g, o, es)) return;
-    const double kn = c.kn[k], ks = c.ks[k];
-    double sx = c.fsx[k], sy = c.fsy[k];
-    contact::rotate_shear(sx, sy, o);
-    const double vn = g.vrx * g.nx + g.vry * g.ny;
-    sx -= ks * (g.vrx - vn * g.nx) * dt;
-    sy -= ks * (g.vry - vn * g.ny) * dt;
-    double fn = kn * g.delta;
-    if (K.beta > 0.0) {
-      // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
-      // may turn slightly attractive as the contact opens, which is what
-      // makes the restitution coefficient come out as specified.
-      const double cn = 2.0 * K.beta * std::sqrt(contact::reduced_mass(P, c.id1[k], c.id2[k]) * kn);
-      es.viscous += cn * g.vn_plain * g.vn_plain * dt;
-      fn -= cn * g.vn_plain;
-    }
-    const double fn_pos = std::max(fn, 0.0);
-    const double mu = mu_col ? mu_col[k] : mu_c;
-    const double tanphi = yade_tan ? std::tan(std::atan(mu)) : mu;
-    const double cap_static = fn_pos * tanphi + (coh_col ? coh_col[k] : 0.0);
-    // Compared squared, as YADE does: the square root only for a contact
-    // that slides (most do not).
-    const double trial2 = sx * sx + sy * sy;
-    double cap = cap_static;
-    bool slides;
-    if (mu_slide_col) {
-      // Static/dynamic: slip starts above the static cap and continues at the
-      // dynamic one (no cohesion while sliding) until the contact sticks.
-      const bool was_sliding = c.sliding[k] != 0;
-      if (was_sliding || trial2 > cap_static * cap_static) {
-        cap = fn_pos * mu_slide_col[k];
-        slides = trial2 > cap * cap;
-      } else {
-        slides = false;
-      }
-    } else {
-      slides = trial2 > cap_static * cap_static;
-    }
-    double slip = 0.0;
-    if (slides) {
-      const double trial = std::sqrt(trial2);
-      const double ratio = cap / trial;
-      sx *= ratio;
-      sy *= ratio;
-      slip = (trial - cap) / ks;
-      // YADE's plastic dissipation slip·cap: the form consistent with the
-      // wall work F_n·Δx of the energy bookkeeping (docs/formulation.md §8).
-      // A finite drop of strength (static to dynamic) releases ½ (T - cap)²/ks
-      // more, which the balance then shows as residual.
-      es.friction += slip * cap;
-      c.sliding[k] = 1;
-    } else {
-      // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
-      constexpr double at_cap = (1.0 - 1e-6) * (1.0 - 1e-6);
-      c.sliding[k] = cap > 0.0 && trial2 >= at_cap * cap * cap && !mu_slide_col;
-    }
-    contact::store(c, k, g, fn, sx, sy, slip);
+  const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
+                                                                                contact::EnergySums& es) {
+    contact::PairBatch b;
+    law(P, c, k0, n, b, in, K, dt);
+    es.friction += contact::lane_sum(b.e_friction, n);
+    es.viscous += contact::lane_sum(b.e_viscous, n);
+    es.onset += contact::lane_sum(b.e_onset, n);
   });
 
   contact::erase_opened(C, c.real, history_columns_);

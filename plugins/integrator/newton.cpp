@@ -79,9 +79,10 @@ void Newton::step(Scene& s) {
   const bool scaling = method_ == Rolling::Scaling;
   const std::int32_t rg = rolling_group_;
 
-  // One translational DOF: returns the energy the damping removed.
-  auto translate = [dt](double F, double mass, double lambda, double& v) {
-    const double a = F / mass;
+  // One DOF with acceleration a = F/mass (F times 1/mass: one division per
+  // particle for x and y): returns the energy the damping removed.
+  auto translate = [dt](double F, double mass, double inv_mass, double lambda, double& v) {
+    const double a = F * inv_mass;
     const double ad = damped(a, v, dt, lambda);
     const double v_old = v;
     v += dt * ad;
@@ -91,11 +92,13 @@ void Newton::step(Scene& s) {
   const double removed = fixed_order_sum(n, [&](std::size_t i) {
     const std::int32_t b = dofs[i];
     double e = 0.0;
-    if (!(b & dof::x)) e += translate(fx[i], m[i], lt, vx[i]);
-    if (!(b & dof::y)) e += translate(fy[i], m[i], lt, vy[i]);
+    const double inv_m = 1.0 / m[i];
+    if (!(b & dof::x)) e += translate(fx[i], m[i], inv_m, lt, vx[i]);
+    if (!(b & dof::y)) e += translate(fy[i], m[i], inv_m, lt, vy[i]);
     if (!(b & dof::rz)) {
       const bool restricted = f < 1.0 && (rg < 0 || grp[i] == rg);
-      const double a = tq[i] / I[i];
+      const double inv_I = 1.0 / I[i];
+      const double a = tq[i] * inv_I;
       const double w_old = w[i];
       if (restricted && f == 0.0) {
         // No rolling: rotation fixed; the kinetic energy of spin (zero after
@@ -109,7 +112,7 @@ void Newton::step(Scene& s) {
         w[i] = f * w_free;
         e += 0.5 * I[i] * (w_free * w_free - w[i] * w[i]);
       } else {
-        e += translate(tq[i], I[i], restricted ? 1.0 - f : lr, w[i]);
+        e += translate(tq[i], I[i], inv_I, restricted ? 1.0 - f : lr, w[i]);
       }
     }
     x[i] += dt * vx[i];

@@ -1,0 +1,107 @@
+// The batched form of the contact loop, which cundall_strack runs: contacts
+// go through the law in batches of kBatch rows, two rows at a time
+// (lanes.hpp), as one straight, branch-free stream of arithmetic and
+// selects. There is no "touching or not" branch to mispredict: in a sheared
+// layer about 40 % of the Verlet-list pairs do not touch, in no pattern.
+//
+// A pair that does not touch goes through the same arithmetic and has its
+// results selected away (its stiffness and shear force are 0, so nothing it
+// computes can reach a particle); a quotient it forms may be inf or NaN,
+// which is never stored. That costs the non-touching pairs a square root and
+// a division each; measured on the sheared 1e4-disk layer (real stepping, not
+// a frozen state, where the predictor learns the branches) the law is ~10 %
+// faster than the branchy one-contact-at-a-time loop.
+//
+// Disk-disk pairs read the particle columns directly. A scene with flat
+// walls first gathers each batch into a PairBatch (gather()), where a wall
+// pair looks like a disk pair to the arithmetic.
+//
+// contact_kernel.hpp has the scalar helpers that rate_state uses.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "contact_kernel.hpp"
+
+namespace gouge::contact {
+
+// Rows per batch: a batch's arrays (about 16 of them) stay in the L1 cache.
+inline constexpr std::size_t kBatch = 128;
+static_assert(kContactBlock % kBatch == 0, "a block is a whole number of batches");
+
+// What one batch of pairs needs from the particles, gathered (row i is
+// contact k0 + i), and the batch's per-pair energies. A flat-wall pair has
+// wall = 1, its distance h from the wall, the wall's inward normal in
+// (wnx, wny), r2 = 0, and dx = 1, dy = 0 (harmless values: its disk-disk
+// arithmetic is selected away).
+struct PairBatch {
+  double dx[kBatch], dy[kBatch];    // from 1 to 2, with the periodic image
+  double R[kBatch], r1[kBatch], r2[kBatch];
+  double dvx[kBatch], dvy[kBatch];  // v2 - v1 (a wall: its velocity - v1)
+  double rw[kBatch];                // r1 ω1 + r2 ω2
+  double wall[kBatch], h[kBatch], wnx[kBatch], wny[kBatch];
+  double mred[kBatch];              // reduced mass (only with viscous damping)
+  // Per-pair energies, summed by lane_sum (fixed order).
+  double e_friction[kBatch], e_viscous[kBatch], e_onset[kBatch];
+};
+
+inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k0, std::size_t n, bool need_mass,
+                   PairBatch& b) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = k0 + i;
+    const std::int32_t p = c.id1[k], q = c.id2[k];
+    b.r1[i] = P.r[p];
+    if (q >= 0) {
+      b.dx[i] = P.x[q] + c.shx[k] * P.Lx - P.x[p];
+      b.dy[i] = P.y[q] + c.shy[k] * P.Ly - P.y[p];
+      b.r2[i] = P.r[q];
+      b.R[i] = P.r[p] + P.r[q];
+      b.dvx[i] = P.vx[q] - P.vx[p];
+      b.dvy[i] = P.vy[q] - P.vy[p];
+      b.rw[i] = P.r[p] * P.w[p] + P.r[q] * P.w[q];
+      b.wall[i] = 0.0;
+      b.h[i] = b.wnx[i] = b.wny[i] = 0.0;
+    } else {
+      const FlatWall& W = P.walls[-q - 1];
+      b.dx[i] = 1.0;
+      b.dy[i] = 0.0;
+      b.r2[i] = 0.0;
+      b.R[i] = P.r[p];
+      b.dvx[i] = W.velocity[0] - P.vx[p];
+      b.dvy[i] = W.velocity[1] - P.vy[p];
+      b.rw[i] = P.r[p] * P.w[p];
+      b.wall[i] = 1.0;
+      b.h[i] = (P.x[p] - W.point[0]) * W.normal[0] + (P.y[p] - W.point[1]) * W.normal[1];
+      b.wnx[i] = -W.normal[0];  // from the particle (1) towards the wall (2)
+      b.wny[i] = -W.normal[1];
+    }
+    if (need_mass) b.mred[i] = reduced_mass(P, p, q);
+  }
+}
+
+// Sum of a[0..n) in a fixed order that does not depend on the thread count:
+// four interleaved partial sums, then (s0 + s1) + (s2 + s3). Four short
+// dependency chains instead of one long one, and vectorizable.
+inline double lane_sum(const double* a, std::size_t n) {
+  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (std::size_t l = 0; l < 4; ++l) s[l] += a[i + l];
+  for (std::size_t l = 0; i < n; ++i, ++l) s[l] += a[i];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+// Calls body(k0, count, sums) for consecutive batches of at most kBatch rows
+// covering [0, m): for_each_block's blocks, each cut into batches run in
+// order, so the energy sums have the same bits for any number of threads.
+template <class Body>
+EnergySums for_each_batch(std::size_t m, std::vector<EnergySums>& partial, Body&& body) {
+  return for_each_block(m, partial, [&](std::size_t lo, std::size_t hi, EnergySums& e) {
+    for (std::size_t k0 = lo; k0 < hi; k0 += kBatch) body(k0, std::min(kBatch, hi - k0), e);
+  });
+}
+
+}  // namespace gouge::contact
