@@ -1,4 +1,4 @@
-// The two-lane arithmetic of plugins/cundall_strack/lanes.hpp against the
+// The two-lane arithmetic of core/include/gouge/lanes.hpp against the
 // one-lane (plain double) form, bit for bit: the batched contact law relies
 // on a contact giving the same bits whether it falls in a two-row step or in
 // a batch's odd last row.
@@ -11,7 +11,7 @@
 #include <random>
 #include <vector>
 
-#include "lanes.hpp"
+#include "gouge/lanes.hpp"
 
 namespace {
 using gouge::lanes::P2;

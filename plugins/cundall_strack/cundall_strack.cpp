@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "contact_batch.hpp"
-#include "lanes.hpp"
+#include "gouge/lanes.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gouge/checkpoint.hpp"
+#include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
 
 namespace gouge::integrator {
@@ -51,14 +52,31 @@ Contract Newton::contract() const {
 }
 
 namespace {
-inline double sgn(double v) { return (v > 0) - (v < 0); }
-// Cundall local damping on an acceleration, YADE's form.
-inline double damped(double a, double v, double dt, double lambda) {
-  return a * (1.0 - lambda * sgn(a * (v + 0.5 * dt * a)));
+
+// The damped update of one free degree of freedom, with acceleration
+// a = F/mass as F · (1/mass) (one division per particle for x and y):
+// Cundall local damping as YADE writes it, a (1 - λ sgn(a (v + ½ dt a))),
+// then v += dt a_damped. Returns the energy the damping removed. Written
+// once for one lane or two (gouge/lanes.hpp): the same bits either way.
+template <class L>
+typename L::V translate(typename L::V F, typename L::V mass, typename L::V inv_mass, typename L::V lambda,
+                        typename L::V& v, double dt) {
+  using V = typename L::V;
+  const V zero = L::set(0.0), one = L::set(1.0), vdt = L::set(dt), half = L::set(0.5);
+  const V a = F * inv_mass;
+  const V probe = a * (v + half * vdt * a);
+  const V sgn = L::select(L::gt(probe, zero), one, L::select(L::lt(probe, zero), -one, zero));
+  const V ad = a * (one - lambda * sgn);
+  const V v_old = v;
+  v = v + vdt * ad;
+  return -mass * (ad - a) * half * (v_old + v) * vdt;
 }
+
 }  // namespace
 
 void Newton::step(Scene& s) {
+  using lanes::P2;
+  using lanes::S;
   auto& P = s.particles;
   const std::size_t n = P.size();
   const double dt = s.dt;
@@ -78,47 +96,71 @@ void Newton::step(Scene& s) {
   const double lt = damping_, lr = rot_damping_, f = rolling_;
   const bool scaling = method_ == Rolling::Scaling;
   const std::int32_t rg = rolling_group_;
+  auto restricted = [&](std::size_t i) { return f < 1.0 && (rg < 0 || grp[i] == rg); };
 
-  // One DOF with acceleration a = F/mass (F times 1/mass: one division per
-  // particle for x and y): returns the energy the damping removed.
-  auto translate = [dt](double F, double mass, double inv_mass, double lambda, double& v) {
-    const double a = F * inv_mass;
-    const double ad = damped(a, v, dt, lambda);
-    const double v_old = v;
-    v += dt * ad;
-    return -mass * (ad - a) * 0.5 * (v_old + v) * dt;
-  };
-
-  const double removed = fixed_order_sum(n, [&](std::size_t i) {
+  // One particle, any blocked DOFs and rolling restriction: returns the
+  // energy damping and the restriction removed.
+  auto one = [&](std::size_t i) {
     const std::int32_t b = dofs[i];
     double e = 0.0;
     const double inv_m = 1.0 / m[i];
-    if (!(b & dof::x)) e += translate(fx[i], m[i], inv_m, lt, vx[i]);
-    if (!(b & dof::y)) e += translate(fy[i], m[i], inv_m, lt, vy[i]);
+    if (!(b & dof::x)) e += translate<S>(fx[i], m[i], inv_m, lt, vx[i], dt);
+    if (!(b & dof::y)) e += translate<S>(fy[i], m[i], inv_m, lt, vy[i], dt);
     if (!(b & dof::rz)) {
-      const bool restricted = f < 1.0 && (rg < 0 || grp[i] == rg);
+      const bool r = restricted(i);
       const double inv_I = 1.0 / I[i];
-      const double a = tq[i] * inv_I;
       const double w_old = w[i];
-      if (restricted && f == 0.0) {
+      if (r && f == 0.0) {
         // No rolling: rotation fixed; the kinetic energy of spin (zero after
         // the first step) is removed.
         w[i] = 0.0;
         e += 0.5 * I[i] * w_old * w_old;
-      } else if (restricted && scaling) {
-        const double ad = damped(a, w_old, dt, lr);
-        const double w_free = w_old + dt * ad;
-        e += -I[i] * (ad - a) * 0.5 * (w_old + w_free) * dt;
+      } else if (r && scaling) {
+        double w_free = w_old;
+        e += translate<S>(tq[i], I[i], inv_I, lr, w_free, dt);
         w[i] = f * w_free;
         e += 0.5 * I[i] * (w_free * w_free - w[i] * w[i]);
       } else {
-        e += translate(tq[i], I[i], inv_I, restricted ? 1.0 - f : lr, w[i]);
+        e += translate<S>(tq[i], I[i], inv_I, r ? 1.0 - f : lr, w[i], dt);
       }
     }
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
     th[i] += dt * w[i];
     return e;
+  };
+
+  // Two free particles without the rolling restriction (the bulk of a
+  // layer) take the two-lane path; the rest, one at a time. Each block sums
+  // its particles' energies in particle order, as one at a time would.
+  const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
+    double e[kSumBlock];
+    std::size_t i = lo;
+    for (; i + 2 <= hi; i += 2) {
+      if ((dofs[i] | dofs[i + 1]) == 0 && !restricted(i) && !restricted(i + 1)) {
+        const P2::V mass = P2::load(m + i), inertia = P2::load(I + i);
+        const P2::V inv_m = P2::set(1.0) / mass, inv_I = P2::set(1.0) / inertia;
+        P2::V vxi = P2::load(vx + i), vyi = P2::load(vy + i), wi = P2::load(w + i);
+        P2::V ei = P2::set(0.0);
+        ei = ei + translate<P2>(P2::load(fx + i), mass, inv_m, P2::set(lt), vxi, dt);
+        ei = ei + translate<P2>(P2::load(fy + i), mass, inv_m, P2::set(lt), vyi, dt);
+        ei = ei + translate<P2>(P2::load(tq + i), inertia, inv_I, P2::set(lr), wi, dt);
+        P2::store(vx + i, vxi);
+        P2::store(vy + i, vyi);
+        P2::store(w + i, wi);
+        P2::store(x + i, P2::load(x + i) + P2::set(dt) * vxi);
+        P2::store(y + i, P2::load(y + i) + P2::set(dt) * vyi);
+        P2::store(th + i, P2::load(th + i) + P2::set(dt) * wi);
+        P2::store(e + (i - lo), ei);
+      } else {
+        e[i - lo] = one(i);
+        e[i + 1 - lo] = one(i + 1);
+      }
+    }
+    for (; i < hi; ++i) e[i - lo] = one(i);
+    double sum = 0.0;
+    for (std::size_t k = 0; k < hi - lo; ++k) sum += e[k];
+    return sum;
   });
   s.quantities[dissipation_q_].value += removed;
   // Flat walls move rigidly with their imposed velocity.

@@ -11,26 +11,33 @@ namespace gouge {
 
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
 
-// Σ f(i) for i in [0, n), deterministic for any thread count.
-template <class F>
-double fixed_order_sum(std::size_t n, F&& f) {
+// Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
+// [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
+// block order. For kernels that work on a block at a time (two lanes, say)
+// and sum their per-index values in index order themselves.
+template <class Block>
+double fixed_order_block_sum(std::size_t n, Block&& block) {
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
-  if (blocks <= 1) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < n; ++i) s += f(i);
-    return s;
-  }
+  if (blocks <= 1) return block(std::size_t{0}, n);
   std::vector<double> partial(blocks, 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
-    double s = 0.0;
-    for (std::size_t i = lo; i < hi; ++i) s += f(i);
-    partial[b] = s;
+    partial[b] = block(lo, hi);
   }
   double s = 0.0;
   for (double p : partial) s += p;
   return s;
+}
+
+// Σ f(i) for i in [0, n), deterministic for any thread count.
+template <class F>
+double fixed_order_sum(std::size_t n, F&& f) {
+  return fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
+    double s = 0.0;
+    for (std::size_t i = lo; i < hi; ++i) s += f(i);
+    return s;
+  });
 }
 
 }  // namespace gouge
