@@ -216,12 +216,18 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
     }
   }
   }
-  auto& listed = ws.listed;
-  listed.clear();
-  for (const auto& l : local) listed.insert(listed.end(), l.begin(), l.end());
-  order_by_pair(listed.size(), n, [&](std::size_t k) { return listed[k]; }, ws.order, ws.start, ws.fill);
-  pairs.resize(listed.size());
-  for (std::size_t k = 0; k < ws.order.size(); ++k) pairs[k] = listed[static_cast<std::size_t>(ws.order[k])];
+  // The threads' lists in thread order, read in place (no concatenated copy:
+  // at 1e6 disks that would be 40 bytes per disk more to keep resident).
+  std::vector<std::size_t> offset(local.size() + 1, 0);
+  for (std::size_t t = 0; t < local.size(); ++t) offset[t + 1] = offset[t] + local[t].size();
+  auto listed = [&](std::size_t k) -> const Pair& {
+    std::size_t t = 0;
+    while (k >= offset[t + 1]) ++t;
+    return local[t][k - offset[t]];
+  };
+  order_by_pair(offset.back(), n, listed, ws.order, ws.start, ws.fill);
+  pairs.resize(offset.back());
+  for (std::size_t k = 0; k < ws.order.size(); ++k) pairs[k] = listed(static_cast<std::size_t>(ws.order[k]));
   // With 1 or 2 cells on a periodic axis the same image can be reached twice.
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
 }

@@ -33,7 +33,6 @@ struct PairSearchScratch {
   std::vector<std::int32_t> kx, ky, start, fill, items, order;
   std::vector<char> kinematic;
   std::vector<std::vector<Pair>> local;  // per thread
-  std::vector<Pair> listed;
 };
 
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
