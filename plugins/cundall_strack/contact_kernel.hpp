@@ -210,9 +210,12 @@ inline std::vector<std::size_t> history_columns(const Table& C) {
 }
 
 // Resets every history column of the pairs marked kOpened (a contact that
-// opened forgets everything, plugin history included).
+// opened forgets everything, plugin history included). Rows are independent:
+// in parallel (serial, it would cap two threads' speed-up at 1e4 disks).
 inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
-  for (std::size_t k = 0; k < C.size(); ++k) {
+  const std::size_t m = C.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < m; ++k) {
     if (real[k] != kOpened) continue;
     for (std::size_t col : history) C.reset_cell(col, k);
     real[k] = 0;
