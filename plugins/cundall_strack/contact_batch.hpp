@@ -28,7 +28,7 @@
 
 namespace gouge::contact {
 
-// Rows per batch: a batch's arrays (about 16 of them) stay in the L1 cache.
+// Rows per batch: a batch's arrays (27 of them, 28 KB) stay in the L1 cache.
 inline constexpr std::size_t kBatch = 128;
 static_assert(kContactBlock % kBatch == 0, "a block is a whole number of batches");
 
@@ -44,6 +44,9 @@ struct PairBatch {
   double rw[kBatch];                // r1 ω1 + r2 ω2
   double wall[kBatch], h[kBatch], wnx[kBatch], wny[kBatch];
   double mred[kBatch];              // reduced mass (only with viscous damping)
+  // The geometry stage's results for the law stage (cundall_strack.cpp).
+  double g_nx[kBatch], g_ny[kBatch], g_delta[kBatch], g_vrx[kBatch], g_vry[kBatch], g_vn_plain[kBatch];
+  double g_arm1[kBatch], g_arm2[kBatch], g_kn_new[kBatch], g_touch[kBatch], g_was_real[kBatch];
   // Per-pair energies, summed by lane_sum (fixed order).
   double e_friction[kBatch], e_viscous[kBatch], e_onset[kBatch];
 };

@@ -109,48 +109,81 @@ inline PairInputs<L> from_particles(const contact::ParticleView& P, const contac
   return q;
 }
 
-// The law on L::width rows from contact k = k0 + i: branch-free, in the
-// same operations (the same bits) as the scalar form docs/formulation.md
-// writes out, whatever the width. Young: kn from E and the radii; Damped:
-// viscous normal dashpot; StaticDynamic: slip continues at mu_slide until
-// the contact sticks.
-template <class L, bool Young, bool Damped, bool StaticDynamic>
-inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const PairInputs<L>& q,
-                     const BatchInputs& in, const contact::Stiffness& K, double dt, contact::PairBatch& b) {
+// The law in two stages over a batch, each a loop of short, independent
+// iterations: one long chain per row (indexed loads, square root, division,
+// then again for the shear force) would leave the out-of-order core waiting
+// on latency; two shorter chains let it overlap several rows. Stage one
+// leaves its results in the batch's arrays (L1-resident).
+
+// Stage one, L::width rows from contact k = k0 + i: the geometry (YADE's
+// Ig2, one division for the normal and α), whether the pair touches, and
+// the relative velocity at the contact.
+template <class L, bool Young, bool Damped>
+inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const PairInputs<L>& q,
+                          const contact::Stiffness& K, contact::PairBatch& b) {
   using V = typename L::V;
   using M = typename L::M;
   const std::size_t k = k0 + i;
-  const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5), vdt = L::set(dt);
-  const V dx = q.dx, dy = q.dy, R = q.R, r1 = q.r1, r2 = q.r2, h = q.h, wnx = q.wnx, wny = q.wny;
-  const V dvx = q.dvx, dvy = q.dvy, rw = q.rw;
+  const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5);
+  const V dx = q.dx, dy = q.dy, R = q.R, r1 = q.r1, r2 = q.r2;
   const M wall = q.wall;
-  const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k), fn_old = L::load(c.fn + k);
-  const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
-  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k), slip_old = L::load(c.slip + k);
-  const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
-  const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
-  const V real_old = L::load_i32(c.real + k), sliding_old = L::load_i32(c.sliding + k);
-  const M was_real = L::ne(real_old, zero);
-  // Geometry (YADE's Ig2): one division for the normal and α.
+  const M was_real = L::ne(L::load_i32(c.real + k), zero);
   const V d2 = dx * dx + dy * dy;
   const V d = L::sqrt(d2);
   const V inv_d = one / d;
-  const V nx = L::select(wall, wnx, dx * inv_d);
-  const V ny = L::select(wall, wny, dy * inv_d);
-  const V delta = L::select(wall, R - h, R - d);
+  const V nx = L::select(wall, q.wnx, dx * inv_d);
+  const V ny = L::select(wall, q.wny, dy * inv_d);
+  const V delta = L::select(wall, R - q.h, R - d);
   const V alpha = L::select(wall, one, R * inv_d);
   // A pair becomes a contact when (r1 + r2)² - |d|² >= 0 (a wall: δ >= 0)
   // and stops being one when δ < 0.
   const M touching = L::ge(delta, zero);
   const M forms = L::select_m(wall, touching, L::ge(R * R - d2, zero));
   const M touch = L::select_m(was_real, touching, forms);
-  const M is_new = L::and_(touch, L::not_(was_real));
-  // Stiffness, fixed when the contact forms (YADE's Ip2 runs once).
+  // Stiffness of a contact that forms now (YADE's Ip2 runs once).
   V kn_new = L::set(K.kn);
   if constexpr (Young) {
     const V E2 = L::set(2.0 * K.E);
     kn_new = L::select(wall, E2 * r1, E2 * r1 * r2 / R);
   }
+  // α (v2 - v1) + (r1 ω1 + r2 ω2)(n_y, -n_x) (YADE's avoidGranularRatcheting).
+  L::store(b.g_vrx + i, alpha * q.dvx + q.rw * ny);
+  L::store(b.g_vry + i, alpha * q.dvy - q.rw * nx);
+  if constexpr (Damped) {
+    L::store(b.g_vn_plain + i, q.dvx * nx + q.dvy * ny);
+    L::store(b.mred + i, q.mred);
+  }
+  L::store(b.g_nx + i, nx);
+  L::store(b.g_ny + i, ny);
+  L::store(b.g_delta + i, delta);
+  L::store(b.g_arm1 + i, r1 - half * delta);
+  L::store(b.g_arm2 + i, L::select(wall, zero, r2 - half * delta));
+  L::store(b.g_kn_new + i, kn_new);
+  L::store_mask(b.g_touch + i, touch);
+  L::store_mask(b.g_was_real + i, was_real);
+}
+
+// Stage two, the same rows: the law proper, branch-free, in the same
+// operations (the same bits) as the scalar form docs/formulation.md writes
+// out, whatever the width. Damped: viscous normal dashpot; StaticDynamic:
+// slip continues at mu_slide until the contact sticks.
+template <class L, bool Damped, bool StaticDynamic>
+inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
+                     const contact::Stiffness& K, double dt, contact::PairBatch& b) {
+  using V = typename L::V;
+  using M = typename L::M;
+  const std::size_t k = k0 + i;
+  const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5), vdt = L::set(dt);
+  const V nx = L::load(b.g_nx + i), ny = L::load(b.g_ny + i), delta = L::load(b.g_delta + i);
+  const V vrx = L::load(b.g_vrx + i), vry = L::load(b.g_vry + i), kn_new = L::load(b.g_kn_new + i);
+  const M touch = L::load_mask(b.g_touch + i), was_real = L::load_mask(b.g_was_real + i);
+  const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k), fn_old = L::load(c.fn + k);
+  const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
+  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k), slip_old = L::load(c.slip + k);
+  const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
+  const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
+  const V sliding_old = L::load_i32(c.sliding + k);
+  const M is_new = L::and_(touch, L::not_(was_real));
   const V kn = L::select(is_new, kn_new, kn_old);
   const V ks = L::select(is_new, L::set(K.ks_ratio) * kn_new, ks_old);
   // The shear force, rotated with the contact frame (o = n_old × n), then
@@ -158,8 +191,6 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V o = L::select(is_new, zero, nx_old * ny - ny_old * nx);
   const V fsx0 = L::select(is_new, zero, fsx_old), fsy0 = L::select(is_new, zero, fsy_old);
   V sx = fsx0 - fsy0 * o, sy = fsy0 + fsx0 * o;
-  const V vrx = alpha * dvx + rw * ny;
-  const V vry = alpha * dvy - rw * nx;
   const V vn = vrx * nx + vry * ny;
   sx -= ks * (vrx - vn * nx) * vdt;
   sy -= ks * (vry - vn * ny) * vdt;
@@ -169,8 +200,8 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
     // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
     // may turn slightly attractive as the contact opens, which is what makes
     // the restitution coefficient come out as specified.
-    const V vn_plain = dvx * nx + dvy * ny;
-    const V cn = L::set(2.0 * K.beta) * L::sqrt(q.mred * kn);
+    const V vn_plain = L::load(b.g_vn_plain + i);
+    const V cn = L::set(2.0 * K.beta) * L::sqrt(L::load(b.mred + i) * kn);
     visc = cn * vn_plain * vn_plain * vdt;
     fn -= cn * vn_plain;
   }
@@ -206,7 +237,7 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   // Forces on particle 1 and the torques, zero for a pair not in contact.
   const V fx = -fn * nx - sx, fy = -fn * ny - sy;
   const V cross = nx * fy - ny * fx;
-  const V arm1 = r1 - half * delta, arm2 = L::select(wall, zero, r2 - half * delta);
+  const V arm1 = L::load(b.g_arm1 + i), arm2 = L::load(b.g_arm2 + i);
   L::store(c.fx + k, L::select(touch, fx, zero));
   L::store(c.fy + k, L::select(touch, fy, zero));
   L::store(c.t1 + k, L::select(touch, arm1 * cross, zero));
@@ -235,12 +266,14 @@ void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c,
   std::size_t i = 0;
   for (; i + P2::width <= n; i += P2::width) {
     const PairInputs<P2> q = Walls ? from_batch<P2, Damped>(b, i) : from_particles<P2, Damped>(P, c, k0 + i);
-    law_rows<P2, Young, Damped, StaticDynamic>(c, k0, i, q, in, K, dt, b);
+    geometry_rows<P2, Young, Damped>(c, k0, i, q, K, b);
   }
   for (; i < n; ++i) {
     const PairInputs<S> q = Walls ? from_batch<S, Damped>(b, i) : from_particles<S, Damped>(P, c, k0 + i);
-    law_rows<S, Young, Damped, StaticDynamic>(c, k0, i, q, in, K, dt, b);
+    geometry_rows<S, Young, Damped>(c, k0, i, q, K, b);
   }
+  for (i = 0; i + P2::width <= n; i += P2::width) law_rows<P2, Damped, StaticDynamic>(c, k0, i, in, K, dt, b);
+  for (; i < n; ++i) law_rows<S, Damped, StaticDynamic>(c, k0, i, in, K, dt, b);
 }
 
 using LawBatch = void (*)(const contact::ParticleView&, const contact::ColumnPointers&, std::size_t, std::size_t,

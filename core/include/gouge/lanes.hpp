@@ -28,6 +28,8 @@ struct S {
   static void store(double* p, V v) { *p = v; }
   static V load_i32(const std::int32_t* p) { return static_cast<double>(*p); }
   static void store_i32(std::int32_t* p, V v) { *p = static_cast<std::int32_t>(v); }
+  static void store_mask(double* p, M m) { *p = m ? 1.0 : 0.0; }
+  static M load_mask(const double* p) { return *p != 0.0; }
   static V set(double x) { return x; }
   static V gather(const double* base, const std::int32_t* idx) { return base[idx[0]]; }
   template <class F>
@@ -77,6 +79,9 @@ struct P2 {
     std::memcpy(p, &two, sizeof two);
   }
   static V set(double x) { return _mm_set1_pd(x); }
+  // A mask kept in memory as its bit pattern (all ones or all zeros per lane).
+  static void store_mask(double* p, M m) { _mm_storeu_pd(p, m.m); }
+  static M load_mask(const double* p) { return {_mm_loadu_pd(p)}; }
   static V gather(const double* base, const std::int32_t* idx) { return _mm_set_pd(base[idx[1]], base[idx[0]]); }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm_set_pd(f(1), f(0)); }
