@@ -56,4 +56,34 @@ void BM_DivSqrtRate(benchmark::State& st) {
 }
 BENCHMARK(BM_DivSqrtRate);
 
+// The two apart: a contact law's budget is mostly these (two square roots
+// and three divisions per pair in cundall_strack's batched form).
+void BM_DivRate(benchmark::State& st) {
+  const std::size_t n = 2048;
+  std::vector<double> a(n), b(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) a[i] = 1.0 + static_cast<double>(i) * 1e-3;
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < n; ++i) b[i] = a[i] / (a[i] + 1.0);
+    benchmark::DoNotOptimize(b.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["div"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
+                                          benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_DivRate);
+
+void BM_SqrtRate(benchmark::State& st) {
+  const std::size_t n = 2048;
+  std::vector<double> a(n), b(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) a[i] = 1.0 + static_cast<double>(i) * 1e-3;
+  for (auto _ : st) {
+    for (std::size_t i = 0; i < n; ++i) b[i] = std::sqrt(a[i]) + a[i];
+    benchmark::DoNotOptimize(b.data());
+    benchmark::ClobberMemory();
+  }
+  st.counters["sqrt"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
+                                           benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SqrtRate);
+
 }  // namespace

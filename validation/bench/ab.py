@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Interleaved A/B timing of two gouge builds on the benchmark layer: the
+way every kernel change in docs/performance.md was decided.
+
+    ab.py BUILD_A BUILD_B [--size 1e4] [--rounds 5] [--threads 1] [--steps N] [--out out/bench/ab]
+
+Builds are build directories (their bin/gouge). Cuts the layer of --size
+disks from out/bench/source.h5 (make it with validation/bench/run.sh), steps
+it 200 untimed steps with build A into a checkpoint both builds resume, then
+runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
+(default: 3e7 particle-steps, at least 200). Prints the median stepping time
+and time by engine of each build and B/A. Both builds must read the same
+checkpoint version. Run nothing else meanwhile.
+"""
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+
+import h5py
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.abspath(os.path.join(here, "..", ".."))
+ap = argparse.ArgumentParser()
+ap.add_argument("a")
+ap.add_argument("b")
+ap.add_argument("--size", default="1e4")
+ap.add_argument("--rounds", type=int, default=5)
+ap.add_argument("--threads", type=int, default=1)
+ap.add_argument("--steps", type=int, default=0)
+ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
+args = ap.parse_args()
+os.makedirs(args.out, exist_ok=True)
+source = os.path.join(root, "out", "bench", "source.h5")
+if not os.path.exists(source):
+    sys.exit("ab.py: %s is missing; run validation/bench/run.sh first" % source)
+scene = os.path.join(here, "layer.yaml")
+
+
+def run(cmd):
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("ab.py: failed (%d): %s\n%s" % (r.returncode, " ".join(cmd), r.stderr[-2000:]))
+    return r.stdout
+
+
+n = int(float(args.size))
+layer = os.path.join(args.out, "layer_%s.h5" % args.size)
+count, period, wall_scale = run(["/usr/bin/python3", os.path.join(here, "make_layer.py"), source, str(n), layer]).split()
+sets = ["--set", "particles.hdf5_snapshot.file=" + layer, "--set", "domain.period_x=%s m" % period,
+        "--set", "engines.wall.wall_mass=%.17g kg" % (1e14 * float(wall_scale))]
+steps = args.steps or max(200, int(3e7 / int(count)))
+warm = os.path.join(args.out, "warm_%s.h5" % args.size)
+run([os.path.join(args.a, "bin", "gouge"), "run", scene, "--quiet", "-o", warm, "--set", "run.steps=200"] + sets)
+warm_timing = dict(h5py.File(warm, "r")["timing"].attrs)
+
+times = {"A": [], "B": []}
+for r in range(args.rounds):
+    for side in ("AB" if r % 2 == 0 else "BA"):
+        build = args.a if side == "A" else args.b
+        out = os.path.join(args.out, "run.h5")
+        shutil.copyfile(warm, out)
+        run([os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
+             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (200 + steps)] + sets)
+        t = dict(h5py.File(out, "r")["timing"].attrs)
+        # Engine times accumulate across a resume: take off the warm-up's.
+        times[side].append({k: float(v) - (float(warm_timing.get(k, 0.0)) if k != "stepping_seconds" else 0.0)
+                             for k, v in t.items() if k.endswith("seconds")})
+        print("round %d  %s  %.3f s" % (r, side, times[side][-1]["stepping_seconds"]),
+              flush=True)
+print("%s disks, %d thread(s), %d steps, %d rounds (medians, s)" % (count, args.threads, steps, args.rounds))
+for k in sorted(times["A"][0]):
+    a = statistics.median(x[k] for x in times["A"])
+    b = statistics.median(x[k] for x in times["B"])
+    print("  %-26s A %8.3f   B %8.3f   B/A %.3f" % (k, a, b, b / a if a else float("nan")))
