@@ -41,48 +41,35 @@ void BM_MulAddRate(benchmark::State& st) {
 }
 BENCHMARK(BM_MulAddRate);
 
-// One division and one square root per element, independent elements.
-void BM_DivSqrtRate(benchmark::State& st) {
+// Independent elements through an expression f(a) of a cache-resident
+// array, as a rate of elements per second under `counter`.
+template <class F>
+void element_rate(benchmark::State& st, const char* counter, F f) {
   const std::size_t n = 2048;
   std::vector<double> a(n), b(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) a[i] = 1.0 + static_cast<double>(i) * 1e-3;
   for (auto _ : st) {
-    for (std::size_t i = 0; i < n; ++i) b[i] = std::sqrt(a[i]) / (a[i] + 1.0);
+    for (std::size_t i = 0; i < n; ++i) b[i] = f(a[i]);
     benchmark::DoNotOptimize(b.data());
     benchmark::ClobberMemory();
   }
-  st.counters["div+sqrt"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
-                                               benchmark::Counter::kIsRate);
+  st.counters[counter] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
+                                            benchmark::Counter::kIsRate);
+}
+
+// One division and one square root per element; then the two apart (a
+// contact law's budget is mostly these: two square roots and three
+// divisions per pair in cundall_strack's batched form).
+void BM_DivSqrtRate(benchmark::State& st) {
+  element_rate(st, "div+sqrt", [](double x) { return std::sqrt(x) / (x + 1.0); });
 }
 BENCHMARK(BM_DivSqrtRate);
-
-// The two apart: a contact law's budget is mostly these (two square roots
-// and three divisions per pair in cundall_strack's batched form).
 void BM_DivRate(benchmark::State& st) {
-  const std::size_t n = 2048;
-  std::vector<double> a(n), b(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) a[i] = 1.0 + static_cast<double>(i) * 1e-3;
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < n; ++i) b[i] = a[i] / (a[i] + 1.0);
-    benchmark::DoNotOptimize(b.data());
-    benchmark::ClobberMemory();
-  }
-  st.counters["div"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
-                                          benchmark::Counter::kIsRate);
+  element_rate(st, "div", [](double x) { return x / (x + 1.0); });
 }
 BENCHMARK(BM_DivRate);
-
 void BM_SqrtRate(benchmark::State& st) {
-  const std::size_t n = 2048;
-  std::vector<double> a(n), b(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) a[i] = 1.0 + static_cast<double>(i) * 1e-3;
-  for (auto _ : st) {
-    for (std::size_t i = 0; i < n; ++i) b[i] = std::sqrt(a[i]) + a[i];
-    benchmark::DoNotOptimize(b.data());
-    benchmark::ClobberMemory();
-  }
-  st.counters["sqrt"] = benchmark::Counter(static_cast<double>(st.iterations()) * static_cast<double>(n),
-                                           benchmark::Counter::kIsRate);
+  element_rate(st, "sqrt", [](double x) { return std::sqrt(x) + x; });
 }
 BENCHMARK(BM_SqrtRate);
 
