@@ -88,10 +88,12 @@ def main():
             f"{lo}-{hi} {'✓' if lo <= mu <= hi else '✗'} | {100*r['volume_strain'][0]:.2f} % | "
             f"{100*r['sliding_fraction'][0]:.1f} % | {r['coordination'][0]:.2f} | {r['localization'][0]:.2f} | "
             f"{100*r['residual_final']:.2f} %, {100*r['residual_max']:.2f} % | {r['wall_seconds']:.0f} s ({r['steps']} steps) |")
-    lines += ["", "± are block-averaged standard errors of this one run. Two realizations that differ only at",
-              "round-off level (an earlier build started the wall one step later) gave µf 0.283 and 0.253 with free",
-              "rolling, five such errors apart: stick-slip correlates the samples over more than a block, so compare",
-              "several realizations before reading differences of a few hundredths.",
+    lines += ["", "± are block-averaged standard errors of this one run. Realizations that differ only at",
+              "round-off level (builds that start the wall one step later, add the forces in another order or form",
+              "the contact normal with one division instead of two) gave, at the top wall, µf 0.283, 0.253 and",
+              "0.271 with free rolling and 0.603 and 0.627 without: up to five such errors apart. Stick-slip",
+              "correlates the samples over more than a block, so compare several realizations before reading",
+              "differences of a few hundredths.",
               "", "![friction](friction.png)", "", "![particles](particles.png)", "",
               "The top/bottom difference is the bias of Cundall's local damping, which acts on absolute",
               "velocities and drags on grains moving with the top wall; it shrinks with the damping coefficient",
