@@ -10,7 +10,8 @@ it 200 untimed steps with build A into a checkpoint both builds resume, then
 runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 (default: 3e7 particle-steps, at least 200). Prints the median stepping time
 and time by engine of each build and B/A. Both builds must read the same
-checkpoint version. Run nothing else meanwhile.
+checkpoint version. One-thread runs are pinned to --cpu (cores of a shared
+VM need not be equally fast). Run nothing else meanwhile.
 """
 import argparse
 import os
@@ -31,6 +32,7 @@ ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--threads", type=int, default=1)
 ap.add_argument("--steps", type=int, default=0)
 ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
+ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
 source = os.path.join(root, "out", "bench", "source.h5")
@@ -62,7 +64,8 @@ for r in range(args.rounds):
         build = args.a if side == "A" else args.b
         out = os.path.join(args.out, "run.h5")
         shutil.copyfile(warm, out)
-        run([os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
+        pin = ["taskset", "-c", args.cpu] if args.threads == 1 and args.cpu != "none" else []
+        run(pin + [os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
              "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (200 + steps)] + sets)
         t = dict(h5py.File(out, "r")["timing"].attrs)
         # Engine times accumulate across a resume: take off the warm-up's.

@@ -3,7 +3,7 @@
 YADE and LAMMPS on this machine, interleaved, with medians and ratios.
 
     bench.py [--sizes 1e3,1e4,1e5,1e6] [--rounds 3] [--codes gouge,yade,lammps]
-             [--threads 1,2] [--out out/bench] [--big-rounds 1]
+             [--threads 1,2] [--out out/bench] [--big-rounds 1] [--cpu 0]
 
 Per size: make_layer.py builds the layer from the sheared 2000-disk state
 (out/bench/source.h5, made by run.sh); gouge exports it (0 steps) for the
@@ -13,6 +13,7 @@ WARM untimed ones: gouge resumes the checkpoint (its contact history
 included), YADE and LAMMPS step WARM, then TIMED. Each round runs every
 (code, threads) once per size, in a rotated order, so slow drifts of the
 shared machine hit all codes alike; the table quotes medians over rounds.
+One-thread runs of every code are pinned to the same CPU (--cpu).
 Sizes of 1e6 and above run --big-rounds rounds (default 1).
 
 Results: OUT/results.jsonl (every run), OUT/table.md (the summary), printed.
@@ -43,6 +44,8 @@ ap.add_argument("--threads", default="1,2")
 ap.add_argument("--out", default=os.path.join(root, "out", "bench"))
 ap.add_argument("--warm", type=int, default=200)
 ap.add_argument("--work", type=float, default=3e7, help="particle-steps per timed run (TIMED = work/N, at least 200)")
+ap.add_argument("--cpu", default="0",
+                help="CPU every one-thread run is pinned to (taskset), the same for all codes; 'none': no pinning")
 args = ap.parse_args()
 sizes = [int(float(s)) for s in args.sizes.split(",")]
 codes = args.codes.split(",")
@@ -57,6 +60,15 @@ if not os.path.exists(source):
 def tag(n):
     e = int(round(math.log10(n)))
     return "1e%d" % e if 10 ** e == n else str(n)
+
+
+def pinned(cmd, th):
+    """A one-thread run pinned to --cpu, whatever the code: the cores of a
+    shared VM need not be equally fast (this one's second vCPU ran 1.5x
+    slower than its first), and mpirun binds LAMMPS's one rank to core 0
+    by itself while an OpenMP or Python process lands where the scheduler
+    puts it."""
+    return (["taskset", "-c", args.cpu] + cmd) if th == 1 and args.cpu != "none" else cmd
 
 
 def run(cmd, **kw):
@@ -94,8 +106,8 @@ def run_gouge(n, th, k):
     p = prep[n]
     name = os.path.join(out, "run_gouge_%s_t%d_%d" % (p["tag"], th, k))
     shutil.copyfile(p["warm"], name + ".h5")
-    run([gouge, "run", scene, "--quiet", "-o", name + ".h5", "--threads", str(th), "--resume",
-         p["warm"].replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + p["timed"])] + p["sets"])
+    run(pinned([gouge, "run", scene, "--quiet", "-o", name + ".h5", "--threads", str(th), "--resume",
+                p["warm"].replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + p["timed"])] + p["sets"], th))
     tm = timing(name + ".h5")
     w = p["warm_timing"]
     engines = {key[:-8]: float(tm[key]) - float(w.get(key, 0.0)) for key in tm if key.endswith(".seconds")}
@@ -113,16 +125,16 @@ def run_gouge(n, th, k):
 def run_yade(n, th, k):
     p = prep[n]
     js = os.path.join(out, "run_yade_%s_t%d_%d.json" % (p["tag"], th, k))
-    run(["yade", "-j%d" % th, "-n", "-x", os.path.join(root, "validation", "yade", "yade_scene.py"), p["export"], js,
-         "--bench", str(args.warm), str(p["timed"])])
+    run(pinned(["yade", "-j%d" % th, "-n", "-x", os.path.join(root, "validation", "yade", "yade_scene.py"), p["export"],
+                js, "--bench", str(args.warm), str(p["timed"])], th))
     return json.load(open(js))
 
 
 def run_lammps(n, th, k):
     p = prep[n]
     js = os.path.join(out, "run_lammps_%s_t%d_%d.json" % (p["tag"], th, k))
-    run(["/usr/bin/python3", os.path.join(here, "lammps_bench.py"), p["export"], js, str(args.warm), str(p["timed"]),
-         str(th)])
+    run(pinned(["/usr/bin/python3", os.path.join(here, "lammps_bench.py"), p["export"], js, str(args.warm),
+                str(p["timed"]), str(th)], th))
     return json.load(open(js))
 
 

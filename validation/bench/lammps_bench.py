@@ -124,7 +124,9 @@ cmd = ["lmp", "-in", "in.bench", "-log", "log.lammps", "-screen", "none"]
 if procs > 1:
     cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(procs)] + cmd
 else:
-    cmd = ["mpirun", "--allow-run-as-root", "-np", "1"] + cmd  # same launcher for both
+    # Same launcher for both; no binding of its own, so that the CPU the
+    # caller pinned it to (bench.py's taskset) is the one it runs on.
+    cmd = ["mpirun", "--allow-run-as-root", "--bind-to", "none", "-np", "1"] + cmd
 res = subprocess.run(cmd, cwd=work, capture_output=True, text=True)
 log = open(os.path.join(work, "log.lammps")).read() if os.path.exists(os.path.join(work, "log.lammps")) else ""
 if res.returncode != 0:

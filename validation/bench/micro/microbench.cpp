@@ -1,6 +1,7 @@
 // Micro-benchmarks of gouge's hot kernels on the sheared 2000-disk layer of
 // scenes/shear_basic.yaml (free rolling, after 300 warm-up steps), with the
 // real plugins loaded by dlopen as the runner does: each engine's step() alone
+// on a frozen state, the law and the integrator also inside real stepping
 // (items: contacts for the law, particles otherwise), and the collider's pair
 // search and spatial sort by themselves. Throughputs are per item.
 #include <benchmark/benchmark.h>
@@ -64,6 +65,29 @@ BENCHMARK(BM_ContactLaw);
 BENCHMARK(BM_Integrator);
 BENCHMARK(BM_ColliderCheck);
 BENCHMARK(BM_ForceReset);
+
+// The same engines timed inside real stepping: the whole simulation steps
+// (the layer shears on), and each iteration counts only the engine's own
+// time. The frozen-state benchmarks above repeat one state, so the branch
+// predictor learns its pattern; these do not, and are the ones to compare
+// kernels by (docs/performance.md).
+void engine_in_stepping(benchmark::State& st, const char* type, bool per_contact) {
+  Layer& l = layer();
+  l.reset();
+  EngineSlot& e = l.engine(type);
+  std::size_t items = 0;
+  for (auto _ : st) {
+    const double before = e.seconds;
+    l.sim->step();
+    st.SetIterationTime(e.seconds - before);
+    items += per_contact ? l.sim->scene.contacts.size() : l.sim->scene.size();
+  }
+  st.SetItemsProcessed(static_cast<std::int64_t>(items));
+}
+void BM_ContactLawStepping(benchmark::State& st) { engine_in_stepping(st, "cundall_strack", true); }
+void BM_IntegratorStepping(benchmark::State& st) { engine_in_stepping(st, "newton", false); }
+BENCHMARK(BM_ContactLawStepping)->UseManualTime();
+BENCHMARK(BM_IntegratorStepping)->UseManualTime();
 
 void BM_FindPairs(benchmark::State& st) {
   Layer& l = layer();
