@@ -25,6 +25,7 @@ add_library(gouge_core SHARED
   src/checkpoint.cpp
   src/run_loop.cpp
   src/memory.cpp
+  src/reduce.cpp
 )
 add_dependencies(gouge_core gouge_git_commit)
 target_include_directories(gouge_core PUBLIC

@@ -25,7 +25,9 @@ bool run(const std::string& out, int threads, std::vector<std::string> extra = {
   LoadOptions lo;
   lo.output = out;
   lo.threads = threads;
-  lo.overrides = {"run.steps=3000", "output.every=100", "output.writers=[]"};
+  // Every loop parallel, however small (the 2000-disk layer is below the
+  // default run.parallel_min_items).
+  lo.overrides = {"run.steps=3000", "output.every=100", "output.writers=[]", "run.parallel_min_items=0"};
   lo.overrides.insert(lo.overrides.end(), extra.begin(), extra.end());
   Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
   EXPECT_EQ(sim.scene.threads, threads);

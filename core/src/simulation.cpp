@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "gouge/reduce.hpp"
 #include "gouge/units.hpp"
 
 namespace gouge {
@@ -50,6 +51,11 @@ const ParamList& scene_params() {
               Param::integer("steps", "stop after this many steps in total").opt().at_least(0),
               Param::real("time", "s", "stop when simulated time reaches this").opt().at_least(0),
               Param::integer("threads", "worker threads (results are identical for any count)").def("1").bounds(1, 1024),
+              Param::integer("parallel_min_items",
+                             "loops over fewer rows than this run on one thread (a parallel region costs a few µs; "
+                             "results are identical either way)")
+                  .def("8192")
+                  .at_least(0),
               Param::integer("guard_every", "steps between checks for non-finite positions/velocities").def("100").at_least(1),
           },
           "when to stop and how to run")
@@ -350,6 +356,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   run.guard_every = r.integer("guard_every");
   scene.threads = run.threads;
   omp_set_num_threads(run.threads);
+  set_parallel_min_items(static_cast<std::size_t>(r.integer("parallel_min_items")));
 
   const Params& o = core.section("output");
   output.file = options.output.empty() ? o.str("file") : options.output;

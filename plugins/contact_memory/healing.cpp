@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "contact_memory.hpp"
+#include "gouge/reduce.hpp"
 #include "gouge/error.hpp"
 
 namespace gouge::memory {
@@ -76,7 +77,7 @@ void ContactHealing::step(Scene& s) {
   const double* slip = slip_.valid() ? C.col(slip_).data() : nullptr;
   double* coh = cohesion_.valid() ? C.col(cohesion_).data() : nullptr;
   const double dclock = s.dt * factor_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threads(m))
   for (std::size_t k = 0; k < m; ++k) {
     if (real[k] != 1) continue;  // open pairs keep their initial values (µ0, age 0)
     bool reset = false;

@@ -141,7 +141,7 @@ EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block
   const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
   partial.assign(blocks, EnergySums{});
   EnergySums* part = partial.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threads(m))
   for (std::size_t b = 0; b < blocks; ++b) {
     EnergySums e;
     block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
@@ -214,7 +214,7 @@ inline std::vector<std::size_t> history_columns(const Table& C) {
 // in parallel (serial, it would cap two threads' speed-up at 1e4 disks).
 inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
   const std::size_t m = C.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threads(m))
   for (std::size_t k = 0; k < m; ++k) {
     if (real[k] != kOpened) continue;
     for (std::size_t col : history) C.reset_cell(col, k);
@@ -427,7 +427,7 @@ class ForceReduction {
     const std::int32_t* f2 = first2_.data();
     const std::int32_t* a1 = sorted_by_id1_ ? nullptr : as1_.data();
     const std::int32_t* a2 = as2_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
     for (std::size_t p = 0; p < n; ++p) {
       double sx = 0, sy = 0, st = 0;
       for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {

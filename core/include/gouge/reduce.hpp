@@ -11,6 +11,16 @@ namespace gouge {
 
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
 
+// Whether a loop over `items` rows is worth a parallel region: below
+// `run.parallel_min_items` (default 8192) a region's start-up (a few µs)
+// costs more than a second thread saves (a 1e3-disk layer ran 0.82x as fast
+// on two threads as on one). Only where the work runs changes, never its
+// blocks or its order: the bits do not depend on it. Process-wide, like the
+// thread count; the runner sets it from the scene.
+std::size_t parallel_min_items();
+void set_parallel_min_items(std::size_t items);
+inline bool worth_threads(std::size_t items) { return items >= parallel_min_items(); }
+
 // Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
 // [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
 // block order. For kernels that work on a block at a time (two lanes, say)
@@ -20,7 +30,7 @@ double fixed_order_block_sum(std::size_t n, Block&& block) {
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
   if (blocks <= 1) return block(std::size_t{0}, n);
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worth_threads(n))
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
     partial[b] = block(lo, hi);
