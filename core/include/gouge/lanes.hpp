@@ -1,13 +1,15 @@
-// Two contacts at once: a pair of doubles (an SSE2 register on x86-64) with
-// the arithmetic a contact law needs, and the same interface on one plain
-// double, so a law is written once as a template and runs two rows at a time
-// with a one-row tail. Every operation is the IEEE operation of the scalar
+// Two rows at once (two contacts in a law, two particles in the
+// integrator): a pair of doubles (an SSE2 register on x86-64) with the
+// arithmetic a kernel needs, and the same interface on one plain double, so
+// a kernel is written once as a template and runs two rows at a time with a
+// one-row tail. Every operation is the IEEE operation of the scalar
 // code, lane by lane (SSE2's add, mul, div and sqrt are correctly rounded as
 // the scalar ones are): the two forms give the same bits.
 //
-// Why by hand: GCC 12 will not if-convert a law this size (its jump
+// Why by hand: GCC 12 will not if-convert a contact law this size (its jump
 // threading duplicates the paths first), so the straight-line loop stays
-// scalar; these types make the vector form explicit.
+// scalar; these types make the vector form explicit. Users:
+// plugins/cundall_strack/cundall_strack.cpp, plugins/integrator/newton.cpp.
 #pragma once
 
 #include <cstdint>
