@@ -57,11 +57,6 @@ struct BatchInputs {
   const double* cohesion;  // or null: none
 };
 
-// The law on L::width rows from row i of the batch (contact k0 + i):
-// branch-free, in the same operations (the same bits) as the scalar form
-// docs/formulation.md writes out, whatever the width. Young: kn from E and
-// the radii; Damped: viscous normal dashpot; StaticDynamic: slip continues
-// at mu_slide until the contact sticks.
 // What the law needs of a pair's two particles (or particle and flat wall).
 template <class L>
 struct PairInputs {
@@ -83,7 +78,8 @@ inline PairInputs<L> from_batch(const contact::PairBatch& b, std::size_t i) {
 }
 
 // Straight from the particle columns (no flat walls: every pair is two
-// disks), in the operations of contact::geometry.
+// disks), in the operations of contact::geometry (the scalar form rate_state
+// uses; a change to the geometry goes into both).
 template <class L, bool Damped>
 inline PairInputs<L> from_particles(const contact::ParticleView& P, const contact::ColumnPointers& c, std::size_t k) {
   using V = typename L::V;
@@ -140,7 +136,8 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
   const M touching = L::ge(delta, zero);
   const M forms = L::select_m(wall, touching, L::ge(R * R - d2, zero));
   const M touch = L::select_m(was_real, touching, forms);
-  // Stiffness of a contact that forms now (YADE's Ip2 runs once).
+  // Stiffness of a contact that forms now (YADE's Ip2 runs once):
+  // contact::Stiffness::normal in lanes, the same operations.
   V kn_new = L::set(K.kn);
   if constexpr (Young) {
     const V E2 = L::set(2.0 * K.E);

@@ -22,6 +22,8 @@ import sys
 
 import h5py
 
+import bench_layer
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 ap = argparse.ArgumentParser()
@@ -50,10 +52,8 @@ def run(cmd):
 
 n = int(float(args.size))
 layer = os.path.join(args.out, "layer_%s.h5" % args.size)
-count, period, wall_scale = run(["/usr/bin/python3", os.path.join(here, "make_layer.py"), source, str(n), layer]).split()
-sets = ["--set", "particles.hdf5_snapshot.file=" + layer, "--set", "domain.period_x=%s m" % period,
-        "--set", "engines.wall.wall_mass=%.17g kg" % (1e14 * float(wall_scale))]
-steps = args.steps or max(200, int(3e7 / int(count)))
+count, _, sets = bench_layer.cut(source, n, layer)
+steps = args.steps or max(200, int(3e7 / count))
 warm = os.path.join(args.out, "warm_%s.h5" % args.size)
 run([os.path.join(args.a, "bin", "gouge"), "run", scene, "--quiet", "-o", warm, "--set", "run.steps=200"] + sets)
 warm_timing = dict(h5py.File(warm, "r")["timing"].attrs)

@@ -30,6 +30,8 @@ import time
 
 import h5py
 
+import bench_layer
+
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
 gouge = os.path.join(root, os.environ.get("GOUGE_BUILD_DIR", "build"), "bin", "gouge")
@@ -88,11 +90,8 @@ prep = {}
 for n in sizes:
     t = tag(n)
     layer = os.path.join(out, "layer_%s.h5" % t)
-    made = run(["/usr/bin/python3", os.path.join(here, "make_layer.py"), source, str(n), layer]).split()
-    count, period, wall_scale = int(made[0]), float(made[1]), float(made[2])
+    count, period, sets = bench_layer.cut(source, n, layer)
     timed = max(200, int(args.work / count))
-    sets = ["--set", "particles.hdf5_snapshot.file=" + layer, "--set", "domain.period_x=%.17g m" % period,
-            "--set", "engines.wall.wall_mass=%.17g kg" % (1e14 * wall_scale)]
     export = os.path.join(out, "export_%s.h5" % t)
     run([gouge, "run", scene, "--quiet", "-o", export, "--set", "run.steps=0"] + sets)
     warm = os.path.join(out, "warm_%s.h5" % t)
