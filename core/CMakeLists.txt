@@ -20,6 +20,7 @@ add_library(gouge_core SHARED
   src/engine_order.cpp
   src/plugin_loader.cpp
   src/simulation.cpp
+  src/stability_guard.cpp
   src/h5.cpp
   src/output.cpp
   src/checkpoint.cpp

@@ -29,6 +29,7 @@ gouge_test(test_engine_order)
 gouge_test(test_plugins)
 gouge_test(test_output)
 gouge_test(test_runner)
+gouge_test(test_stability)
 add_dependencies(test_plugins gouge_test_plugins)
 add_dependencies(test_runner gouge gouge_test_plugins)
 

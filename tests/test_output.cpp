@@ -206,7 +206,9 @@ engines:
 run: {steps: 1000}
 output: {every: 1}
 )");
-  RunOutcome r = run(scene, dir.file("o.h5"), {"run.guard_every=1"});
+  // The energy check would stop it at step 10 (the kinetic energy overflows);
+  // off, the non-finite check must catch it.
+  RunOutcome r = run(scene, dir.file("o.h5"), {"run.guard_every=1", "run.energy_guard=0"});
   ASSERT_EQ(r.status, RunOutcome::Status::Failed);
   EXPECT_NE(r.message.find("non-finite"), std::string::npos) << r.message;
   h5::Id f = h5::open_file(dir.file("o.h5"), false);

@@ -1,6 +1,7 @@
 // The subcommands of `gouge`.
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -129,6 +130,12 @@ int cmd_run(const Args& a) {
     case RunOutcome::Status::Failed:
       std::fprintf(stderr, "gouge: run failed at step %lld: %s\noutput up to the failure is in %s\n",
                    static_cast<long long>(sim.scene.step), r.message.c_str(), sim.output.file.c_str());
+      if (!r.failed_checkpoint.empty()) {
+        const bool good = std::filesystem::exists(sim.output.checkpoint);
+        std::fprintf(stderr, "the failed state is in %s (%s%s)\n", r.failed_checkpoint.c_str(),
+                     good ? "the last good checkpoint is kept: " : "no good checkpoint was written before the failure",
+                     good ? sim.output.checkpoint.c_str() : "");
+      }
       return kFailed;
   }
   return kFailed;

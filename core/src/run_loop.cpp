@@ -11,6 +11,15 @@
 
 namespace gouge {
 
+std::string failed_checkpoint_path(const std::string& checkpoint) {
+  std::filesystem::path p(checkpoint);
+  std::string stem = p.stem().string();  // "x.ckpt" for x.ckpt.h5
+  const std::string tail = ".ckpt";
+  if (stem.size() > tail.size() && stem.compare(stem.size() - tail.size(), tail.size(), tail) == 0)
+    stem.resize(stem.size() - tail.size());
+  return (p.parent_path() / (stem + ".failed.ckpt.h5")).string();
+}
+
 RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   RunOutcome out;
   const double t_start = omp_get_wtime();
@@ -83,8 +92,8 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   };
 
   try {
+    sim.guard();  // fresh or resumed: the guard's energy reference
     if (keep_samples < 0) {  // a fresh run records its initial state
-      sim.guard();
       take_sample();
       take_snapshot();
       flush_all();
@@ -97,7 +106,8 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
       }
       sim.step();
       const std::int64_t s = sim.scene.step;
-      if (s % sim.run.guard_every == 0) sim.guard();
+      // After the first step too: the springs of initial overlaps (guard).
+      if (s % sim.run.guard_every == 0 || s == first_step + 1) sim.guard();
       if (s % sim.output.every == 0) take_sample();
       if (sim.output.snapshot_every > 0 && s % sim.output.snapshot_every == 0) take_snapshot();
       double w = wall();
@@ -121,6 +131,22 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
       if (sim.output.snapshot_every == 0 || sim.scene.step % sim.output.snapshot_every != 0) take_snapshot();
     }
     checkpoint();
+  } catch (const GuardError& e) {
+    // A blow-up: keep the last good checkpoint, record the failed state in the
+    // output (a last sample and snapshot, to see what went wrong) and in a
+    // separate checkpoint beside the good one, for a post-mortem.
+    out.status = RunOutcome::Status::Failed;
+    out.message = e.what();
+    try {
+      if (last_sample_step != sim.scene.step) take_sample();
+      take_snapshot();
+      flush_all();
+      out.failed_checkpoint = failed_checkpoint_path(sim.output.checkpoint);
+      write_checkpoint(out.failed_checkpoint, sim, CheckpointInfo{h5out.samples(), h5out.snapshots()});
+    } catch (const std::exception& e2) {
+      out.message += std::string(" (and writing the failed state failed: ") + e2.what() + ")";
+      out.failed_checkpoint.clear();
+    }
   } catch (const std::exception& e) {
     out.status = RunOutcome::Status::Failed;
     out.message = e.what();

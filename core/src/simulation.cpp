@@ -56,7 +56,19 @@ const ParamList& scene_params() {
                              "results are identical either way)")
                   .def("8192")
                   .at_least(0),
-              Param::integer("guard_every", "steps between checks for non-finite positions/velocities").def("100").at_least(1),
+              Param::integer("guard_every",
+                             "steps between stability checks (non-finite state, dt/dt_crit, overlaps, energy runaway)")
+                  .def("100")
+                  .at_least(1),
+              Param::real("max_overlap", "",
+                          "stop if a pair overlaps by more than this fraction of its smaller radius (0: off)")
+                  .def("0.6")
+                  .at_least(0),
+              Param::real("energy_guard", "",
+                          "stop if kinetic + elastic energy exceeds this factor x (its value at the first check + "
+                          "|work put in since|) (0: off)")
+                  .def("2")
+                  .at_least(0),
           },
           "when to stop and how to run")
           .def("{}"),
@@ -347,6 +359,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   }
   const Params& tp = core.section("time");
   allow_supercritical_ = tp.boolean("allow_supercritical_dt");
+  run.guard.allow_supercritical = allow_supercritical_;
   if (tp.has("dt")) scene.dt = tp.real("dt");
 
   const Params& r = core.section("run");
@@ -354,6 +367,8 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   if (r.has("time")) run.end_time = r.real("time");
   run.threads = options.threads > 0 ? options.threads : static_cast<int>(r.integer("threads"));
   run.guard_every = r.integer("guard_every");
+  run.guard.max_overlap = r.real("max_overlap");
+  run.guard.energy_factor = r.real("energy_guard");
   scene.threads = run.threads;
   omp_set_num_threads(run.threads);
   set_parallel_min_items(static_cast<std::size_t>(r.integer("parallel_min_items")));
@@ -465,6 +480,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   }
   writers = build_list<Writer, WriterSlot>(o.raw("writers"), "output.writers", ComponentKind::Writer, reserved,
                                            plugins, scene);
+  guard_.setup(*this, run.guard);  // after every engine published its work quantities
 }
 
 void Simulation::step() {
@@ -525,26 +541,7 @@ void Simulation::sample(std::vector<double>& row) const {
   }
 }
 
-void Simulation::guard() const {
-  const auto& P = scene.particles;
-  const std::vector<double>* cols[] = {&P.col(scene.p.x), &P.col(scene.p.y), &P.col(scene.p.vx), &P.col(scene.p.vy), &P.col(scene.p.omega)};
-  static const char* names[] = {"x", "y", "vx", "vy", "omega"};
-  int c = 0;
-  for (const std::vector<double>* v : cols) {
-    for (std::size_t i = 0; i < v->size(); ++i)
-      if (!std::isfinite((*v)[i]))
-        throw Error("stability guard: particle " + std::to_string(i) + " has non-finite " + names[c] + " at step " +
-                    std::to_string(scene.step) + " (t = " + format_in(scene.time, "s") +
-                    "); the timestep is probably too large for the stiffness");
-    ++c;
-  }
-  if (!allow_supercritical_) {
-    double crit = critical_timestep();
-    if (scene.dt > crit)
-      throw Error("stability guard: dt/dt_crit = " + std::to_string(scene.dt / crit) + " at step " +
-                  std::to_string(scene.step) + " (contact stiffness or coordination grew); lower time.dt or time.dt_safety");
-  }
-}
+void Simulation::guard() { guard_.check(*this); }
 
 Report Simulation::derived() const {
   Report r;
@@ -557,6 +554,7 @@ Report Simulation::derived() const {
   }
   for (const auto& g : generators) g.object->report(scene, r);
   for (const auto& e : engines) e.engine->report(scene, r);
+  guard_.report(r);
   return r;
 }
 

@@ -504,6 +504,26 @@ inline double critical_timestep(const Scene& s, const Columns& c, const Stiffnes
   return dt;
 }
 
+// ---- stored energy ----------------------------------------------------------------
+// ½ fn²/kn + ½ |fs|²/ks over the contacts (the linear springs' energy), for
+// the stability guard's energy account (Engine::stored_energy). The same sum
+// as the energy_balance measurement's elastic energy.
+inline double elastic_energy(const Scene& s, const Columns& c) {
+  const auto& C = s.contacts;
+  const std::int32_t* real = C.col(c.real).data();
+  const double* fn = C.col(c.fn).data();
+  const double* fsx = C.col(c.fsx).data();
+  const double* fsy = C.col(c.fsy).data();
+  const double* kn = C.col(c.kn).data();
+  const double* ks = C.col(c.ks).data();
+  return fixed_order_sum(C.size(), [&](std::size_t k) {
+    if (real[k] <= 0) return 0.0;
+    double e = kn[k] > 0.0 ? 0.5 * fn[k] * fn[k] / kn[k] : 0.0;
+    if (ks[k] > 0.0) e += 0.5 * (fsx[k] * fsx[k] + fsy[k] * fsy[k]) / ks[k];
+    return e;
+  });
+}
+
 inline void EnergyQuantities::add(Scene& s, const EnergySums& e) const {
   s.quantities[friction].value += e.friction;
   s.quantities[viscous].value += e.viscous;

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "gouge/energy.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
 #include "layer_measurements.hpp"
@@ -92,21 +93,7 @@ double EnergyBalance::elastic(const Scene& s) const {
   });
 }
 
-double EnergyBalance::kinetic(const Scene& s) const {
-  const auto& P = s.particles;
-  const double* vx = P.col(s.p.vx).data();
-  const double* vy = P.col(s.p.vy).data();
-  const double* w = P.col(s.p.omega).data();
-  const double* m = P.col(s.p.mass).data();
-  const double* I = P.col(s.p.inertia).data();
-  const std::int32_t* dofs = P.col(s.p.dofs).data();
-  return fixed_order_sum(P.size(), [&](std::size_t i) {
-    double e = 0.0;
-    if ((dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y)) e += 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
-    if (!(dofs[i] & dof::rz)) e += 0.5 * I[i] * w[i] * w[i];
-    return e;
-  });
-}
+double EnergyBalance::kinetic(const Scene& s) const { return free_kinetic_energy(s); }
 
 std::vector<SeriesSpec> EnergyBalance::series() const {
   return {

@@ -32,6 +32,7 @@ class RateStateContacts final : public Engine {
   void setup(Scene& s) override;
   void step(Scene& s) override;
   double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
+  double stored_energy(const Scene& s) const override { return contact::elastic_energy(s, c_); }
   void report(const Scene& s, Report& r) const override;
 
  private:

@@ -65,6 +65,11 @@ class Engine : public Component {
   // (e.g. 2 sqrt(m/K) from contact stiffnesses); +inf if it sets no limit.
   // Checked when the scene loads and by the stability guard.
   virtual double critical_timestep(const Scene&) const { return std::numeric_limits<double>::infinity(); }
+  // Elastic energy this engine holds in the current state (J): a contact
+  // law's springs, ½ fn²/kn + ½ |fs|²/ks for a linear one. The stability
+  // guard's energy account (stability_guard.hpp) adds it to the kinetic
+  // energy; an engine that stores none keeps the default.
+  virtual double stored_energy(const Scene&) const { return 0.0; }
   // True if this engine may end the run by setting Scene::stop_request.
   virtual bool may_stop_run() const { return false; }
   // How far this engine has got towards ending the run, 0..1; < 0 if it does

@@ -18,7 +18,7 @@ namespace gouge {
 // 2: ColumnSpec gained `initial`. 3: Generator gained report().
 // 4: Scene gained particles_generation and the `uid` column; rows may be
 //    re-sorted (Table::permute).
-inline constexpr std::uint32_t kPluginAbiVersion = 4;
+inline constexpr std::uint32_t kPluginAbiVersion = 5;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x

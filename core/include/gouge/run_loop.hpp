@@ -27,6 +27,9 @@ struct RunOutcome {
   int signal = 0;       // for Interrupted
   double wall_seconds = 0;
   std::int64_t steps_done = 0;
+  // For a stop by the stability guard: where the failed state was written
+  // (failed_checkpoint_path); the last good checkpoint is left as it was.
+  std::string failed_checkpoint;
 };
 
 struct RunLoopOptions {
@@ -35,6 +38,10 @@ struct RunLoopOptions {
   std::function<void(const Progress&)> on_progress;  // called about every progress_interval
   double progress_interval = 1.0;                     // s of wall time
 };
+
+// "out/x.failed.ckpt.h5" for "out/x.ckpt.h5": the failed state of a run the
+// stability guard stopped, kept apart from the last good checkpoint.
+std::string failed_checkpoint_path(const std::string& checkpoint);
 
 // Runs `sim` to its end (or a signal, or a failure), writing the HDF5 output,
 // writers' outputs and checkpoints. Never leaves the output unflushed.

@@ -16,6 +16,7 @@
 #include "gouge/params.hpp"
 #include "gouge/plugin_loader.hpp"
 #include "gouge/scene.hpp"
+#include "gouge/stability_guard.hpp"
 #include "gouge/writer.hpp"
 
 namespace gouge {
@@ -43,7 +44,8 @@ struct RunSettings {
   std::optional<std::int64_t> steps;
   std::optional<double> end_time;  // s
   int threads = 1;
-  std::int64_t guard_every = 100;  // steps between non-finite-state checks
+  std::int64_t guard_every = 100;  // steps between stability checks (stability_guard.hpp)
+  GuardSettings guard;
 };
 
 struct OutputSettings {
@@ -93,8 +95,10 @@ class Simulation {
   // Columns of a sample row: time, step, then every measurement's series.
   std::vector<SeriesSpec> series() const;
   void sample(std::vector<double>& row) const;
-  // Throws Error if positions or velocities are not finite (a blow-up).
-  void guard() const;
+  // The stability guard (stability_guard.hpp): throws GuardError naming the
+  // cause of a blow-up (non-finite state, dt above critical, overlap, energy
+  // runaway).
+  void guard();
   Report derived() const;
 
   // The smallest critical timestep any engine reports (+inf if none).
@@ -107,6 +111,7 @@ class Simulation {
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
   bool allow_supercritical_ = false;
+  StabilityGuard guard_;
 };
 
 // The core's own top-level scene keys (for `gouge describe scene`).
