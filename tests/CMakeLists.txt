@@ -30,6 +30,7 @@ gouge_test(test_plugins)
 gouge_test(test_output)
 gouge_test(test_runner)
 gouge_test(test_stability)
+gouge_test(test_branch)
 add_dependencies(test_plugins gouge_test_plugins)
 add_dependencies(test_runner gouge gouge_test_plugins)
 
@@ -45,6 +46,8 @@ gouge_test(test_lanes)
 gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
 target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")
 gouge_test(test_determinism)
+# The wall servo with a viscous dashpot at its default gain (the sheared 2000-disk layer, 2500 steps).
+gouge_test(test_servo)
 
 # Whole-output self-tests of a sheared layer (issue P2 bands for µp = 0.3).
 add_test(NAME shear_layer_no_rolling

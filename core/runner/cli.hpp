@@ -11,6 +11,7 @@ struct Args {
   std::vector<std::string> positional;
   std::string output;
   std::string resume;
+  std::string from;  // --from: branch from another run's checkpoint
   int threads = 0;
   std::vector<std::string> sets;
   bool json = false;

@@ -105,6 +105,7 @@ int cmd_run(const Args& a) {
   ProgressDisplay progress(a.quiet);
   RunLoopOptions opt;
   opt.resume = a.resume;
+  opt.from = a.from;
   opt.stop_signal = &g_signal;
   opt.on_progress = [&](const Progress& p) { progress(p); };
   opt.progress_interval = progress.interval();
@@ -226,6 +227,7 @@ void print_params(std::ostream& os, const ParamList& params, const std::string& 
       os << "  one of:";
       for (const auto& c : d.choices) os << " " << c;
     }
+    if (d.branchable) os << "  [may change in a branch: run --from]";
     os << "\n" << indent << "    " << d.doc << "\n";
     if (d.sub) print_params(os, *d.sub, indent + "    ");
   }

@@ -15,7 +15,7 @@ namespace {
 
 const char* kUsage =
     "usage:\n"
-    "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT] [--quiet]\n"
+    "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--quiet]\n"
     "  gouge check SCENE.yaml [--set key.path=value ...]\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     };
     if (s == "-o" || s == "--output") a.output = value("-o");
     else if (s == "--resume") a.resume = value("--resume");
+    else if (s == "--from") a.from = value("--from");
     else if (s == "--set") a.sets.push_back(value("--set"));
     else if (s.rfind("--set=", 0) == 0) a.sets.push_back(s.substr(6));
     else if (s == "--threads" || s == "-j") {
@@ -74,6 +75,8 @@ int main(int argc, char** argv) {
   try {
     if (a.command == "run" || a.command == "check") {
       if (a.positional.size() != 1) usage_error("'" + a.command + "' takes exactly one scene file");
+      if (!a.resume.empty() && !a.from.empty())
+        usage_error("--resume continues a run, --from branches a new one from another's state: give one");
       return a.command == "run" ? cmd_run(a) : cmd_check(a);
     }
     if (a.command == "plugins") return cmd_plugins(a);

@@ -68,6 +68,34 @@ void read_table(hid_t parent, Table& t, const std::string& file) {
                        "checkpoint has a column the scene does not use: was it written by another scene?");
 }
 
+// "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
+// checkpoint": the first line where two state texts differ, with the
+// section it belongs to.
+std::string first_difference(const std::string& ours, const std::string& theirs) {
+  auto lines = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::size_t a = 0;
+    while (a <= s.size()) {
+      std::size_t b = s.find('\n', a);
+      if (b == std::string::npos) b = s.size();
+      v.push_back(s.substr(a, b - a));
+      a = b + 1;
+    }
+    return v;
+  };
+  const auto A = lines(ours), B = lines(theirs);
+  std::string section;
+  for (std::size_t i = 0; i < std::max(A.size(), B.size()); ++i) {
+    const std::string a = i < A.size() ? A[i] : "(nothing)", b = i < B.size() ? B[i] : "(nothing)";
+    if (a == b) {
+      if (!a.empty() && a.back() == ':') section = a.substr(0, a.size() - 1);
+      continue;
+    }
+    return (section.empty() ? std::string() : "in " + section + ": ") + "the scene has '" + a + "', the checkpoint '" + b + "'";
+  }
+  return "";
+}
+
 void fsync_path(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY);
   if (fd >= 0) {
@@ -89,6 +117,7 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
     h5::attr(f, "git_commit", std::string(gouge::git_commit()));
     h5::attr(f, "scene_path", sim.source.path);
     h5::attr(f, "scene_state", sim.state_defining_yaml());
+    h5::attr(f, "scene_state_branch", sim.state_defining_yaml(true));
     h5::attr(f, "scene_resolved", sim.resolved_yaml);
     h5::attr(f, "step", static_cast<std::int64_t>(sim.scene.step));
     h5::attr(f, "time", sim.scene.time);
@@ -131,7 +160,8 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
   fsync_path(dir.empty() ? std::string(".") : dir.string());
 }
 
-CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
+CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMode mode) {
+  const bool branch = mode == LoadMode::Branch;
   h5::quiet();
   SourceLoc where{path, 0, 0};
   h5::Id f;
@@ -148,11 +178,23 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
       throw InputError(where, "checkpoint_version",
                        "checkpoint version " + std::to_string(v) + " is not readable by this gouge (it reads version " +
                            std::to_string(kCheckpointVersion) + ")");
-    std::string state = h5::read_attr_string(f, "scene_state");
-    if (state != sim.state_defining_yaml())
-      throw InputError(where, "scene_state",
-                       "the checkpoint was written by a different scene (plugins, domain, time, particles or engines "
-                       "differ); resume with the scene and --set options that wrote it");
+    if (branch) {
+      if (!h5::has_attr(f, "scene_state_branch"))
+        throw InputError(where, "scene_state_branch", "this checkpoint was written by a gouge too old to branch from");
+      std::string state = h5::read_attr_string(f, "scene_state_branch");
+      if (state != sim.state_defining_yaml(true))
+        throw InputError(where, "scene_state_branch",
+                         "a branch may change only what happens next (the parameters `gouge describe` marks \"may "
+                         "change in a branch\": velocity program, healing law, ...), not the state: " +
+                             first_difference(sim.state_defining_yaml(true), state));
+    } else {
+      std::string state = h5::read_attr_string(f, "scene_state");
+      if (state != sim.state_defining_yaml())
+        throw InputError(where, "scene_state",
+                         "the checkpoint was written by a different scene (" +
+                             first_difference(sim.state_defining_yaml(), state) +
+                             "); resume with the scene and --set options that wrote it, or branch from it with --from");
+    }
     std::vector<std::string> groups = h5::read_strings(f, "groups");
     if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");
     read_table(f, sim.scene.particles, path);
@@ -164,7 +206,9 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
     sim.scene.step = h5::read_attr_int(f, "step");
     sim.scene.time = h5::read_attr_double(f, "time");
     sim.scene.dt = h5::read_attr_double(f, "dt");
-    sim.scene.stop_request = h5::read_attr_string(f, "stop_request");
+    // A branch goes on after the run it starts from ended: its own engines
+    // decide when it stops.
+    sim.scene.stop_request = branch ? std::string() : h5::read_attr_string(f, "stop_request");
     auto walls = h5::read_array<double>(f, "flat_walls");
     if (walls.size() != 6 * sim.scene.flat_walls.size())
       throw InputError(where, "flat_walls", "the checkpoint has a different number of flat walls");
@@ -195,10 +239,14 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim) {
         else
           st.put(name, h5::read_array<double>(g, name));
       }
-      e.calls = h5::read_attr_int(g, "calls");
-      e.seconds = h5::read_attr_double(g, "seconds");
+      if (!branch) {  // a branch is a new run: its timing starts at 0
+        e.calls = h5::read_attr_int(g, "calls");
+        e.seconds = h5::read_attr_double(g, "seconds");
+      }
       e.engine->load_state(st);
     }
+    if (branch)
+      for (auto& e : sim.engines) e.engine->branch(sim.scene);
     CheckpointInfo info;
     info.samples = h5::read_attr_int(f, "output_samples");
     info.snapshots = h5::read_attr_int(f, "output_snapshots");

@@ -106,6 +106,9 @@ H5Output::H5Output(const std::string& path, const Simulation& sim, std::int64_t 
   flush(0.0);
 }
 
+void H5Output::provenance(const std::string& key, const std::string& value) { h5::attr(file_, key.c_str(), value); }
+void H5Output::provenance(const std::string& key, std::int64_t value) { h5::attr(file_, key.c_str(), value); }
+
 H5Output::~H5Output() {
   if (!closed_) {
     try {

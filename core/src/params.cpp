@@ -74,6 +74,10 @@ ParamDecl ParamDecl::def(std::string scene_text) && {
   deflt = std::move(scene_text);
   return std::move(*this);
 }
+ParamDecl ParamDecl::may_branch() && {
+  branchable = true;
+  return std::move(*this);
+}
 ParamDecl ParamDecl::opt() && {
   optional = true;
   return std::move(*this);
@@ -177,10 +181,11 @@ std::string Params::format(const Value& v) {
   return "?";
 }
 
-std::string Params::canonical() const {
+std::string Params::canonical(bool for_branch) const {
   std::string out;
   char buf[64];
   for (const auto& [name, v] : values_) {
+    if (for_branch && v.decl->branchable) continue;
     out += name + "=";
     if (!v.present) {
       out += "(absent)\n";
@@ -206,7 +211,7 @@ std::string Params::canonical() const {
       case ParamType::Section:
       case ParamType::Records:
         out += "{\n";
-        for (const auto& rec : v.records) out += rec.canonical() + ";\n";
+        for (const auto& rec : v.records) out += rec.canonical(for_branch) + ";\n";
         out += "}";
         break;
       case ParamType::Raw: out += v.raw.to_yaml(); break;

@@ -26,13 +26,19 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   auto wall = [&] { return omp_get_wtime() - t_start; };
 
   std::int64_t keep_samples = -1, keep_snapshots = -1;
+  if (!opt.resume.empty() && !opt.from.empty()) throw Error("give either a checkpoint to resume or one to branch from");
   if (!opt.resume.empty()) {
     CheckpointInfo ci = read_checkpoint(opt.resume, sim);
     keep_samples = ci.samples;
     keep_snapshots = ci.snapshots;
   }
+  if (!opt.from.empty()) read_checkpoint(opt.from, sim, LoadMode::Branch);  // a fresh output from that state
   const std::int64_t first_step = sim.scene.step;
   H5Output h5out(sim.output.file, sim, keep_samples, keep_snapshots);
+  if (!opt.from.empty()) {
+    h5out.provenance("branched_from", std::filesystem::absolute(opt.from).string());
+    h5out.provenance("branched_at_step", static_cast<std::int64_t>(first_step));
+  }
 
   RunInfo info;
   info.scene_path = sim.source.path;

@@ -43,9 +43,12 @@ Scene::Scene() {
   p.vy = real("vy", "m/s", "velocity y");
   p.omega = real("omega", "rad/s", "angular velocity about z");
   p.theta = real("theta", "rad", "rotation angle about z");
-  p.fx = real("fx", "N", "force x accumulated this step", false);
-  p.fy = real("fy", "N", "force y accumulated this step", false);
-  p.torque = real("torque", "N m", "torque about z accumulated this step", false);
+  // Forces are recomputed every step, but checkpointed all the same: a run
+  // resumed or branched from the state then samples the wall stresses of
+  // that state (they read these) instead of zeros.
+  p.fx = real("fx", "N", "force x accumulated this step");
+  p.fy = real("fy", "N", "force y accumulated this step");
+  p.torque = real("torque", "N m", "torque about z accumulated this step");
   p.radius = real("radius", "m", "radius");
   p.mass = real("mass", "kg", "mass (after any density scaling)");
   p.inertia = real("inertia", "kg m^2", "moment of inertia about z");

@@ -7,19 +7,21 @@
 namespace gouge::memory {
 
 const ParamList& ContactHealing::params() {
+  // Every parameter may change in a branch (`gouge run --from`): a hold with
+  // healing and its b = 0 control start from one state.
   static const ParamList p = {
-      Param::real("mu0", "", "friction of a fresh (or just slipped) contact, µ0").at_least(0),
-      Param::real("b", "", "healing rate: µ grows by b per e-fold of contact age").at_least(0),
-      Param::real("t0", "s", "reference time of the logarithm (the paper's law has none: t0 = 1 s)").def("1 s").above(0),
-      Param::enumeration("form", {"log", "log1p"}, "log: µ0 + b ln(max(t/t0, 1)); log1p: µ0 + b ln(1 + t/t0)").def("log"),
+      Param::real("mu0", "", "friction of a fresh (or just slipped) contact, µ0").at_least(0).may_branch(),
+      Param::real("b", "", "healing rate: µ grows by b per e-fold of contact age").at_least(0).may_branch(),
+      Param::real("t0", "s", "reference time of the logarithm (the paper's law has none: t0 = 1 s)").def("1 s").above(0).may_branch(),
+      Param::enumeration("form", {"log", "log1p"}, "log: µ0 + b ln(max(t/t0, 1)); log1p: µ0 + b ln(1 + t/t0)").def("log").may_branch(),
       Param::enumeration("reset", {"sliding", "slip_distance", "never"},
                          "what resets the age: sliding, a slip distance since the last reset, or never (age since "
                          "the contact formed)")
-          .def("sliding"),
-      Param::real("reset_distance", "m", "slip that resets the age (reset: slip_distance)").opt().above(0),
-      Param::real("clock_factor", "", "healing clock = factor x simulated time (see docs/contact-laws.md)").def("1").above(0),
-      Param::real("cohesion0", "N", "cohesive shear strength of a fresh contact").def("0 N").at_least(0),
-      Param::real("cohesion_b", "N", "cohesion healing rate per e-fold of age").def("0 N").at_least(0),
+          .def("sliding").may_branch(),
+      Param::real("reset_distance", "m", "slip that resets the age (reset: slip_distance)").opt().above(0).may_branch(),
+      Param::real("clock_factor", "", "healing clock = factor x simulated time (see docs/contact-laws.md)").def("1").above(0).may_branch(),
+      Param::real("cohesion0", "N", "cohesive shear strength of a fresh contact").def("0 N").at_least(0).may_branch(),
+      Param::real("cohesion_b", "N", "cohesion healing rate per e-fold of age").def("0 N").at_least(0).may_branch(),
   };
   return p;
 }

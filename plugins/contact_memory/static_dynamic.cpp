@@ -4,8 +4,8 @@ namespace gouge::memory {
 
 const ParamList& StaticDynamicFriction::params() {
   static const ParamList p = {
-      Param::real("mu_static", "", "friction of a sticking contact, µs").at_least(0),
-      Param::real("mu_dynamic", "", "friction of a sliding contact, µd (<= µs)").at_least(0),
+      Param::real("mu_static", "", "friction of a sticking contact, µs").at_least(0).may_branch(),
+      Param::real("mu_dynamic", "", "friction of a sliding contact, µd (<= µs)").at_least(0).may_branch(),
   };
   return p;
 }

@@ -11,26 +11,30 @@ const ParamList& WallController::params() {
   static const ParamList p = {
       Param::string("wall", "group of the moving wall's disks").def("top_wall"),
       Param::string("base", "group of the fixed wall's disks").def("bottom_wall"),
-      Param::real("normal_stress", "Pa", "normal stress σn held on the layer (compression > 0)").above(0),
+      Param::real("normal_stress", "Pa", "normal stress σn held on the layer (compression > 0)").above(0).may_branch(),
       Param::enumeration("normal_control", {"servo", "force"},
                          "servo: wall velocity from the force error; force: a free wall of mass wall_mass under a constant load")
           .def("servo"),
       // The layer behind the wall's contacts is much softer than they are, so
       // a gain of 1 corrects only a fraction of the error per step and is
       // stable; 0.05 let σn wander by ±20 % in a sheared 2000-disk layer.
+      // With a viscous dashpot the servo leaves the dashpot's force out of
+      // the error (see step()), which keeps 1 stable for any restitution.
       Param::real("servo_gain", "",
                   "fraction of the force error the servo would correct per step if the layer were as stiff as the "
-                  "wall's contacts (it is softer: 1 is stable and holds σn to ~1 %)")
+                  "wall's contacts (it is softer: 1 is stable, with or without viscous damping, and holds the mean "
+                  "σn to ~1 %)")
           .def("1")
           .above(0)
           .at_most(1),
-      Param::real("max_normal_velocity", "m/s", "cap on the servo's normal wall velocity").opt().above(0),
+      Param::real("max_normal_velocity", "m/s", "cap on the servo's normal wall velocity").opt().above(0).may_branch(),
       Param::real("wall_mass", "kg", "mass of the free wall (normal_control: force)").opt().above(0),
       Param::real("wall_damping", "", "local damping of the free wall's normal motion").def("0").bounds(0, 1),
       Param::real("thickness", "m", "out-of-plane thickness t: stress = force / (period_x · t)").def("1 m").above(0),
       Param::records("program", VelocityProgram::segment_params(),
-                     "shear velocity program: segments {velocity, duration | displacement | strain}"),
-      Param::boolean("stop_at_end", "end the run when the program's last segment ends").def("true"),
+                     "shear velocity program: segments {velocity, duration | displacement | strain}")
+          .may_branch(),
+      Param::boolean("stop_at_end", "end the run when the program's last segment ends").def("true").may_branch(),
   };
   return p;
 }
@@ -94,9 +98,12 @@ WallController::WallController(const Params& p, Scene& s)
 }
 
 Contract WallController::contract() const {
-  // The servo reads the contact stiffnesses (columns kn, real of the law).
+  // The servo reads the contact stiffnesses and normal forces (columns kn,
+  // fn, real of the law) and, with viscous damping, the overlaps of the
+  // wall's contacts (positions and radii).
   return {{res::force, Access::ReadFinal},
           {res::position, Access::Read},
+          {res::mass, Access::Read},
           {res::velocity, Access::Write},
           {res::contacts, Access::Read},
           {"contact.force", servo_ ? Access::Read : Access::ReadOptional}};
@@ -111,9 +118,18 @@ void WallController::setup(Scene& s) {
   for (std::int32_t i : wall_) pvx[i] = program_.velocity();
   vx_prev_ = program_.velocity();
   kn_ = s.contacts.find<double>("kn");
+  fn_ = s.contacts.find<double>("fn");
   real_ = s.contacts.find<std::int32_t>("real");
   if (servo_ && (!kn_.valid() || !real_.valid()))
     throw Error("the servo needs a contact law that provides contact columns `kn` and `real` (e.g. cundall_strack)");
+  // Whether the law has a viscous dashpot shows in its viscous dissipation
+  // (`<law label>.viscous_dissipation`, exactly 0 without one); the law is
+  // the owner of `contact_law.kn_typical`. A law without these quantities
+  // or without an `fn` column gets the servo without the dashpot term.
+  viscous_q_ = Scene::npos;
+  const std::size_t kq = s.find_quantity("contact_law.kn_typical");
+  if (servo_ && fn_.valid() && kq != Scene::npos)
+    viscous_q_ = s.find_quantity(s.quantities[kq].owner + ".viscous_dissipation");
 }
 
 // Member rows in uid order, so the sums over a wall come out the same
@@ -129,6 +145,26 @@ void WallController::find_members(const Scene& s) const {
     if (grp[i] == base_group_) base_.push_back(i);
   }
   members_generation_ = s.particles_generation;
+}
+
+// The y force on the wall of contact k's dashpot: the law's normal force fn
+// less its elastic part kn δ, with δ from the positions as the law computed
+// it this step (the controller runs after the law, before the integrator
+// moves anything). On particle 1 the normal force acts as -fn n, on 2 as
+// +fn n; `wall_is_1` says which one is the wall's disk.
+double WallController::viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1) const {
+  const auto& P = s.particles;
+  const auto& C = s.contacts;
+  const std::int32_t i = C.col(s.c.id1)[k], j = C.col(s.c.id2)[k];
+  const double* x = P.col(s.p.x).data();
+  const double* y = P.col(s.p.y).data();
+  const double* r = P.col(s.p.radius).data();
+  const double dx = x[j] + C.col(s.c.shift_x)[k] * s.cell.period[0] - x[i];
+  const double dy = y[j] + C.col(s.c.shift_y)[k] * s.cell.period[1] - y[i];
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double f_viscous = C.col(fn_)[k] - C.col(kn_)[k] * ((r[i] + r[j]) - d);
+  const double ny = dy / d;
+  return wall_is_1 ? -f_viscous * ny : f_viscous * ny;
 }
 
 double WallController::mean_y(const Scene& s, const std::vector<std::int32_t>& members) const {
@@ -167,7 +203,30 @@ void WallController::step(Scene& s) {
   if (servo_) {
     // Stiffness of the wall's contacts: the force error over it is the
     // displacement that would cancel the error; correct a fraction per step.
-    double K = 0;
+    //
+    // With a viscous dashpot (Fn = kn δ - cn v_n) the error leaves out the
+    // dashpot's part D of N. A velocity command v reaches the elastic force
+    // through the overlaps, K Δt v a step later, but the dashpot at once,
+    // C v with C = Σ cn. Let r = C/(K Δt) and e the error of N. Over one
+    // step the grains at the wall hardly move (kn Δt²/m ~ 0.02), so
+    //   e' = e - K Δt v' - C (v' - v),
+    // and with v' = g e/(K Δt), e'' - (1 - g(1 + r)) e' - g r e = 0: stable
+    // only for g (1 + 2r) < 2; the root leaving the unit circle is -1, the
+    // wall's velocity flipping sign every step. Per contact
+    // r = 2β sqrt(m/kn)/Δt, Δt being a fraction of the lightest grain's
+    // sqrt(m/ΣK): in the 2000-disk layer r ≈ 15β, i.e. 0.5, 1.5, 3.3 for
+    // restitution 0.9, 0.73, 0.5, and g = 1 chattered at the cap for 0.73
+    // and 0.5 (0.9 was at the margin; K = Σ kn overestimates the stiffness
+    // along y). Dividing by K + C/Δt instead is stable for g <= 1 but leaves
+    // roots ±sqrt(r/(1 + r)) at g = 1, a slowly decaying sign flip. The
+    // elastic part E = N - D has no such memory: E' = E - K Δt v', so its
+    // error decays as (1 - g) per step, the loop without damping, for any
+    // cn. D sums -cn v_n over the wall's contacts; its time average
+    // vanishes (∫ v_n dt is the change of a bounded overlap), so holding E
+    // at the target holds the mean of N too. D is measured, not modelled:
+    // fn - kn δ of each wall contact, the law's own dashpot force.
+    const bool dashpot = viscous_q_ != Scene::npos && s.quantities[viscous_q_].value > 0.0;
+    double K = 0, D = 0;
     const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
     const std::int32_t* real = s.contacts.col(real_).data();
@@ -176,9 +235,13 @@ void WallController::step(Scene& s) {
     for (std::size_t k = 0; k < s.contacts.size(); ++k) {
       if (real[k] <= 0 || id2[k] < 0) continue;
       const bool a = grp[id1[k]] == wall_group_, b = grp[id2[k]] == wall_group_;
-      if (a != b) K += kn[k];
+      if (a == b) continue;
+      K += kn[k];
+      if (dashpot) D += viscous_force_y(s, k, a);
     }
-    v = K > 0 ? gain_ * (N - target) / (K * dt) : -vmax_;
+    // Without a dashpot: N - target as it always was (the same bits).
+    const double error = dashpot ? (N - target) - direction_ * D : N - target;
+    v = K > 0 ? gain_ * error / (K * dt) : -vmax_;
     v = std::clamp(v, -vmax_, vmax_);
   } else {
     double a = (N - target) / wall_mass_;
@@ -275,6 +338,18 @@ void WallController::load_state(const StateStore& st) {
   v_normal_ = v[4];
   vx_prev_ = v[5];
   program_.set_state(st.real("program"));
+}
+
+// A run branching from this state (`gouge run --from`): the new program
+// starts its first segment now; the displacement, the work, the initial
+// thickness h0 (strain goes on counting) and the servo's state carry on. The
+// wall takes the first segment's velocity at once, as it does at t = 0.
+void WallController::branch(Scene& s) {
+  program_.set_state({0.0, 0.0, 0.0});
+  if (members_generation_ != s.particles_generation) find_members(s);
+  double* pvx = s.particles.col(s.p.vx).data();
+  for (std::int32_t i : wall_) pvx[i] = program_.velocity();
+  vx_prev_ = program_.velocity();
 }
 
 }  // namespace gouge::walls

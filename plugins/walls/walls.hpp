@@ -20,7 +20,8 @@ class WallRow final : public Generator {
 // wall_controller: drives the moving wall (a group of blocked disks) of a
 // sheared layer against a fixed base wall.
 //   normal: constant normal stress σn, by a servo (velocity proportional to
-//           the force error over the wall's contact stiffness, capped) or by a
+//           the force error over the wall's contact stiffness, capped; a
+//           viscous dashpot's force is left out of the error) or by a
 //           constant force on a free wall of given mass;
 //   shear:  a velocity program of segments (velocity with duration,
 //           displacement or strain; 0 is a hold).
@@ -38,9 +39,11 @@ class WallController final : public Engine {
   double progress(const Scene& s) const override;
   void save_state(StateStore& st) const override;
   void load_state(const StateStore& st) override;
+  void branch(Scene& s) override;
 
  private:
   double mean_y(const Scene& s, const std::vector<std::int32_t>& members) const;
+  double viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1) const;
   void find_members(const Scene& s) const;
   std::string label_;
   std::int32_t wall_group_, base_group_;
@@ -56,8 +59,9 @@ class WallController final : public Engine {
   // State
   bool started_ = false;
   double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0, vx_prev_ = 0;
-  ColumnId<double> kn_;
+  ColumnId<double> kn_, fn_;
   ColumnId<std::int32_t> real_;
+  std::size_t viscous_q_ = Scene::npos;  // the contact law's viscous dissipation, if it publishes one
   struct Q {
     std::size_t fx, fy, base_fx, base_fy, displacement, thickness, strain, work, v_shear, v_normal, segment, sigma_target,
         sigma_n;

@@ -18,7 +18,9 @@ namespace gouge {
 // 2: flat walls, engine wall seconds, the stop request, SI scene state.
 // 3: particles carry `uid` and may be stored in any row order (the
 //    collider's spatial sort); the contact energy scratch columns are gone.
-inline constexpr std::int64_t kCheckpointVersion = 3;
+// 4: particle forces (fx, fy, torque) are stored, and the state a branch
+//    must match (`scene_state_branch`, for `gouge run --from`).
+inline constexpr std::int64_t kCheckpointVersion = 4;
 
 // Named arrays an engine saves for an exact restart.
 class StateStore {
@@ -42,8 +44,17 @@ struct CheckpointInfo {
 };
 
 void write_checkpoint(const std::string& path, const Simulation& sim, const CheckpointInfo& info);
-// Restores the state into a simulation built from the same scene. Throws
-// InputError naming the checkpoint file and what does not match.
-CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim);
+
+// Resume: the same scene goes on where it stopped (the output file too).
+// Branch: a new run starts from the saved state under a scene that may
+// differ in its branchable parameters (ParamDecl::may_branch: the velocity
+// program, the healing law, ...), writing a new output; the physical state
+// (particles, contacts and their history, engine states, clocks) is carried
+// over bit for bit, then every engine's branch() restarts its plan.
+enum class LoadMode { Resume, Branch };
+
+// Restores the state into `sim`. Throws InputError naming the checkpoint file
+// and the first thing that does not match (for a branch: the parameter).
+CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMode mode = LoadMode::Resume);
 
 }  // namespace gouge

@@ -78,6 +78,12 @@ class Engine : public Component {
   // Engine-internal state needed for an exact restart.
   virtual void save_state(StateStore&) const {}
   virtual void load_state(const StateStore&) {}
+  // Called after load_state when the run branches from another run's state
+  // (`gouge run --from`) under this scene's parameters, which may differ in
+  // the branchable ones (ParamDecl::may_branch). Restart what belongs to the
+  // old scene's plan, not to the physical state: a velocity program starts
+  // its first segment now; a wall's accumulated displacement and work carry on.
+  virtual void branch(Scene&) {}
 };
 
 // An engine in the list, with the attributes the core gives every engine.

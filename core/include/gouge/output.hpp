@@ -35,6 +35,9 @@ class H5Output {
   void snapshot(const Scene& scene);            // written at the next flush
   void flush(double wall_seconds);              // the only time the file is written
   void close(double wall_seconds, const std::string& status);
+  // A root attribute recording where the run came from ("branched_from").
+  void provenance(const std::string& key, const std::string& value);
+  void provenance(const std::string& key, std::int64_t value);
 
   std::int64_t samples() const { return written_ + static_cast<std::int64_t>(buffer_.size() / width_); }
   std::int64_t snapshots() const { return snapshots_ + static_cast<std::int64_t>(pending_.size()); }

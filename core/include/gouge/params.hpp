@@ -52,6 +52,10 @@ struct ParamDecl {
   std::vector<std::string> choices;  // Enum
   std::shared_ptr<const ParamList> sub;  // Section, Records
   std::string doc;
+  // May differ when a run branches from another run's state (`gouge run
+  // --from`): it sets what happens next (a velocity program, a healing law),
+  // not what the state is (particles, stiffness, dt).
+  bool branchable = false;
 
   // Builders ------------------------------------------------------------
   static ParamDecl real(std::string name, std::string unit, std::string doc);
@@ -72,6 +76,7 @@ struct ParamDecl {
   ParamDecl at_least(double lo) &&;           // v >= lo
   ParamDecl above(double lo) &&;              // v > lo
   ParamDecl at_most(double hi) &&;            // v <= hi
+  ParamDecl may_branch() &&;                  // sets `branchable`
 
   bool required() const { return !deflt && !optional; }
   std::string bounds_text() const;  // e.g. "0 <= v <= 1", "" when unbounded
@@ -125,7 +130,9 @@ class Params {
   // Every value in SI at full precision, one "name=value" per line, so two
   // parameter sets compare equal exactly when they mean the same ("1 ms" and
   // "0.001 s" agree).
-  std::string canonical() const;
+  // `for_branch`: leave out the branchable parameters (what a branched run
+  // may change).
+  std::string canonical(bool for_branch = false) const;
 
  private:
   friend Params parse_params(const ConfigNode&, const ParamList&, const std::string&,

@@ -34,6 +34,9 @@ struct RunOutcome {
 
 struct RunLoopOptions {
   std::string resume;  // checkpoint to resume from; "" = fresh run
+  // Checkpoint of another run to branch from (checkpoint.hpp, LoadMode::
+  // Branch): a new output starting from that state. Exclusive with resume.
+  std::string from;
   const std::atomic<int>* stop_signal = nullptr;  // nonzero: finish the step, checkpoint, stop
   std::function<void(const Progress&)> on_progress;  // called about every progress_interval
   double progress_interval = 1.0;                     // s of wall time

@@ -105,8 +105,10 @@ class Simulation {
   double critical_timestep() const;
 
   // What must match between a checkpoint and the scene resuming it: plugins,
-  // domain, time, particle sources and engines, as SI values.
-  std::string state_defining_yaml() const;
+  // domain, time, particle sources and engines, as SI values. `for_branch`:
+  // what must match for a run branching from it (`--from`): the same, less
+  // the parameters declared branchable (velocity program, healing law, ...).
+  std::string state_defining_yaml(bool for_branch = false) const;
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);

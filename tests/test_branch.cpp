@@ -1,0 +1,130 @@
+// Branching (`gouge run --from`): a run starts from another run's saved state
+// with everything physical carried over bit for bit, under a scene that may
+// change only what happens next (velocity program, healing law, outputs).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "gouge/checkpoint.hpp"
+#include "gouge/error.hpp"
+#include "gouge/h5.hpp"
+#include "gouge/run_loop.hpp"
+#include "gouge/simulation.hpp"
+#include "test_util.hpp"
+
+namespace {
+using namespace gouge;
+
+const std::string kLayer = std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_healing.yaml";
+
+RunOutcome run(const std::string& out, std::vector<std::string> sets, const std::string& from = "") {
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = out;
+  lo.overrides = {"output.every=100", "output.writers=[]",
+                  "engines.wall.program=[{velocity: 0.1 um/s}]"};  // one segment, forever
+  lo.overrides.insert(lo.overrides.end(), sets.begin(), sets.end());
+  Simulation sim(kLayer, lo, pm);
+  RunLoopOptions ro;
+  ro.from = from;
+  RunOutcome r = run_simulation(sim, ro);
+  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  return r;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+std::string ckpt(const std::string& h5) { return h5.substr(0, h5.size() - 3) + ".ckpt.h5"; }
+
+// The base run to step 600, and the same layer run straight to 1200.
+struct Runs {
+  test::TempDir dir;
+  std::string base = dir.file("base.h5"), straight = dir.file("straight.h5");
+  Runs() {
+    run(base, {"run.steps=600"});
+    run(straight, {"run.steps=1200"});
+  }
+};
+
+TEST(Branch, AnUnchangedBranchContinuesTheRunBitForBit) {
+  Runs r;
+  const std::string b = r.dir.file("branch.h5");
+  run(b, {"run.steps=1200"}, ckpt(r.base));
+  h5::Id fb = h5::open_file(b, false), fs = h5::open_file(r.straight, false);
+  EXPECT_EQ(h5::read_attr_int(fb, "branched_at_step"), 600);
+  EXPECT_NE(h5::read_attr_string(fb, "branched_from").find("base.ckpt.h5"), std::string::npos);
+  // The branch's samples are the straight run's from step 600 on.
+  h5::Id sb = h5::open_group(fb, "series"), ss = h5::open_group(fs, "series");
+  auto names = h5::list(sb);
+  ASSERT_GT(names.size(), 20u);
+  for (const auto& n : names) {
+    auto vb = h5::read_array<double>(sb, n), vs = h5::read_array<double>(ss, n);
+    ASSERT_EQ(vb.size(), 7u) << n;  // steps 600, 700, ..., 1200
+    ASSERT_EQ(vs.size(), 13u) << n;
+    EXPECT_TRUE(same_bits(vb, std::vector<double>(vs.begin() + 6, vs.end()))) << "series " << n;
+  }
+  for (const char* table : {"particles", "contacts"}) {
+    h5::Id pb = h5::open_group(fb, std::string("snapshots/1/") + table);
+    h5::Id ps = h5::open_group(fs, std::string("snapshots/1/") + table);
+    for (const auto& c : h5::list(pb)) {
+      if (c == "id1" || c == "id2" || c == "uid" || c == "group" || c == "dofs" || c == "real" || c == "sliding" ||
+          c == "shift_x" || c == "shift_y")
+        continue;  // integer columns
+      EXPECT_TRUE(same_bits(h5::read_array<double>(pb, c), h5::read_array<double>(ps, c))) << table << "/" << c;
+    }
+  }
+}
+
+TEST(Branch, AHoldStopsTheWallAtOnceAndKeepsTheContactAges) {
+  Runs r;
+  const std::string h = r.dir.file("hold.h5");
+  // Hold with a stronger healing law: both may change in a branch.
+  run(h, {"engines.wall.program=[{velocity: 0 m/s, duration: 200 s}]", "engines.contact_healing.b=0.03"}, ckpt(r.base));
+  h5::Id fh = h5::open_file(h, false), fb = h5::open_file(r.base, false);
+  h5::Id sh = h5::open_group(fh, "series");
+  auto disp = h5::read_array<double>(sh, "wall.displacement");
+  ASSERT_GT(disp.size(), 2u);
+  for (double d : disp) EXPECT_EQ(d, disp[0]);  // not one step more of sliding
+  // The contact ages at the branch point are the base run's last ones.
+  h5::Id cb = h5::open_group(fb, "snapshots/1/contacts"), ch = h5::open_group(fh, "snapshots/0/contacts");
+  auto ab = h5::read_array<double>(cb, "age"), ah = h5::read_array<double>(ch, "age");
+  ASSERT_GT(ab.size(), 1000u);
+  EXPECT_TRUE(same_bits(ab, ah));
+  double max_age = 0;
+  for (double a : ab) max_age = std::max(max_age, a);
+  EXPECT_GT(max_age, 0.0);
+}
+
+TEST(Branch, ChangingTheStateIsRefusedNamingTheParameter) {
+  Runs r;
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = r.dir.file("bad.h5");
+  lo.overrides = {"engines.cundall_strack.kn=9e10 N/m", "engines.wall.program=[{velocity: 0.1 um/s}]"};
+  Simulation sim(kLayer, lo, pm);
+  try {
+    read_checkpoint(ckpt(r.base), sim, LoadMode::Branch);
+    FAIL() << "a branch with another stiffness was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("engine cundall_strack cundall_strack"), std::string::npos) << m;
+    EXPECT_NE(m.find("kn=90000000000"), std::string::npos) << m;
+    EXPECT_NE(m.find("kn=80000000000"), std::string::npos) << m;
+  }
+  // The same scene resumes only what it wrote: a changed program is refused
+  // there, with the way to branch instead.
+  LoadOptions lo2;
+  lo2.output = r.dir.file("bad2.h5");
+  lo2.overrides = {"engines.wall.program=[{velocity: 0 m/s, duration: 1 s}]"};
+  Simulation sim2(kLayer, lo2, pm);
+  try {
+    read_checkpoint(ckpt(r.base), sim2, LoadMode::Resume);
+    FAIL() << "a resume with another program was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--from"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
