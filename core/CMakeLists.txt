@@ -43,6 +43,7 @@ set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
 
 add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp)
 target_link_libraries(gouge PRIVATE gouge_core)
+target_sources(gouge PRIVATE runner/sweep.cpp)
 target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})
 
 install(TARGETS gouge_core EXPORT gougeTargets

@@ -64,3 +64,11 @@ add_test(NAME bench_smoke
 # CI subset of the YADE cross-check (issue P5).
 add_test(NAME yade_parity
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/yade_parity_selftest.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+
+# `gouge sweep` end to end: runs, index, resume after SIGTERM (bit for bit),
+# mpirun ranks (skipped without mpirun), the Slurm script, bad input.
+foreach(part basic resume mpi slurm errors)
+  add_test(NAME sweep_${part}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh" ${part} "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
+  set_tests_properties(sweep_${part} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endforeach()

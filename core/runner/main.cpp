@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli.hpp"
+#include "sweep.hpp"
 #include "gouge/error.hpp"
 #include "gouge/version.hpp"
 
@@ -17,6 +18,7 @@ const char* kUsage =
     "usage:\n"
     "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--quiet]\n"
     "  gouge check SCENE.yaml [--set key.path=value ...]\n"
+    "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
     "  gouge --version | --help\n"
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
   Args a;
   if (argc < 2) usage_error("no command given");
   a.command = argv[1];
+  // `sweep` parses its own options (there -j is the number of cases at once).
+  if (a.command == "sweep") return cmd_sweep(argc - 2, argv + 2);
   if (a.command == "--help" || a.command == "-h" || a.command == "help") {
     std::fputs(kUsage, stdout);
     return kOk;
