@@ -31,6 +31,7 @@ gouge_test(test_output)
 gouge_test(test_runner)
 gouge_test(test_stability)
 gouge_test(test_branch)
+gouge_test(test_extreme)
 add_dependencies(test_plugins gouge_test_plugins)
 add_dependencies(test_runner gouge gouge_test_plugins)
 

@@ -1,8 +1,12 @@
 // The collider's pair search against brute force on random packings, with
-// periodic images, radius ratios up to 10 and tiny periodic cells; and contact
-// history carried across pair-list rebuilds.
+// periodic images, radius ratios up to 10 and tiny periodic cells, and on
+// particles spread over a million cell widths and more (the sparse grid); its
+// memory O(N) whatever the extent; and contact history carried across
+// pair-list rebuilds.
 #include <gtest/gtest.h>
 #include <omp.h>
+
+#include <cmath>
 
 #include "gouge/random.hpp"
 #include "pair_search.hpp"
@@ -27,8 +31,18 @@ Scene random_scene(std::uint64_t seed, std::size_t n, double Lx, double Ly, bool
   return s;
 }
 
-void expect_same(const Scene& s, double skin, const std::string& what) {
-  std::vector<Pair> fast = collider::find_pairs(s, skin);
+// The pair search with the sparse grid, whatever the scene's extent.
+std::vector<Pair> find_pairs_sparse(const Scene& s, double skin) {
+  collider::PairSearchScratch ws;
+  ws.dense_allowed = false;
+  std::vector<Pair> pairs;
+  collider::find_pairs(s, skin, ws, pairs);
+  EXPECT_TRUE(ws.sparse);
+  return pairs;
+}
+
+void expect_same(const Scene& s, double skin, const std::string& what, bool force_sparse = false) {
+  std::vector<Pair> fast = force_sparse ? find_pairs_sparse(s, skin) : collider::find_pairs(s, skin);
   std::vector<Pair> brute = collider::find_pairs_brute_force(s, skin);
   ASSERT_EQ(fast.size(), brute.size()) << what;
   for (std::size_t k = 0; k < fast.size(); ++k) {
@@ -58,9 +72,12 @@ TEST(Collider, MatchesBruteForceOnRandomPackings) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       Scene s = random_scene(seed * 100 + static_cast<std::uint64_t>(c), k.n, k.Lx, k.Ly, k.px, k.py, k.rmin, k.rmax);
       expect_same(s, k.skin, "case " + std::to_string(c) + " seed " + std::to_string(seed));
+      // The sparse grid, which spread-out scenes use, on the same packings.
+      expect_same(s, k.skin, "sparse grid, case " + std::to_string(c) + " seed " + std::to_string(seed), true);
       // The parallel search lists per thread; the sorted result must not change.
       omp_set_num_threads(2);
       expect_same(s, k.skin, "2 threads, case " + std::to_string(c) + " seed " + std::to_string(seed));
+      expect_same(s, k.skin, "2 threads, sparse grid, case " + std::to_string(c) + " seed " + std::to_string(seed), true);
       // After a spatial re-sort of the rows: the same pairs, oriented by uid.
       s.assign_uids();
       s.permute_particles(collider::spatial_order(s, k.skin));
@@ -71,11 +88,155 @@ TEST(Collider, MatchesBruteForceOnRandomPackings) {
   }
 }
 
+// Particles spread far apart: 10 clusters of 60 disks (each in a box of
+// 0.3 m, about 5 cells, so that many touch) and 400 disks alone. Along a
+// non-periodic axis they are scattered over `spread` metres, two clusters at
+// its ends; along a periodic one (period > 0) over five periods, one cluster
+// on the seam and one two periods away, each disk of a cluster moved by a
+// random number of periods (positions are never wrapped: its pairs are
+// between images).
+// Radii 0.01..0.03 m: with a skin of 0.005 m a cell is 0.065 m wide.
+Scene spread_scene(std::uint64_t seed, double spread_x, double spread_y, double period_x, double period_y) {
+  Scene s;
+  s.cell.period[0] = period_x;
+  s.cell.period[1] = period_y;
+  Random rng(seed);
+  const std::size_t clusters = 10, per_cluster = 60, alone = 400;
+  s.particles.resize(clusters * per_cluster + alone);
+  auto& x = s.particles.col(s.p.x);
+  auto& y = s.particles.col(s.p.y);
+  auto& r = s.particles.col(s.p.radius);
+  // Where cluster c (or, for c = -1, a lone disk) goes along one axis.
+  auto coord = [&](int c, double spread, double period) {
+    if (period > 0) return c == 0 ? 0.0 : (c == 1 ? -2.0 * period : rng.uniform(-2.0 * period, 3.0 * period));
+    return c == 0 ? 0.0 : (c == 1 ? spread : rng.uniform(0.0, spread));
+  };
+  auto periods = [&](double period) { return period * std::floor(rng.uniform(-2.0, 3.0)); };
+  std::size_t i = 0;
+  for (int c = 0; c < static_cast<int>(clusters); ++c) {
+    const double cx = coord(c, spread_x, period_x), cy = coord(c, spread_y, period_y);
+    for (std::size_t k = 0; k < per_cluster; ++k, ++i) {
+      x[i] = cx + rng.uniform(-0.15, 0.15) + periods(period_x);
+      y[i] = cy + rng.uniform(-0.15, 0.15) + periods(period_y);
+      r[i] = rng.uniform(0.01, 0.03);
+    }
+  }
+  for (; i < s.particles.size(); ++i) {
+    x[i] = coord(-1, spread_x, period_x);
+    y[i] = coord(-1, spread_y, period_y);
+    r[i] = rng.uniform(0.01, 0.03);
+  }
+  return s;
+}
+
+struct SpreadCase {
+  const char* what;
+  double spread_x, spread_y, period_x, period_y;
+};
+constexpr double kCell = 0.065;  // 2 r_max + skin
+const SpreadCase kSpreadCases[] = {
+    {"1e6 cells each way, not periodic", 1e6 * kCell, 1e6 * kCell, 0, 0},
+    {"1e6 cells along x only (a line)", 1e6 * kCell, 0.3, 0, 0},
+    {"periodic x of 15 cells, y over 1e6 cells", 0, 1e6 * kCell, 1.0, 0},
+    {"periodic x of 1e6 cells, y over 1e6 cells", 0, 1e6 * kCell, 1e6 * kCell, 0},
+    {"periodic both, 1e6 cells each", 0, 0, 1e6 * kCell, 1e6 * kCell},
+    {"1e12 cells each way (beyond 32-bit cell indices)", 1e12 * kCell, 1e12 * kCell, 0, 0},
+};
+
+TEST(Collider, MatchesBruteForceWhenSpreadOverAMillionCells) {
+  const double skin = 0.005;
+  std::uint64_t seed = 7;
+  for (const SpreadCase& k : kSpreadCases) {
+    Scene s = spread_scene(seed++, k.spread_x, k.spread_y, k.period_x, k.period_y);
+    const std::vector<Pair> brute = collider::find_pairs_brute_force(s, skin);
+    // Clusters of 60 disks in 5x5 cells: a few hundred pairs, across periodic
+    // images where an axis is periodic.
+    EXPECT_GT(brute.size(), 300u) << k.what;
+    std::size_t images = 0;
+    for (const Pair& p : brute) images += p.sx != 0 || p.sy != 0;
+    if (k.period_x > 0 || k.period_y > 0) {
+      EXPECT_GT(images, 300u) << k.what;
+    }
+    expect_same(s, skin, k.what);
+    omp_set_num_threads(2);
+    expect_same(s, skin, std::string("2 threads, ") + k.what);
+    s.assign_uids();
+    s.permute_particles(collider::spatial_order(s, skin));
+    expect_same(s, skin, std::string("re-sorted, ") + k.what);
+    omp_set_num_threads(1);
+  }
+}
+
+// The grid's cells and the scratch's memory are O(N) however far apart the
+// particles are: a grid over these 1000 disks' extent would have up to 1e12
+// cells (1e24 in the last case). The scratch holds about 130 bytes per disk.
+TEST(Collider, SpreadOutSearchIsOrderN) {
+  const double skin = 0.005;
+  for (const SpreadCase& k : kSpreadCases) {
+    Scene s = spread_scene(3, k.spread_x, k.spread_y, k.period_x, k.period_y);
+    const std::size_t n = s.size();
+    collider::PairSearchScratch ws;
+    std::vector<Pair> pairs;
+    collider::find_pairs(s, skin, ws, pairs);
+    EXPECT_EQ(pairs, collider::find_pairs_brute_force(s, skin)) << k.what;
+    EXPECT_TRUE(ws.sparse) << k.what;
+    EXPECT_LE(ws.cells, 8 * n + 1024) << k.what;
+    EXPECT_LE(ws.bytes(), 400 * n) << k.what << ": " << ws.bytes() << " bytes of scratch";
+  }
+}
+
+// The sheared layer of scenes/ keeps the dense grid (fewer cells than disks)
+// and its half stencil: the path the collider's performance was tuned on.
+TEST(Collider, CompactLayerUsesTheDenseGrid) {
+  PluginManager pm;
+  LoadOptions lo;
+  test::TempDir dir;
+  lo.output = dir.file("out.h5");
+  Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
+  collider::PairSearchScratch ws;
+  std::vector<Pair> pairs;
+  collider::find_pairs(sim.scene, 3.5e-5, ws, pairs);
+  EXPECT_FALSE(ws.sparse);
+  EXPECT_LE(ws.cells, sim.scene.size());
+  EXPECT_EQ(pairs, collider::find_pairs_brute_force(sim.scene, 3.5e-5));
+}
+
+// Five disks flying apart at 36 m/s along both axes with a supercritical dt
+// (every step a rebuild): after 2000 steps they are 430 m apart, 3e10 cells
+// of a grid over their extent (which the collider once allocated). Free
+// flight, no pairs.
+TEST(Collider, DisksFlyingApartKeepTheGridSmall) {
+  test::Sim s(std::string(test::kPhysicsPlugins) + R"(
+time: {dt: 3 ms, allow_supercritical_dt: true}
+particles:
+  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[-4, -4, 1]], velocity: [-36 m/s, -36 m/s]}
+  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[4, -4, 1]], velocity: [36 m/s, -36 m/s]}
+  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[0, 0, 1]]}
+  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[-4, 4, 1]], velocity: [-36 m/s, 36 m/s]}
+  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[4, 4, 1]], velocity: [36 m/s, 36 m/s]}
+engines:
+  - type: force_resetter
+  - type: verlet_collider
+  - type: cundall_strack
+    kn: 1e5 N/m
+    friction: 0.4
+  - type: newton
+    damping: 0
+run: {steps: 1}
+)");
+  s.step(2000);
+  EXPECT_EQ(s.scene().contacts.size(), 0u);
+  EXPECT_NEAR(s.x(4), 0.004 + 36 * 0.003 * 2000, 1e-6);
+  EXPECT_NEAR(s.y(0), -0.004 - 36 * 0.003 * 2000, 1e-6);
+  EXPECT_EQ(s.scene().quantities[s.scene().find_quantity("verlet_collider.rebuilds")].value, 2000.0);
+}
+
 TEST(Collider, FindsFlatWallPairs) {
   Scene s = random_scene(3, 200, 1.0, 1.0, true, false, 0.01, 0.03);
   s.flat_walls.push_back(FlatWall{"floor", {0, 0}, {0, 1}, {0, 0}, {0, 0}});
   s.flat_walls.push_back(FlatWall{"tilted", {0, 1}, {0.6, -0.8}, {0, 0}, {0, 0}});
   expect_same(s, 0.01, "flat walls");
+  expect_same(s, 0.01, "flat walls, sparse grid", true);
   std::size_t wall_pairs = 0;
   for (const auto& p : collider::find_pairs(s, 0.01)) wall_pairs += p.id2 < 0;
   EXPECT_GT(wall_pairs, 0u);

@@ -21,38 +21,250 @@ void kinematic_flags(const Scene& s, std::vector<char>& k) {
 struct Axis {
   bool periodic;
   double period;
-  double lo;    // grid origin (non-periodic axis)
-  int cells;
+  double lo;           // grid origin (non-periodic axis)
+  std::int64_t cells;  // periodic: cells per period; else cells spanning the particles
   double width;
 };
+
+// Far beyond any real extent, and small enough that a cell index plus or
+// minus one, or a cell count times an image, never overflows.
+constexpr double kMaxAxisCells = 4.0e18;
+
+// The dense grid is used while it has at most this many cells per particle,
+// plus a few for tiny scenes; beyond, the sparse grid. A compact layer has
+// about 0.5 cells per disk. Measured on the 1e5-disk layer: an empty dense
+// cell costs ~2 ns (cleared, summed, copied), the sparse grid's hashing ~25 ns
+// more per particle, so the dense grid stays the faster one up to ~15 cells
+// per particle. This bound is what keeps the dense grid's memory and time O(N).
+constexpr double kDenseCellsPerParticle = 8.0;
+constexpr double kDenseCellsMin = 1024.0;
+
+// floor(q) as a cell count, at most kMaxAxisCells (NaN: 0).
+inline std::int64_t whole_cells(double q) {
+  return q >= 0.0 ? static_cast<std::int64_t>(std::floor(std::min(q, kMaxAxisCells))) : 0;
+}
 
 Axis make_axis(bool periodic, double period, const std::vector<double>& pos, double h) {
   Axis a{periodic, period, 0.0, 1, 1.0};
   if (periodic) {
-    a.cells = std::max(1, static_cast<int>(std::floor(period / h)));
-    a.width = period / a.cells;
+    a.cells = std::max<std::int64_t>(1, whole_cells(period / h));
+    a.width = period / static_cast<double>(a.cells);
     return a;
   }
   double lo = pos.empty() ? 0.0 : *std::min_element(pos.begin(), pos.end());
   double hi = pos.empty() ? 0.0 : *std::max_element(pos.begin(), pos.end());
   a.lo = lo;
   a.width = h;
-  a.cells = std::max(1, static_cast<int>(std::floor((hi - lo) / h)) + 1);
+  a.cells = whole_cells((hi - lo) / h) + 1;
   return a;
+}
+
+// The cell of coordinate q (in cell widths from the origin), clamped into
+// [0, cells): converting out of range, or NaN, would be undefined.
+inline std::int64_t clamp_cell(double q, std::int64_t cells) {
+  if (!(q > 0.0)) return 0;
+  if (q >= static_cast<double>(cells - 1)) return cells - 1;
+  return static_cast<std::int64_t>(q);
 }
 
 // Cell of a coordinate and, for a periodic axis, how many periods it is away
 // from the primary cell (positions are not wrapped).
-inline void locate(const Axis& a, double x, int& cell, std::int32_t& wraps) {
+inline void locate(const Axis& a, double x, std::int64_t& cell, std::int32_t& wraps) {
   if (a.periodic) {
     double k = std::floor(x / a.period);
     double xw = x - k * a.period;
-    cell = std::min(a.cells - 1, std::max(0, static_cast<int>(xw / a.width)));
+    cell = clamp_cell(xw / a.width, a.cells);
     wraps = static_cast<std::int32_t>(k);
   } else {
-    cell = std::min(a.cells - 1, std::max(0, static_cast<int>((x - a.lo) / a.width)));
+    cell = clamp_cell((x - a.lo) / a.width, a.cells);
     wraps = 0;
   }
+}
+
+// For a periodic axis, brings a cell index one step outside [0, cells) back
+// in and returns the image (-1, 0, 1) it is reached through. A non-periodic
+// index is left as it is: no cell lies outside, so none will be found.
+inline int wrap(const Axis& a, std::int64_t& g) {
+  if (!a.periodic) return 0;
+  const int o = g < 0 ? -1 : (g >= a.cells ? 1 : 0);
+  g -= o * a.cells;
+  return o;
+}
+
+// The neighbour cells a particle searches. A half stencil when every
+// periodic axis has at least 3 cells: the disk's own cell (pairs from the
+// lower row) and the four forward neighbours, so each pair of cells is
+// searched once. With 1 or 2 cells along a periodic axis several offsets
+// reach the same cell through different images (which are different pairs):
+// then the full 3x3 stencil, from the lower row.
+struct Stencil {
+  const int (*offset)[2];
+  int size;
+  bool half;
+};
+
+Stencil stencil_for(const Axis& X, const Axis& Y) {
+  static constexpr int kHalf[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  static constexpr int kFull[9][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const bool half = (!X.periodic || X.cells >= 3) && (!Y.periodic || Y.cells >= 3);
+  return half ? Stencil{kHalf, 5, true} : Stencil{kFull, 9, false};
+}
+
+// Counting sort of the particles into cells (CSR): cell c holds
+// items[start[c] .. start[c+1]), in row order. cell(i) is particle i's cell.
+template <class CellOf>
+void bin_particles(std::size_t n, std::size_t ncell, CellOf cell, PairSearchScratch& ws) {
+  ws.start.assign(ncell + 1, 0);
+  ws.items.resize(n);
+  for (std::size_t i = 0; i < n; ++i) ++ws.start[cell(i) + 1];
+  for (std::size_t c = 0; c < ncell; ++c) ws.start[c + 1] += ws.start[c];
+  ws.fill.assign(ws.start.begin(), ws.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) ws.items[ws.fill[cell(i)]++] = static_cast<std::int32_t>(i);
+}
+
+// The dense grid: every cell of the particles' extent (periodic axes: of the
+// period), row-major; a cell's neighbours found by arithmetic.
+struct DenseGrid {
+  bool px, py;
+  int nx_cells, ny_cells;
+  const int* cx;
+  const int* cy;
+
+  // The cell at offset (dx, dy) from particle i's and the image (ox, oy) it
+  // is reached through; false past a non-periodic edge.
+  bool neighbour(std::size_t i, int /*t*/, int dx, int dy, std::size_t& c, int& ox, int& oy) const {
+    int ny = cy[i] + dy;
+    oy = 0;
+    if (py) {
+      oy = ny < 0 ? -1 : (ny >= ny_cells ? 1 : 0);
+      ny -= oy * ny_cells;
+    } else if (ny < 0 || ny >= ny_cells) {
+      return false;
+    }
+    int nx = cx[i] + dx;
+    ox = 0;
+    if (px) {
+      ox = nx < 0 ? -1 : (nx >= nx_cells ? 1 : 0);
+      nx -= ox * nx_cells;
+    } else if (nx < 0 || nx >= nx_cells) {
+      return false;
+    }
+    c = static_cast<std::size_t>(ny) * static_cast<std::size_t>(nx_cells) + static_cast<std::size_t>(nx);
+    return true;
+  }
+};
+
+bool dense_grid_fits(const Axis& X, const Axis& Y, std::size_t n) {
+  return static_cast<double>(X.cells) * static_cast<double>(Y.cells) <=
+         kDenseCellsPerParticle * static_cast<double>(n) + kDenseCellsMin;
+}
+
+void bin_dense(const Axis& X, const Axis& Y, const std::vector<double>& x, const std::vector<double>& y,
+               PairSearchScratch& ws) {
+  const std::size_t n = x.size();
+  ws.cx.resize(n);
+  ws.cy.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t gx, gy;
+    locate(X, x[i], gx, ws.kx[i]);
+    locate(Y, y[i], gy, ws.ky[i]);
+    ws.cx[i] = static_cast<int>(gx);  // dense_grid_fits: fewer cells than an int holds
+    ws.cy[i] = static_cast<int>(gy);
+  }
+  const std::size_t ncx = static_cast<std::size_t>(X.cells);
+  const std::size_t ncell = ncx * static_cast<std::size_t>(Y.cells);
+  const auto& cx = ws.cx;
+  const auto& cy = ws.cy;
+  bin_particles(n, ncell, [&](std::size_t i) { return static_cast<std::size_t>(cy[i]) * ncx + static_cast<std::size_t>(cx[i]); }, ws);
+  ws.sparse = false;
+  ws.cells = ncell;
+}
+
+// The sparse grid: only the occupied cells, found from their coordinates by
+// an open-addressing hash table (linear probing, at most half full), so its
+// size is O(N) however far apart the particles are. Each cell's stencil
+// neighbours are looked up once per cell, not once per particle.
+struct SparseGrid {
+  const std::int32_t* cell_of;
+  const CellLink* links;
+  std::size_t stencil_size;
+
+  bool neighbour(std::size_t i, int t, int /*dx*/, int /*dy*/, std::size_t& c, int& ox, int& oy) const {
+    const CellLink& l = links[static_cast<std::size_t>(cell_of[i]) * stencil_size + static_cast<std::size_t>(t)];
+    if (l.cell < 0) return false;
+    c = static_cast<std::size_t>(l.cell);
+    ox = l.ox;
+    oy = l.oy;
+    return true;
+  }
+};
+
+// The table is indexed by the hash's low bits, and the low bits of a product
+// depend only on the factors' low bits: the shifts fold the high bits in, or
+// cells a multiple of the table size apart would all share a slot.
+inline std::size_t cell_hash(std::int64_t gx, std::int64_t gy) {
+  std::uint64_t h = static_cast<std::uint64_t>(gx) * 0x9E3779B97F4A7C15ULL ^ static_cast<std::uint64_t>(gy) * 0xC2B2AE3D27D4EB4FULL;
+  h ^= h >> 32;
+  h *= 0xD6E8FEB86659FD93ULL;
+  h ^= h >> 32;
+  return static_cast<std::size_t>(h);
+}
+
+// The row of cell (gx, gy) among the occupied cells, or -1; `slot` is left
+// where the cell is, or where it would go.
+inline std::int32_t find_cell(const PairSearchScratch& ws, std::int64_t gx, std::int64_t gy, std::size_t& slot) {
+  const std::size_t mask = ws.slots.size() - 1;
+  for (slot = cell_hash(gx, gy) & mask;; slot = (slot + 1) & mask) {
+    const std::int32_t c = ws.slots[slot];
+    if (c < 0 || (ws.cell_x[static_cast<std::size_t>(c)] == gx && ws.cell_y[static_cast<std::size_t>(c)] == gy)) return c;
+  }
+}
+
+// Numbers the occupied cells in the order particles first land in them, then
+// bins the particles into them as the dense grid does.
+void bin_sparse(const Axis& X, const Axis& Y, const std::vector<double>& x, const std::vector<double>& y,
+                PairSearchScratch& ws) {
+  const std::size_t n = x.size();
+  std::size_t nslot = 16;
+  while (nslot < 2 * n) nslot *= 2;
+  ws.slots.assign(nslot, -1);
+  ws.cell_x.clear();
+  ws.cell_y.clear();
+  ws.cell_of.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t gx, gy;
+    locate(X, x[i], gx, ws.kx[i]);
+    locate(Y, y[i], gy, ws.ky[i]);
+    std::size_t slot;
+    std::int32_t c = find_cell(ws, gx, gy, slot);
+    if (c < 0) {
+      c = static_cast<std::int32_t>(ws.cell_x.size());
+      ws.slots[slot] = c;
+      ws.cell_x.push_back(gx);
+      ws.cell_y.push_back(gy);
+    }
+    ws.cell_of[i] = c;
+  }
+  const auto& cell_of = ws.cell_of;
+  bin_particles(n, ws.cell_x.size(), [&](std::size_t i) { return static_cast<std::size_t>(cell_of[i]); }, ws);
+  ws.sparse = true;
+  ws.cells = nslot + ws.cell_x.size();
+}
+
+// Each occupied cell's stencil neighbours, looked up once per cell: the
+// particle loop then reads them where the dense grid computes them. A
+// neighbour past a non-periodic edge is simply not found.
+void link_cells(const Axis& X, const Axis& Y, const Stencil& st, PairSearchScratch& ws) {
+  const std::size_t ncell = ws.cell_x.size();
+  const std::size_t m = static_cast<std::size_t>(st.size);
+  ws.links.resize(ncell * m);
+  for (std::size_t c = 0; c < ncell; ++c)
+    for (std::size_t t = 0; t < m; ++t) {
+      std::int64_t gx = ws.cell_x[c] + st.offset[t][0], gy = ws.cell_y[c] + st.offset[t][1];
+      const int ox = wrap(X, gx), oy = wrap(Y, gy);
+      std::size_t slot;
+      ws.links[c * m + t] = CellLink{find_cell(ws, gx, gy, slot), static_cast<std::int16_t>(ox), static_cast<std::int16_t>(oy)};
+    }
 }
 
 // The pair (i, j) with j's image (sx, sy), written from the lower uid (from
@@ -90,10 +302,11 @@ std::vector<std::int32_t> spatial_order(const Scene& s, double skin) {
   const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
   std::vector<std::pair<std::uint64_t, std::int32_t>> key(n);
   for (std::size_t i = 0; i < n; ++i) {
-    int cx, cy;
+    std::int64_t cx, cy;
     std::int32_t wx, wy;
     locate(X, x[i], cx, wx);
     locate(Y, y[i], cy, wy);
+    // Beyond 2^32 cells the index wraps: still an order, only less local.
     key[i] = {morton(static_cast<std::uint32_t>(cx), static_cast<std::uint32_t>(cy)), static_cast<std::int32_t>(i)};
   }
   std::sort(key.begin(), key.end());
@@ -108,66 +321,38 @@ std::vector<Pair> find_pairs(const Scene& s, double skin) {
   return pairs;
 }
 
-void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<Pair>& pairs) {
+std::size_t PairSearchScratch::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t sum = b(cx) + b(cy) + b(kx) + b(ky) + b(start) + b(fill) + b(items) + b(order) + b(kinematic) +
+                    b(cell_x) + b(cell_y) + b(slots) + b(cell_of) + b(links) + b(local);
+  for (const auto& l : local) sum += b(l);
+  return sum;
+}
+
+namespace {
+
+// Every candidate pair of the binned particles, into the per-thread lists
+// ws.local, in parallel: each thread lists into its own vector, and the lists
+// are sorted afterwards, so the result does not depend on the thread count.
+// Grid says where each stencil offset of a particle's cell lands.
+template <class Grid>
+void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st, PairSearchScratch& ws) {
   const auto& P = s.particles;
   const std::size_t n = P.size();
-  const auto& x = P.col(s.p.x);
-  const auto& y = P.col(s.p.y);
-  const auto& r = P.col(s.p.radius);
+  // Raw pointers, here and in the grids: through vector references the
+  // compiler reloads each array's address after every push_back (measured:
+  // 5 % of the whole search for the dense grid's cell indices alone).
+  const double* x = P.col(s.p.x).data();
+  const double* y = P.col(s.p.y).data();
+  const double* r = P.col(s.p.radius).data();
   const auto& uid = P.col(s.p.uid);
-  pairs.clear();
-  if (n == 0) return;
-  kinematic_flags(s, ws.kinematic);
-  const std::vector<char>& kinematic = ws.kinematic;
-  const double rmax = *std::max_element(r.begin(), r.end());
-  const double h = 2.0 * rmax + skin;
-  for (int ax = 0; ax < 2; ++ax)
-    if (s.cell.periodic(ax) && s.cell.period[ax] <= h)
-      throw Error(std::string("the periodic length along ") + (ax ? "y" : "x") + " (" + std::to_string(s.cell.period[ax]) +
-                  " m) must exceed the largest diameter plus the skin (" + std::to_string(h) +
-                  " m), or a disk would touch its own image");
-  const Axis X = make_axis(s.cell.periodic(0), s.cell.period[0], x, h);
-  const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
-
-  // Bin particles: counting sort into cells (CSR).
-  auto& cx = ws.cx;
-  auto& cy = ws.cy;
-  auto& kx = ws.kx;
-  auto& ky = ws.ky;
-  auto& start = ws.start;
-  auto& items = ws.items;
-  cx.resize(n);
-  cy.resize(n);
-  kx.resize(n);
-  ky.resize(n);
-  items.resize(n);
-  const std::size_t ncell = static_cast<std::size_t>(X.cells) * static_cast<std::size_t>(Y.cells);
-  start.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    locate(X, x[i], cx[i], kx[i]);
-    locate(Y, y[i], cy[i], ky[i]);
-    ++start[static_cast<std::size_t>(cy[i]) * X.cells + cx[i] + 1];
-  }
-  for (std::size_t c = 0; c < ncell; ++c) start[c + 1] += start[c];
-  {
-    auto& fill = ws.fill;
-    fill.assign(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) items[fill[static_cast<std::size_t>(cy[i]) * X.cells + cx[i]]++] = static_cast<std::int32_t>(i);
-  }
-
+  const char* kinematic = ws.kinematic.data();
+  const std::int32_t* kx = ws.kx.data();
+  const std::int32_t* ky = ws.ky.data();
+  const std::int32_t* start = ws.start.data();
+  const std::int32_t* items = ws.items.data();
+  const bool px = s.cell.periodic(0), py = s.cell.periodic(1);
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
-  // A half stencil when every periodic axis has at least 3 cells: the disk's
-  // own cell (pairs from the lower row) and the four forward neighbours, so
-  // each pair of cells is searched once. With 1 or 2 cells along a periodic
-  // axis several offsets reach the same cell through different images (which
-  // are different pairs): then the full 3x3 stencil, from the lower row.
-  constexpr int kHalf[5][2] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  constexpr int kFull[9][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const bool half = (!X.periodic || X.cells >= 3) && (!Y.periodic || Y.cells >= 3);
-  const int (*stencil)[2] = half ? kHalf : kFull;
-  const int stencil_size = half ? 5 : 9;
-  // In parallel, each thread listing into its own vector: the lists are
-  // sorted afterwards, so the result does not depend on the thread count.
   auto& local = ws.local;
   local.resize(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
@@ -178,35 +363,21 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
   found.reserve(3 * n / local.size() + 16);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    for (int t = 0; t < stencil_size; ++t) {
-      const int dx = stencil[t][0], dy = stencil[t][1];
-      int ny = cy[i] + dy, oy = 0;
-      if (Y.periodic) {
-        oy = ny < 0 ? -1 : (ny >= Y.cells ? 1 : 0);
-        ny -= oy * Y.cells;
-      } else if (ny < 0 || ny >= Y.cells) {
-        continue;
-      }
-      {
-        int nx = cx[i] + dx, ox = 0;
-        if (X.periodic) {
-          ox = nx < 0 ? -1 : (nx >= X.cells ? 1 : 0);
-          nx -= ox * X.cells;
-        } else if (nx < 0 || nx >= X.cells) {
-          continue;
-        }
-        const bool lower_row_only = !half || (dx == 0 && dy == 0);
-        const std::size_t c = static_cast<std::size_t>(ny) * X.cells + nx;
-        for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
-          const std::int32_t j = items[k];
-          if (lower_row_only && static_cast<std::size_t>(j) <= i) continue;
-          if (kinematic[i] && kinematic[j]) continue;
-          const std::int32_t sx = X.periodic ? ox + kx[i] - kx[j] : 0;
-          const std::int32_t sy = Y.periodic ? oy + ky[i] - ky[j] : 0;
-          const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
-          const double cut = r[i] + r[j] + skin;
-          if (ddx * ddx + ddy * ddy < cut * cut) found.push_back(oriented(uid, static_cast<std::int32_t>(i), j, sx, sy));
-        }
+    for (int t = 0; t < st.size; ++t) {
+      const int dx = st.offset[t][0], dy = st.offset[t][1];
+      std::size_t c;
+      int ox, oy;
+      if (!grid.neighbour(i, t, dx, dy, c, ox, oy)) continue;
+      const bool lower_row_only = !st.half || (dx == 0 && dy == 0);
+      for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
+        const std::int32_t j = items[k];
+        if (lower_row_only && static_cast<std::size_t>(j) <= i) continue;
+        if (kinematic[i] && kinematic[j]) continue;
+        const std::int32_t sx = px ? ox + kx[i] - kx[j] : 0;
+        const std::int32_t sy = py ? oy + ky[i] - ky[j] : 0;
+        const double ddx = x[j] + sx * Lx - x[i], ddy = y[j] + sy * Ly - y[i];
+        const double cut = r[i] + r[j] + skin;
+        if (ddx * ddx + ddy * ddy < cut * cut) found.push_back(oriented(uid, static_cast<std::int32_t>(i), j, sx, sy));
       }
     }
     for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
@@ -216,8 +387,13 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
     }
   }
   }
-  // The threads' lists in thread order, read in place (no concatenated copy:
-  // at 1e6 disks that would be 40 bytes per disk more to keep resident).
+}
+
+// The threads' lists merged into `pairs`, sorted by key, without duplicates.
+void merge_lists(std::size_t n, PairSearchScratch& ws, std::vector<Pair>& pairs) {
+  const auto& local = ws.local;
+  // Read in place (no concatenated copy: at 1e6 disks that would be 40 bytes
+  // per disk more to keep resident).
   std::vector<std::size_t> offset(local.size() + 1, 0);
   for (std::size_t t = 0; t < local.size(); ++t) offset[t + 1] = offset[t] + local[t].size();
   auto listed = [&](std::size_t k) -> const Pair& {
@@ -230,6 +406,44 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
   for (std::size_t k = 0; k < ws.order.size(); ++k) pairs[k] = listed(static_cast<std::size_t>(ws.order[k]));
   // With 1 or 2 cells on a periodic axis the same image can be reached twice.
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+}
+
+}  // namespace
+
+void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<Pair>& pairs) {
+  const auto& P = s.particles;
+  const std::size_t n = P.size();
+  const auto& x = P.col(s.p.x);
+  const auto& y = P.col(s.p.y);
+  const auto& r = P.col(s.p.radius);
+  pairs.clear();
+  if (n == 0) return;
+  kinematic_flags(s, ws.kinematic);
+  const double rmax = *std::max_element(r.begin(), r.end());
+  const double h = 2.0 * rmax + skin;
+  for (int ax = 0; ax < 2; ++ax)
+    if (s.cell.periodic(ax) && s.cell.period[ax] <= h)
+      throw Error(std::string("the periodic length along ") + (ax ? "y" : "x") + " (" + std::to_string(s.cell.period[ax]) +
+                  " m) must exceed the largest diameter plus the skin (" + std::to_string(h) +
+                  " m), or a disk would touch its own image");
+  const Axis X = make_axis(s.cell.periodic(0), s.cell.period[0], x, h);
+  const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
+  const Stencil st = stencil_for(X, Y);
+  ws.kx.resize(n);
+  ws.ky.resize(n);
+  // Either grid reaches every pair within the cutoff, so the sorted pairs are
+  // the same whichever is used.
+  if (ws.dense_allowed && dense_grid_fits(X, Y, n)) {
+    bin_dense(X, Y, x, y, ws);
+    const DenseGrid grid{X.periodic, Y.periodic, static_cast<int>(X.cells), static_cast<int>(Y.cells), ws.cx.data(), ws.cy.data()};
+    list_pairs(s, skin, grid, st, ws);
+  } else {
+    bin_sparse(X, Y, x, y, ws);
+    link_cells(X, Y, st, ws);
+    const SparseGrid grid{ws.cell_of.data(), ws.links.data(), static_cast<std::size_t>(st.size)};
+    list_pairs(s, skin, grid, st, ws);
+  }
+  merge_lists(n, ws, pairs);
 }
 
 std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {

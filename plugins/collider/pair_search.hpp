@@ -4,6 +4,7 @@
 // the tests, compared against a brute-force search.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -25,20 +26,44 @@ struct Pair {
   bool operator==(const Pair& o) const = default;
 };
 
+// A cell of the sparse grid and one of its stencil neighbours: the
+// neighbour's row among the occupied cells (-1: empty), and the periodic
+// image (ox, oy) it is reached through.
+struct CellLink {
+  std::int32_t cell;
+  std::int16_t ox, oy;
+};
+
 // The search's working arrays, kept by the collider from one rebuild to the
 // next: at a million disks, fresh arrays cost more in page faults and
 // zero-filling than the search itself.
 struct PairSearchScratch {
-  std::vector<int> cx, cy;
+  std::vector<int> cx, cy;  // dense grid: each particle's cell
   std::vector<std::int32_t> kx, ky, start, fill, items, order;
   std::vector<char> kinematic;
+  // Sparse grid, for particles spread far apart: the occupied cells'
+  // coordinates, a hash table from coordinates to cell row, each particle's
+  // cell row, each cell's stencil neighbours.
+  std::vector<std::int64_t> cell_x, cell_y;
+  std::vector<std::int32_t> slots, cell_of;
+  std::vector<CellLink> links;
   std::vector<std::vector<Pair>> local;  // per thread
+  // What the last search binned into: whether it used the sparse grid, and
+  // how many cells it allocated (dense cells, or hash slots plus occupied
+  // cells). O(N) whatever the extent; the tests check it.
+  bool sparse = false;
+  std::size_t cells = 0;
+  bool dense_allowed = true;  // false: the sparse grid whatever the scene (for tests)
+  std::size_t bytes() const;  // the arrays' allocated capacity
 };
 
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
 // `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy),
 // except pairs of two kinematic particles (x, y and rotation all blocked).
-// O(N) for a bounded radius ratio. Written into `pairs`.
+// O(N) time and memory for a bounded radius ratio, however far apart the
+// particles are: a dense cell grid while it has at most a few cells per
+// particle (compact layers), else a hashed grid of the occupied cells only.
+// Written into `pairs`.
 void find_pairs(const Scene& s, double skin, PairSearchScratch& scratch, std::vector<Pair>& pairs);
 std::vector<Pair> find_pairs(const Scene& s, double skin);  // with a scratch of its own
 
