@@ -136,27 +136,37 @@ TEST(Extreme, TenMillionSecondHoldWithHealingStaysOnTheLogLaw) {
   }
 }
 
+// A scene of inline disks under the linear law (µ 0.3) and newton, with the
+// kinetic energy sampled: `time` is the time section's body, `particles`
+// the YAML after `particles:` (one "\n  - {...}" per source, or " []").
+std::string disk_scene(const std::string& time, const std::string& particles, const std::string& kn, int steps,
+                       int every) {
+  return "plugins: [collider, cundall_strack, integrator, basic_measurements]\ntime: {" + time +
+         "}\nparticles:" + particles +
+         "\nengines:\n  - type: verlet_collider\n  - type: force_resetter\n"
+         "  - {type: cundall_strack, kn: " + kn + ", friction: 0.3}\n  - type: newton\n"
+         "run: {steps: " + std::to_string(steps) + "}\noutput: {every: " + std::to_string(every) +
+         ", measure: [{type: kinetic_energy}]}\n";
+}
+
+// A disk source: "\n  - {type: inline, density: 2650 kg/m^3, <rest>}".
+std::string disks(const std::string& rest) { return "\n  - {type: inline, density: 2650 kg/m^3, " + rest + "}"; }
+
 // Two disks (radii r1, r2) meeting head-on at relative speed v, no damping:
 // the kinetic energy after the collision equals the energy before to 1e-3
 // (the leapfrog's onset and release errors are O(dt/t_contact)).
 void collide(double r_small, double r_big, double kn, const char* name) {
   test::TempDir dir;
-  char buf[1200];
-  std::snprintf(buf, sizeof buf, R"(plugins: [collider, cundall_strack, integrator, basic_measurements]
-time: {dt_safety: 0.1}
-particles:
-  - {type: inline, density: 2650 kg/m^3, xyr: [[0 m, 0 m, %.17g m]], velocity: [0 m/s, 0 m/s]}
-  - {type: inline, density: 2650 kg/m^3, xyr: [[%.17g m, 0 m, %.17g m]], velocity: [-1 m/s, 0 m/s]}
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: %.17g N/m, friction: 0.3}
-  - type: newton
-run: {steps: 20000}
-output: {every: 100, measure: [{type: kinetic_energy}]}
-)",
-                r_big, r_big + r_small + 0.01 * r_small, r_small, kn);
-  std::string scene = dir.write("c.yaml", buf);
+  char xyr[200];
+  std::snprintf(xyr, sizeof xyr, "%.17g m", r_big + r_small + 0.01 * r_small);
+  char kns[64];
+  std::snprintf(kns, sizeof kns, "%.17g N/m", kn);
+  const std::string big = std::to_string(r_big), small = std::to_string(r_small);
+  std::string scene = dir.write(
+      "c.yaml", disk_scene("dt_safety: 0.1",
+                           disks("xyr: [[0 m, 0 m, " + big + " m]], velocity: [0 m/s, 0 m/s]") +
+                               disks("xyr: [[" + std::string(xyr) + ", 0 m, " + small + " m]], velocity: [-1 m/s, 0 m/s]"),
+                           kns, 20000, 100));
   Outcome o = run(dir, scene, {}, name);
   ASSERT_EQ(o.r.status, RunOutcome::Status::Finished) << o.r.message;
   auto k = o.series("kinetic_energy");
@@ -176,18 +186,7 @@ TEST(Extreme, HalfRadiusInitialOverlapIsReleasedWithoutExplosion) {
   test::TempDir dir;
   // Two disks overlapping by 50 % of their radius: the springs' ½ kn δ² is
   // released as kinetic energy, never more (+1e-2 for the leapfrog's release).
-  std::string scene = dir.write("o.yaml", R"(plugins: [collider, cundall_strack, integrator, basic_measurements]
-time: {dt_safety: 0.1}
-particles:
-  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[0, 0, 1], [1.5, 0, 1]]}
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: 1e5 N/m, friction: 0.3}
-  - type: newton
-run: {steps: 5000}
-output: {every: 10, measure: [{type: kinetic_energy}]}
-)");
+  std::string scene = dir.write("o.yaml", disk_scene("dt_safety: 0.1", disks("unit: mm, xyr: [[0, 0, 1], [1.5, 0, 1]]"), "1e5 N/m", 5000, 10));
   Outcome o = run(dir, scene, {}, "overlap");
   ASSERT_EQ(o.r.status, RunOutcome::Status::Finished) << o.r.message;
   const double stored = 0.5 * 1e5 * 0.5e-3 * 0.5e-3;
@@ -198,18 +197,9 @@ output: {every: 10, measure: [{type: kinetic_energy}]}
 
 TEST(Extreme, ASingleParticleKeepsItsEnergyExactly) {
   test::TempDir dir;
-  std::string scene = dir.write("one.yaml", R"(plugins: [collider, cundall_strack, integrator, basic_measurements]
-time: {dt_safety: 0.5}
-particles:
-  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[0, 0, 1]], velocity: [3 m/s, -4 m/s], omega: 2 rad/s}
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: 1e5 N/m, friction: 0.3}
-  - type: newton
-run: {steps: 2000}
-output: {every: 100, measure: [{type: kinetic_energy}]}
-)");
+  std::string scene = dir.write("one.yaml", disk_scene("dt_safety: 0.5",
+                                                 disks("unit: mm, xyr: [[0, 0, 1]], velocity: [3 m/s, -4 m/s], omega: 2 rad/s"),
+                                                 "1e5 N/m", 2000, 100));
   Outcome o = run(dir, scene, {}, "one");
   ASSERT_EQ(o.r.status, RunOutcome::Status::Finished) << o.r.message;
   auto k = o.series("kinetic_energy");
@@ -218,16 +208,7 @@ output: {every: 100, measure: [{type: kinetic_energy}]}
 
 TEST(Extreme, AnEmptySceneIsRefusedAtLoadNamingTheKey) {
   test::TempDir dir;
-  std::string scene = dir.write("empty.yaml", R"(plugins: [collider, cundall_strack, integrator]
-time: {dt: 1 ms}
-particles: []
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: 1e5 N/m, friction: 0.3}
-  - type: newton
-run: {steps: 10}
-)");
+  std::string scene = dir.write("empty.yaml", disk_scene("dt: 1 ms", " []", "1e5 N/m", 10, 10));
   try {
     run(dir, scene, {}, "empty");
     FAIL() << "an empty scene was accepted";
@@ -244,19 +225,10 @@ TEST(Extreme, ParticlesEscapingToAMillionDiametersStepInBoundedTime) {
   // minutes); the energy stays exactly what it was. dt is 2.9 x the
   // critical estimate (its floor of four contacts), as in the report that
   // found the slow-down; the disks never touch, so nothing is unstable.
-  std::string scene = dir.write("escape.yaml", R"(plugins: [collider, cundall_strack, integrator, basic_measurements]
-time: {dt: 3 ms, allow_supercritical_dt: true}
-particles:
-  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[0, 0, 1]], velocity: [-36 m/s, 0 m/s]}
-  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[3, 0, 1]], velocity: [36 m/s, 0 m/s]}
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: 1e3 N/m, friction: 0.3}
-  - type: newton
-run: {steps: 10000}
-output: {every: 1000, measure: [{type: kinetic_energy}]}
-)");
+  std::string scene = dir.write("escape.yaml", disk_scene("dt: 3 ms, allow_supercritical_dt: true",
+                                                    disks("unit: mm, xyr: [[0, 0, 1]], velocity: [-36 m/s, 0 m/s]") +
+                                                        disks("unit: mm, xyr: [[3, 0, 1]], velocity: [36 m/s, 0 m/s]"),
+                                                    "1e3 N/m", 10000, 1000));
   Outcome o = run(dir, scene, {}, "escape");
   ASSERT_EQ(o.r.status, RunOutcome::Status::Finished) << o.r.message;
   EXPECT_LT(o.r.wall_seconds, 20.0) << "the collider is not O(N) for spread-out particles";
@@ -266,29 +238,19 @@ output: {every: 1000, measure: [{type: kinetic_energy}]}
 
 TEST(Extreme, TimestepAtPoint9And1Point1TimesCritical) {
   test::TempDir dir;
-  const char* row = R"(plugins: [collider, cundall_strack, integrator, basic_measurements]
-time: {dt: %s}
-particles:
-  - {type: inline, density: 2650 kg/m^3, unit: mm, xyr: [[1.99, 0, 1], [3.98, 0, 1], [5.97, 0, 1]]}
-  - {type: inline, group: ends, density: 2650 kg/m^3, unit: mm, blocked_dofs: xyZ, xyr: [[0, 0, 1], [7.96, 0, 1]]}
-engines:
-  - type: verlet_collider
-  - type: force_resetter
-  - {type: cundall_strack, kn: 1040 N/m, friction: 0.3}
-  - type: newton
-run: {steps: 3000}
-output: {every: 10, measure: [{type: kinetic_energy}]}
-)";
+  auto row = [](const char* dt) {
+    return disk_scene(std::string("dt: ") + dt,
+                      disks("unit: mm, xyr: [[1.99, 0, 1], [3.98, 0, 1], [5.97, 0, 1]]") +
+                          disks("group: ends, unit: mm, blocked_dofs: xyZ, xyr: [[0, 0, 1], [7.96, 0, 1]]"),
+                      "1040 N/m", 3000, 10);
+  };
   // dt_crit = 1.0003 ms for these disks and kn (sqrt(m / (4 kn (1 + ks/kn)))).
-  char buf[1200];
-  std::snprintf(buf, sizeof buf, row, "0.9 ms");
-  Outcome ok = run(dir, dir.write("a.yaml", buf), {}, "a");
+  Outcome ok = run(dir, dir.write("a.yaml", row("0.9 ms")), {}, "a");
   ASSERT_EQ(ok.r.status, RunOutcome::Status::Finished) << ok.r.message;
   const double stored = 4 * 0.5 * 1040 * 1e-5 * 1e-5;
   for (double e : ok.series("kinetic_energy")) EXPECT_LE(e, stored);
-  std::snprintf(buf, sizeof buf, row, "1.1 ms");
   try {
-    run(dir, dir.write("b.yaml", buf), {}, "b");
+    run(dir, dir.write("b.yaml", row("1.1 ms")), {}, "b");
     FAIL() << "dt = 1.1 dt_crit was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("above the critical timestep"), std::string::npos) << e.what();

@@ -66,7 +66,7 @@ const ParamList& scene_params() {
                   .at_least(0),
               Param::real("energy_guard", "",
                           "stop if kinetic + elastic energy exceeds this factor x (its value at the first check + "
-                          "|work put in since|) (0: off)")
+                          "the springs of the initial overlaps + |work put in since|) (0: off)")
                   .def("2")
                   .at_least(0),
           },
@@ -358,8 +358,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     scene.flat_walls.push_back(fw);
   }
   const Params& tp = core.section("time");
-  allow_supercritical_ = tp.boolean("allow_supercritical_dt");
-  run.guard.allow_supercritical = allow_supercritical_;
+  run.guard.allow_supercritical = tp.boolean("allow_supercritical_dt");
   if (tp.has("dt")) scene.dt = tp.real("dt");
 
   const Params& r = core.section("run");
@@ -443,7 +442,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     if (!std::isfinite(crit))
       throw InputError(tp.where(), "dt", "no engine of this scene gives a critical timestep; give time.dt");
     scene.dt = tp.real("dt_safety") * crit;
-  } else if (scene.dt > crit && !allow_supercritical_) {
+  } else if (scene.dt > crit && !run.guard.allow_supercritical) {
     throw InputError(tp.loc("dt"), "dt",
                      "dt = " + format_in(scene.dt, "s") + " is above the critical timestep " + format_in(crit, "s") +
                          " (dt/dt_crit = " + std::to_string(scene.dt / crit) +

@@ -40,8 +40,6 @@ std::string timestep_hint(const Simulation& sim) {
 // Steps after the reference before the energy bound is applied (see check_energy).
 constexpr std::int64_t kMinSteps = 10;
 
-bool translation_free(std::int32_t d) { return (d & (dof::x | dof::y)) != (dof::x | dof::y); }
-
 }  // namespace
 
 void StabilityGuard::setup(const Simulation& sim, const GuardSettings& g) {
@@ -74,7 +72,7 @@ void StabilityGuard::setup(const Simulation& sim, const GuardSettings& g) {
   const auto& vy = P.col(sim.scene.p.vy);
   const auto& w = P.col(sim.scene.p.omega);
   for (std::size_t i = 0; i < P.size() && !wall_work; ++i) {
-    const bool moved = (!translation_free(dofs[i]) && (vx[i] != 0.0 || vy[i] != 0.0)) ||
+    const bool moved = (!dof::translation_free(dofs[i]) && (vx[i] != 0.0 || vy[i] != 0.0)) ||
                        ((dofs[i] & dof::rz) && w[i] != 0.0);
     if (moved) {
       energy_off_reason_ = "particles with blocked DOFs are given a velocity and no engine publishes their work (*.work)";
@@ -219,7 +217,7 @@ void StabilityGuard::check_energy(const Simulation& sim) {
   std::size_t top = 0;
   double top_e = -1.0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!translation_free(dofs[i])) continue;
+    if (!dof::translation_free(dofs[i])) continue;
     const double ek = 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
     if (ek > top_e) {
       top_e = ek;

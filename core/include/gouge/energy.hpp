@@ -21,7 +21,7 @@ inline double free_kinetic_energy(const Scene& s) {
   const std::int32_t* dofs = P.col(s.p.dofs).data();
   return fixed_order_sum(P.size(), [&](std::size_t i) {
     double e = 0.0;
-    if ((dofs[i] & (dof::x | dof::y)) != (dof::x | dof::y)) e += 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
+    if (dof::translation_free(dofs[i])) e += 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i]);
     if (!(dofs[i] & dof::rz)) e += 0.5 * I[i] * w[i] * w[i];
     return e;
   });

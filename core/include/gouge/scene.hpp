@@ -18,6 +18,8 @@ namespace dof {
 inline constexpr std::int32_t x = 1, y = 2, z = 4, rx = 8, ry = 16, rz = 32;
 inline constexpr std::int32_t all2d = x | y | rz;
 std::int32_t parse(const std::string& letters);  // throws Error on a bad letter
+// True unless both translations are blocked (a driven or fixed particle).
+inline bool translation_free(std::int32_t mask) { return (mask & (x | y)) != (x | y); }
 std::string format(std::int32_t mask);
 }  // namespace dof
 

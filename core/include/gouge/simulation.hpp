@@ -112,7 +112,6 @@ class Simulation {
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
-  bool allow_supercritical_ = false;
   StabilityGuard guard_;
 };
 

@@ -4,7 +4,7 @@
 // explicit integrator above its critical timestep gains energy every step).
 // The guard names the step, the particle or contact, the quantity and the
 // likely cause. Checks, cheapest first:
-//   1. non-finite positions, velocities or forces;
+//   1. non-finite positions or velocities;
 //   2. dt above the current critical estimate (unless allow_supercritical_dt);
 //   3. overlaps beyond `run.max_overlap` of the smaller radius;
 //   4. energy runaway: kinetic + stored elastic energy exceeding
