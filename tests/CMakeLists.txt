@@ -73,3 +73,7 @@ foreach(part basic resume mpi slurm errors)
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh" ${part} "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
   set_tests_properties(sweep_${part} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 endforeach()
+
+# validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
+add_test(NAME study_selftest
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/study_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
