@@ -743,3 +743,15 @@ TEST(Params, FormatWritesValuesInTheDeclaredUnit) {
 }
 
 }  // namespace
+
+// The canonical text (what a resumed or branched run must match) names a
+// file, not its spelling: a relative path from the working directory and
+// the same file's absolute path agree.
+TEST(ParseParams, CanonicalPathsAreAbsolute) {
+  const std::string cwd = std::filesystem::current_path().string();
+  Params rel = parse_params(yaml("radius: 1 mm\npacking: pack.h5\n", "scene.yaml"), engine(), kCtx);
+  Params abs = parse_params(yaml("radius: 1 mm\npacking: " + cwd + "/sub/../pack.h5\n", "/elsewhere/scene.yaml"),
+                            engine(), kCtx);
+  EXPECT_EQ(rel.canonical(), abs.canonical());
+  EXPECT_NE(rel.canonical().find("packing=" + cwd + "/pack.h5\n"), std::string::npos) << rel.canonical();
+}

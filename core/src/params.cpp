@@ -199,8 +199,11 @@ std::string Params::canonical(bool for_branch) const {
       case ParamType::Int: out += std::to_string(v.integer); break;
       case ParamType::Bool: out += v.boolean ? "true" : "false"; break;
       case ParamType::String:
-      case ParamType::Enum:
-      case ParamType::Path: out += v.text; break;
+      case ParamType::Enum: out += v.text; break;
+      // The file, not its spelling: "scenes/x.txt" from the repository root
+      // and "/abs/scenes/x.txt" are the same packing (a run resumed or
+      // branched from another working directory, or by a sweep).
+      case ParamType::Path: out += std::filesystem::absolute(v.text).lexically_normal().string(); break;
       case ParamType::Vec2:
       case ParamType::RealList:
         for (double r : v.reals) {
