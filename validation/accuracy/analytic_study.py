@@ -10,6 +10,12 @@ analytic solution of the continuous problem:
   collision   two equal disks head-on, linear spring (+ dashpot for e < 1):
               duration pi / w_d with w_d = sqrt(kn/m_eff - (cn / 2 m_eff)^2),
               restitution e as set.
+  incline     a disk on a flat wall inclined at 30 degrees under gravity:
+              with rotation blocked (a block) and mu 0.2 it slides at
+              g (sin t - mu cos t); with free rotation and mu 0.3 it rolls
+              without slip at (2/3) g sin t; with rotation blocked it sticks
+              for tan t < mu and slides above (the onset, checked at
+              tan t = mu -+ 0.02).
 
 Writes out/accuracy_analytic/analytic.json (errors, run times, fitted orders)
 and validation/accuracy/analytic_work_precision.png (error against cost,
@@ -134,11 +140,66 @@ def collision(gouge, workdir, n_per_contact, e):
     return {"case": f"collision_e{e}", "contact_duration": tc, "rows": rows}
 
 
+def incline_run(gouge, workdir, name, theta, mu, blocked, dt, steps):
+    g = 9.81
+    n = (-math.sin(theta), math.cos(theta))
+    m = MASS
+    d0 = m * g * math.cos(theta) / KN  # equilibrium overlap
+    c = (n[0] * (R - d0), n[1] * (R - d0))
+    text = f"""plugins: [collider, cundall_strack, integrator, body_force, basic_measurements]
+domain:
+  flat_walls: [{{name: slope, point: [0 m, 0 m], normal: [{n[0]!r}, {n[1]!r}]}}]
+time: {{dt: {dt!r} s}}
+particles:
+  - {{type: inline, density: {RHO} kg/m^3, xyr: [[{c[0]!r} m, {c[1]!r} m, {R} m]], blocked_dofs: "{blocked}"}}
+engines:
+  - type: force_resetter
+  - type: verlet_collider
+  - {{type: cundall_strack, kn: {KN} N/m, friction: {mu}}}
+  - {{type: body_force, acceleration: [0 m/s^2, -{g} m/s^2]}}
+  - type: newton
+run: {{steps: {steps}}}
+output:
+  every: 1
+  measure: [{{type: probe, particle: 0}}]
+"""
+    s, wall, _ = run(gouge, workdir, name, text)
+    down = (-math.cos(theta), -math.sin(theta))
+    v = s["p0_vx"] * down[0] + s["p0_vy"] * down[1]
+    half = len(v) // 2
+    a = np.polyfit(s["time"][half:], v[half:], 1)[0]
+    return a, wall
+
+
+def incline(gouge, workdir, n_per_tc):
+    g, theta = 9.81, math.radians(30)
+    tc = math.pi * math.sqrt(MASS / KN)  # the contact's response time
+    cases = {"incline_block_mu0.2": (0.2, "Z", g * (math.sin(theta) - 0.2 * math.cos(theta))),
+             "incline_rolling_mu0.3": (0.3, "", 2.0 / 3.0 * g * math.sin(theta))}
+    out = []
+    for case, (mu, blocked, a_exact) in cases.items():
+        rows = []
+        for n in n_per_tc:
+            dt = tc / n
+            steps = 40 * n
+            a, wall = incline_run(gouge, workdir, f"{case}_{n}", theta, mu, blocked, dt, steps)
+            rows.append({"steps_per_t_c": n, "dt": dt, "wall_s": wall, "steps": steps,
+                         "acceleration_rel_error": abs(a - a_exact) / a_exact})
+        out.append({"case": case, "acceleration": a_exact, "rows": rows})
+    onset = {}
+    for label, dmu in (("tan_below_mu", 0.02), ("tan_above_mu", -0.02)):
+        mu = math.tan(theta) + dmu
+        a, _ = incline_run(gouge, workdir, f"onset_{label}", theta, mu, "Z", tc / 64, 40 * 64)
+        onset[label] = {"mu": mu, "acceleration": a,
+                        "expected": 0.0 if dmu > 0 else g * (math.sin(theta) - mu * math.cos(theta))}
+    return out, onset
+
+
 def order(rows, xkey, ykey):
     """Least-squares slope of log(error) on log(dt) over the finer half."""
     x = np.array([r[xkey] for r in rows])
     y = np.array([r[ykey] for r in rows])
-    keep = y > 1e-15
+    keep = y > 1e-12  # below: round-off, no order to fit
     x, y = x[keep], y[keep]
     if len(x) < 3:
         return float("nan")
@@ -156,12 +217,16 @@ def main():
     cases = [oscillator(a.gouge, a.out, ladder),
              collision(a.gouge, a.out, ladder, 1.0),
              collision(a.gouge, a.out, ladder, 0.5)]
+    inc, onset = incline(a.gouge, a.out, [16, 32, 64, 128, 256])
+    cases += inc
     metrics = {"oscillator": ["period_rel_error", "position_error_after_5T"],
                "collision_e1.0": ["duration_rel_error", "restitution_error"],
-               "collision_e0.5": ["duration_rel_error", "restitution_error"]}
+               "collision_e0.5": ["duration_rel_error", "restitution_error"],
+               "incline_block_mu0.2": ["acceleration_rel_error"],
+               "incline_rolling_mu0.3": ["acceleration_rel_error"]}
     for c in cases:
         c["order_in_dt"] = {m: order(c["rows"], "dt", m) for m in metrics[c["case"]]}
-    summary = {"cases": cases, "command": "/usr/bin/python3 validation/accuracy/analytic_study.py"}
+    summary = {"cases": cases, "stick_slip_onset": onset, "command": "/usr/bin/python3 validation/accuracy/analytic_study.py"}
     for path in (os.path.join(a.out, "analytic.json"), os.path.join(HERE, "analytic.json")):
         with open(path, "w") as f:
             json.dump(summary, f, indent=1)
@@ -169,24 +234,27 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    axes = axes.ravel()
+    axes[-1].axis("off")
     for ax, c in zip(axes, cases):
         for m in metrics[c["case"]]:
             cost = [r["steps"] for r in c["rows"]]
             err = [max(r[m], 1e-17) for r in c["rows"]]
             ax.loglog(cost, err, "o-", label=f"{m} (order {c['order_in_dt'][m]:.2f} in dt)")
         ax.set_title(c["case"])
-        ax.set_xlabel("steps (the cost; wall times, 20-100 ms of output, are in analytic.json)")
+        ax.set_xlabel("steps (the cost; wall times in analytic.json)")
         ax.set_ylabel("error")
         ax.legend(fontsize=7)
         ax.grid(True, which="both", alpha=0.3)
-    fig.suptitle("gouge: work-precision, analytic cases (timestep ladder 16-512 steps per period/contact)")
+    fig.suptitle("gouge: work-precision, analytic cases (timestep ladders: steps per period, contact or t_c)")
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "analytic_work_precision.png"), dpi=110)
     for c in cases:
         print(c["case"], {k: round(v, 2) for k, v in c["order_in_dt"].items()})
         for r in c["rows"]:
             print("  ", {k: (f"{v:.3g}" if isinstance(v, float) else v) for k, v in r.items()})
+    print("onset", onset)
 
 
 if __name__ == "__main__":

@@ -88,7 +88,7 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(13, 4.4))
     for r in rows:
         x, y = r.pop("_curve")
         ax.plot(x, y, label=f"{r['case']} (I = {r['inertial_number_sliding']:.1e})")
@@ -99,10 +99,29 @@ def main():
     ax.set_ylabel("mu_f - mu_f at the stop")
     ax.legend(fontsize=7)
     ax.set_title("Hold without healing from 30 % strain (branched): is it static?")
+    # The relaxation against the inertial number (the density-scaling family):
+    # a power law, extrapolated to where the hold would pass the test.
+    fam = [r for r in rows if r["case"].startswith("I_") or r["case"] == "base"]
+    fit = {}
+    if len(fam) >= 3:
+        I = np.array([r["inertial_number_sliding"] for r in fam])
+        d = np.array([r["max_change_in_10_tc"] for r in fam])
+        slope, icpt = np.polyfit(np.log(I), np.log(d), 1)
+        fit = {"exponent": float(slope), "prefactor": float(np.exp(icpt)),
+               "I_for_tolerance": float(np.exp((np.log(TOLERANCE) - icpt) / slope))}
+        ax2.loglog(I, d, "o", label="max |mu_f - mu_f at stop|, first 10 t_c")
+        xx = np.logspace(np.log10(min(I.min(), fit["I_for_tolerance"])), np.log10(I.max()), 50)
+        ax2.loglog(xx, fit["prefactor"] * xx ** slope, "--",
+                   label=f"fit: {fit['prefactor']:.3g} I^{slope:.2f}; 0.02 at I = {fit['I_for_tolerance']:.1e}")
+        ax2.axhline(TOLERANCE, color="g", lw=1)
+        ax2.set_xlabel("inertial number I while sliding")
+        ax2.set_ylabel("relaxation in 10 t_c")
+        ax2.legend(fontsize=7)
+        ax2.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "hold_relaxation.png"), dpi=110)
     with open(os.path.join(HERE, "hold.json"), "w") as f:
-        json.dump({"tolerance": TOLERANCE, "window_t_c": N_TC, "rows": rows,
+        json.dump({"tolerance": TOLERANCE, "window_t_c": N_TC, "rows": rows, "fit_against_I": fit,
                    "command": "/usr/bin/python3 validation/accuracy/hold_test.py"}, f, indent=1)
 
 
