@@ -77,3 +77,11 @@ endforeach()
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
 add_test(NAME study_selftest
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/study_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
+
+# The quick set of the Morgan (2002) reproduction: consolidation, a small
+# Figure 1 sweep, the analysis into summary.json and its checks (~1 min).
+add_test(NAME morgan2002_quick
+         COMMAND bash -c "rm -rf \"$1\" && GOUGE=\"$2\" QUICK_OUT=\"$1\" bash \"$3\" --quick" _
+                 "${CMAKE_CURRENT_BINARY_DIR}/morgan2002_quick" "$<TARGET_FILE:gouge>"
+                 "${CMAKE_SOURCE_DIR}/validation/morgan2002/run.sh")
+set_tests_properties(morgan2002_quick PROPERTIES TIMEOUT 900)
