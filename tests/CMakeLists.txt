@@ -32,6 +32,7 @@ gouge_test(test_runner)
 gouge_test(test_stability)
 gouge_test(test_branch)
 gouge_test(test_extreme)
+gouge_test(test_damping_frame)
 add_dependencies(test_plugins gouge_test_plugins)
 add_dependencies(test_runner gouge gouge_test_plugins)
 

@@ -1,5 +1,6 @@
 #include "newton.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gouge/checkpoint.hpp"
@@ -22,6 +23,13 @@ const ParamList& Newton::params() {
                          "increment by rolling")
           .def("damping"),
       Param::string("rolling_group", "group the rolling restriction applies to; empty: all particles").def(""),
+      Param::enumeration("damping_frame", {"absolute", "shear_flow"},
+                         "velocity the translational local damping opposes: the particle's own (YADE), or its "
+                         "velocity relative to the mean shear flow between two wall groups (no drag on grains "
+                         "that move with a wall)")
+          .def("absolute"),
+      Param::string("flow_base", "damping_frame shear_flow: group of the fixed wall").def("bottom_wall"),
+      Param::string("flow_wall", "damping_frame shear_flow: group of the moving wall").def("top_wall"),
   };
   return p;
 }
@@ -34,6 +42,14 @@ Newton::Newton(const Params& p, Scene& s)
   if (rolling_ < 1.0 && method_ == Rolling::Damping && p.has("rotational_damping"))
     throw p.error("rotational_damping",
                   "with rolling < 1 and rolling_method damping, the rotational damping is 1 - rolling; do not give both");
+  if (p.str("damping_frame") == "shear_flow") {
+    for (const char* key : {"flow_base", "flow_wall"}) {
+      const std::int32_t id = s.group_id(p.str(key));
+      if (id < 0) throw p.error(key, "no particle group '" + p.str(key) + "' for the shear-flow damping frame");
+      flow_groups_.push_back(id);
+    }
+    if (flow_groups_[0] == flow_groups_[1]) throw p.error("flow_wall", "the two walls must be different groups");
+  }
   const std::string& g = p.str("rolling_group");
   if (!g.empty()) {
     rolling_group_ = s.group_id(g);
@@ -55,16 +71,18 @@ namespace {
 
 // The damped update of one free degree of freedom, with acceleration
 // a = F/mass as F · (1/mass) (one division per particle for x and y):
-// Cundall local damping as YADE writes it, a (1 - λ sgn(a (v + ½ dt a))),
-// then v += dt a_damped. Returns the energy the damping removed. Written
-// once for one lane or two (gouge/lanes.hpp): the same bits either way.
+// Cundall local damping as YADE writes it, a (1 - λ sgn(a (v - v_ref + ½ dt
+// a))), then v += dt a_damped. v_ref is the velocity the damping is relative
+// to: 0 (YADE; v - 0 is v, bit for bit) or the mean shear flow at the
+// particle. Returns the energy the damping removed. Written once for one
+// lane or two (gouge/lanes.hpp): the same bits either way.
 template <class L>
 typename L::V translate(typename L::V F, typename L::V mass, typename L::V inv_mass, typename L::V lambda,
-                        typename L::V& v, double dt) {
+                        typename L::V& v, double dt, typename L::V v_ref = L::set(0.0)) {
   using V = typename L::V;
   const V zero = L::set(0.0), one = L::set(1.0), vdt = L::set(dt), half = L::set(0.5);
   const V a = F * inv_mass;
-  const V probe = a * (v + half * vdt * a);
+  const V probe = a * ((v - v_ref) + half * vdt * a);
   const V sgn = L::select(L::gt(probe, zero), one, L::select(L::lt(probe, zero), -one, zero));
   const V ad = a * (one - lambda * sgn);
   const V v_old = v;
@@ -73,6 +91,38 @@ typename L::V translate(typename L::V F, typename L::V mass, typename L::V inv_m
 }
 
 }  // namespace
+
+// The mean shear flow: the velocity of the base wall at its mean height,
+// of the moving wall at its mean height, linear in between and constant
+// outside. Walls are summed in uid order: the same bits for any row order.
+void Newton::update_flow(const Scene& s) {
+  if (members_generation_ != s.particles_generation || flow_members_[0].empty()) {
+    const std::vector<std::int32_t> rows = s.rows_by_uid();
+    const std::int32_t* grp = s.particles.col(s.p.group).data();
+    for (auto& m : flow_members_) m.clear();
+    for (std::size_t u = 0; u < s.size(); ++u) {
+      const std::int32_t i = rows.empty() ? static_cast<std::int32_t>(u) : rows[u];
+      for (int k = 0; k < 2; ++k)
+        if (grp[i] == flow_groups_[k]) flow_members_[k].push_back(i);
+    }
+    members_generation_ = s.particles_generation;
+  }
+  const double* y = s.particles.col(s.p.y).data();
+  const double* vx = s.particles.col(s.p.vx).data();
+  const double* vy = s.particles.col(s.p.vy).data();
+  for (int k = 0; k < 2; ++k) {
+    double sy = 0, svx = 0, svy = 0;
+    for (std::int32_t i : flow_members_[k]) {
+      sy += y[i];
+      svx += vx[i];
+      svy += vy[i];
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(1, flow_members_[k].size()));
+    flow_y_[k] = sy / n;
+    flow_vx_[k] = svx / n;
+    flow_vy_[k] = svy / n;
+  }
+}
 
 void Newton::step(Scene& s) {
   using lanes::P2;
@@ -97,6 +147,15 @@ void Newton::step(Scene& s) {
   const bool scaling = method_ == Rolling::Scaling;
   const std::int32_t rg = rolling_group_;
   auto restricted = [&](std::size_t i) { return f < 1.0 && (rg < 0 || grp[i] == rg); };
+  const bool flow = !flow_groups_.empty();
+  if (flow) update_flow(s);
+  const double y0 = flow_y_[0], span = flow_y_[1] - flow_y_[0];
+  // The mean flow's velocity at height yi (0 in the absolute frame).
+  auto ref = [&](double yi, const double* v_walls) {
+    if (!flow || span == 0.0) return 0.0;
+    const double xi = std::clamp((yi - y0) / span, 0.0, 1.0);
+    return v_walls[0] + xi * (v_walls[1] - v_walls[0]);
+  };
 
   // One particle, any blocked DOFs and rolling restriction: returns the
   // energy damping and the restriction removed.
@@ -104,8 +163,8 @@ void Newton::step(Scene& s) {
     const std::int32_t b = dofs[i];
     double e = 0.0;
     const double inv_m = 1.0 / m[i];
-    if (!(b & dof::x)) e += translate<S>(fx[i], m[i], inv_m, lt, vx[i], dt);
-    if (!(b & dof::y)) e += translate<S>(fy[i], m[i], inv_m, lt, vy[i], dt);
+    if (!(b & dof::x)) e += translate<S>(fx[i], m[i], inv_m, lt, vx[i], dt, ref(y[i], flow_vx_));
+    if (!(b & dof::y)) e += translate<S>(fy[i], m[i], inv_m, lt, vy[i], dt, ref(y[i], flow_vy_));
     if (!(b & dof::rz)) {
       const bool r = restricted(i);
       const double inv_I = 1.0 / I[i];
@@ -137,7 +196,7 @@ void Newton::step(Scene& s) {
     double e[kSumBlock];
     std::size_t i = lo;
     for (; i + 2 <= hi; i += 2) {
-      if ((dofs[i] | dofs[i + 1]) == 0 && !restricted(i) && !restricted(i + 1)) {
+      if ((dofs[i] | dofs[i + 1]) == 0 && !restricted(i) && !restricted(i + 1) && !flow) {
         const P2::V mass = P2::load(m + i), inertia = P2::load(I + i);
         const P2::V inv_m = P2::set(1.0) / mass, inv_I = P2::set(1.0) / inertia;
         P2::V vxi = P2::load(vx + i), vyi = P2::load(vy + i), wi = P2::load(w + i);
@@ -171,7 +230,9 @@ void Newton::step(Scene& s) {
 }
 
 void Newton::report(const Scene&, Report& r) const {
-  r.add("damping", damping_, "", "Cundall local damping of translations");
+  r.add("damping", damping_, "",
+        flow_groups_.empty() ? "Cundall local damping of translations"
+                             : "Cundall local damping of translations relative to the mean shear flow");
   r.add("rolling", rolling_, "", std::string("fraction of free rolling (method ") +
                                      (method_ == Rolling::Scaling ? "scaling" : "damping") + ")");
   r.add("rotational_damping", rot_damping_, "",

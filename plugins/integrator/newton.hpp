@@ -14,6 +14,12 @@
 //   method scaling: ω <- f (ω + dt a_rot), i.e. every rotation increment scaled by f
 //   f = 0 (either method): rotations fixed, ω = 0.
 //
+// damping_frame shear_flow: the translational damping opposes v - v_flow(y)
+// instead of v, with v_flow linear between the mean velocities of two wall
+// groups at their mean heights: grains carried along by the shear are not
+// dragged (local damping in the absolute frame biases µf by dragging the
+// grains that move with the wall). Rotations keep the absolute frame.
+//
 // It publishes `<label>.damping_dissipation`: the energy the local damping
 // and the rolling restriction removed, Σ -F_d · (v_old + v_new)/2 dt, which
 // makes the kinetic-energy bookkeeping of the leapfrog exact.
@@ -40,6 +46,13 @@ class Newton final : public Engine {
   double rolling_;
   Rolling method_;
   std::int32_t rolling_group_ = -1;  // -1: all particles
+  // damping_frame shear_flow: the wall groups (base, moving), their member
+  // rows and mean height and velocity this step.
+  void update_flow(const Scene& s);
+  std::vector<std::int32_t> flow_groups_;
+  std::vector<std::int32_t> flow_members_[2];
+  std::uint64_t members_generation_ = ~std::uint64_t{0};
+  double flow_y_[2] = {0, 0}, flow_vx_[2] = {0, 0}, flow_vy_[2] = {0, 0};
   std::size_t dissipation_q_ = 0;
 };
 
