@@ -30,7 +30,7 @@ import study  # noqa: E402
 
 FAMILIES = {  # the reference first; the derived number that labels the cases
     "dt_safety": (["dt0.1", "dt0.2", "base", "dt0.8"], "dt/dt_crit"),
-    "inertial_number": (["I_3.6e13", "I_3.6e14", "base", "I_3.6e16", "I_3.6e17"], "inertial_number"),
+    "inertial_number": (["I_3.6e12", "I_3.6e13", "I_3.6e14", "base", "I_3.6e16", "I_3.6e17"], "inertial_number"),
     "stiffness_number": (["kappa1e5", "kappa1e4", "base", "kappa1e3"], "stiffness_number"),
     "damping": (["damping0", "base", "damping0.1", "damping0.2"], "damping"),
 }

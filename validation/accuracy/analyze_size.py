@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Layer size study (issue P7): the sheared layer at ~500 to ~4000 disks
 (size_consolidate.yaml, then size_shear.yaml), analysed with
-validation/lib/study.py against the largest layer. The scatter between the
+validation/lib/study.py against the largest layer (8000 disks). The scatter between the
 two independently consolidated 2000-disk packings is the packing noise
 floor (two seeds at 500 and 1000 disks show how it grows as N falls).
 
@@ -20,7 +20,7 @@ ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "validation", "lib"))
 import study  # noqa: E402
 
-CASES = ["N4000_s1", "N2000_s1", "N2000_s2", "N1000_s1", "N1000_s2", "N500_s1", "N500_s2"]
+CASES = ["N8000_s1", "N4000_s1", "N2000_s1", "N2000_s2", "N1000_s1", "N1000_s2", "N500_s1", "N500_s2"]
 MEANS, CHANGES = ["friction", "sliding_fraction"], ["volume_strain"]
 
 
@@ -51,7 +51,7 @@ def main():
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
     study.plot(result, MEANS + CHANGES, os.path.join(HERE, "size_work_precision.png"),
-               "layer size: error against the 4000-disk layer (10-30 % strain) against run time")
+               "layer size: error against the 8000-disk layer (10-30 % strain) against run time")
 
 
 if __name__ == "__main__":

@@ -37,7 +37,7 @@ def main():
     ap.add_argument("--gouge", default=os.path.join(ROOT, "build", "bin", "gouge"))
     ap.add_argument("--study", default=os.path.join(ROOT, "out", "accuracy_layer"))
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "accuracy_hold"))
-    ap.add_argument("--cases", default="I_3.6e17,I_3.6e16,base,I_3.6e14,I_3.6e13,damping0,damping0.2,kappa1e4")
+    ap.add_argument("--cases", default="I_3.6e17,I_3.6e16,base,I_3.6e14,I_3.6e13,I_3.6e12,damping0,damping0.2,kappa1e4")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     with open(os.path.join(a.study, "index.csv")) as f:

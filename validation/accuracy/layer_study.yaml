@@ -5,7 +5,7 @@
 # Two round-off realizations of the baseline (dt_safety x (1 +- 1e-9)) give
 # the chaotic scatter a systematic error must exceed.
 #
-#   build/bin/gouge sweep validation/accuracy/layer_study.yaml -j 2   # ~25 min on 2 cores, resumable
+#   build/bin/gouge sweep validation/accuracy/layer_study.yaml -j 2   # ~35 min on 2 cores, resumable
 #   /usr/bin/python3 validation/accuracy/analyze_layer.py out/accuracy_layer
 sweep: 1
 scene: ../../scenes/shear_basic.yaml
@@ -27,6 +27,7 @@ cases:
   - {name: I_3.6e16, set: {particles.0.density_scale: 3.6e16}}
   - {name: I_3.6e14, set: {particles.0.density_scale: 3.6e14}}
   - {name: I_3.6e13, set: {particles.0.density_scale: 3.6e13}}
+  - {name: I_3.6e12, set: {particles.0.density_scale: 3.6e12}}
   - {name: kappa1e3, set: {engines.cundall_strack.kn: 4e10 N/m}}
   - {name: kappa1e4, set: {engines.cundall_strack.kn: 4e11 N/m}}
   - {name: kappa1e5, set: {engines.cundall_strack.kn: 4e12 N/m}}

@@ -1,4 +1,4 @@
-# Layer size study (issue P7), step 1: consolidate layers of ~500 to ~4000
+# Layer size study (issue P7), step 1: consolidate layers of ~500 to ~8000
 # disks (period_x 2 to 16 mm, the same ~10 mm thickness and grain sizes as
 # scenes/consolidate.yaml), two seeds at the small sizes and a second
 # 2000-disk packing. Step 2 is size_shear.yaml. Run from the repository root:
@@ -18,3 +18,4 @@ cases:
   - {name: N1000_s2, set: {domain.period_x: 4 mm, particles.0.count: 1000, particles.0.seed: 22}}
   - {name: N2000_s2, set: {particles.0.seed: 2027}}
   - {name: N4000_s1, set: {domain.period_x: 16 mm, particles.0.count: 4000, particles.0.seed: 41}}
+  - {name: N8000_s1, set: {domain.period_x: 32 mm, particles.0.count: 8000, particles.0.seed: 81}}

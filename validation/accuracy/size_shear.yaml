@@ -19,3 +19,4 @@ cases:
   - {name: N2000_s1}
   - {name: N2000_s2, set: {particles.0.file: out/accuracy_size/consolidate/N2000_s2.packing.txt}}
   - {name: N4000_s1, set: {domain.period_x: 16 mm, particles.0.file: out/accuracy_size/consolidate/N4000_s1.packing.txt}}
+  - {name: N8000_s1, set: {domain.period_x: 32 mm, particles.0.file: out/accuracy_size/consolidate/N8000_s1.packing.txt}}
