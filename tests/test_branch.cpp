@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+
+#include <hdf5.h>
 
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
@@ -124,6 +127,77 @@ TEST(Branch, ChangingTheStateIsRefusedNamingTheParameter) {
     FAIL() << "a resume with another program was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--from"), std::string::npos) << e.what();
+  }
+}
+
+// A ramped stop (the holds of docs/reproduction.md): the branch's first
+// segment goes linearly from the velocity the wall had to 0, the velocity
+// of each step evaluated at the step's start, so the displacement over the
+// ramp is v0 T / 2 to within one step (v0 dt).
+TEST(Branch, ARampedFirstSegmentStartsFromTheWallsVelocity) {
+  Runs r;
+  const std::string h = r.dir.file("ramp.h5");
+  const double T = 40.0, v0 = 1e-7;
+  run(h, {"engines.wall.program=[{velocity: 0 m/s, duration: 40 s, ramp: 40 s}, {velocity: 0 m/s, duration: 20 s}]",
+          "output.every=1", "output.progress=",
+          "output.measure=[{type: quantity, names: [wall.displacement, wall.shear_velocity]}]"},
+      ckpt(r.base));
+  h5::Id f = h5::open_file(h, false);
+  h5::Id s = h5::open_group(f, "series");
+  auto t = h5::read_array<double>(s, "time"), d = h5::read_array<double>(s, "wall.displacement"),
+       v = h5::read_array<double>(s, "wall.shear_velocity");
+  ASSERT_GT(t.size(), 20u);
+  const double dt = t[2] - t[1];
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    // Sample k is after step k: the velocity of step k started at t[k] - dt.
+    const double elapsed = t[k] - dt - t[0];
+    const double expect = elapsed < T ? v0 * (1 - elapsed / T) : 0.0;
+    EXPECT_NEAR(v[k], expect, 1e-9 * v0) << "step " << k;
+  }
+  EXPECT_NEAR(d.back() - d.front(), 0.5 * v0 * T, v0 * dt);  // first order: + v0 dt / 2 and the last step
+  EXPECT_EQ(d.back(), d[d.size() - 2]);  // at rest after the ramp
+  // A ramp longer than its segment is refused at load.
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = r.dir.file("bad.h5");
+  lo.overrides = {"engines.wall.program=[{velocity: 0 m/s, duration: 10 s, ramp: 20 s}]"};
+  try {
+    Simulation sim(kLayer, lo, pm);
+    FAIL() << "a ramp longer than its segment was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ramp"), std::string::npos) << e.what();
+  }
+}
+
+// A checkpoint written before a parameter existed (its state text lacks the
+// parameter's line) is the same state when the scene leaves that parameter
+// at its default, and another state when the scene sets it.
+TEST(Branch, ACheckpointFromBeforeAParameterExistedTakesItsDefault) {
+  Runs r;
+  const std::string old = r.dir.file("old.ckpt.h5");
+  std::filesystem::copy_file(ckpt(r.base), old);
+  for (const char* key : {"scene_state", "scene_state_branch"}) {
+    h5::Id f = h5::open_file(old, true);
+    std::string state = h5::read_attr_string(f, key);
+    const std::string line = "damping_frame=absolute\n";
+    const auto at = state.find(line);
+    ASSERT_NE(at, std::string::npos) << state;
+    state.erase(at, line.size());
+    ASSERT_GE(H5Adelete(f, key), 0);
+    h5::attr(f, key, state);
+  }
+  const std::string b = r.dir.file("from_old.h5");
+  run(b, {"run.steps=700"}, old);  // accepted, with a note naming the line
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = r.dir.file("bad.h5");
+  lo.overrides = {"engines.newton.damping_frame=shear_flow", "engines.wall.program=[{velocity: 0.1 um/s}]"};
+  Simulation sim(kLayer, lo, pm);
+  try {
+    read_checkpoint(old, sim, LoadMode::Branch);
+    FAIL() << "a parameter the checkpoint predates, set away from its default, was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("damping_frame=shear_flow"), std::string::npos) << e.what();
   }
 }
 

@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "gouge/error.hpp"
 #include "gouge/h5.hpp"
@@ -96,6 +100,53 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
   return "";
 }
 
+std::vector<std::string> split_lines(const std::string& s) {
+  std::vector<std::string> v;
+  std::size_t a = 0;
+  while (a < s.size()) {
+    std::size_t b = s.find('\n', a);
+    if (b == std::string::npos) b = s.size();
+    v.push_back(s.substr(a, b - a));
+    a = b + 1;
+  }
+  return v;
+}
+
+bool is_subsequence(const std::vector<std::string>& small, const std::vector<std::string>& big) {
+  std::size_t j = 0;
+  for (const auto& line : big)
+    if (j < small.size() && small[j] == line) ++j;
+  return j == small.size();
+}
+
+// A checkpoint written before a parameter existed lacks that parameter's
+// line. It is the same state when the scene leaves every such parameter at
+// its declared default (a new parameter's default keeps the old behaviour:
+// docs/output.md). In order: the checkpoint's lines are a subsequence of the
+// scene's, and the scene's lines without its defaulted ones a subsequence of
+// the checkpoint's. Returns the scene lines the checkpoint lacks, or nullopt
+// when the two differ otherwise.
+std::optional<std::vector<std::string>> legacy_match(const std::string& ours, const std::string& ours_given,
+                                                     const std::string& theirs) {
+  const auto A = split_lines(ours), G = split_lines(ours_given), T = split_lines(theirs);
+  if (!is_subsequence(T, A) || !is_subsequence(G, T)) return std::nullopt;
+  std::vector<std::string> missing;
+  std::size_t j = 0;
+  for (const auto& line : A) {
+    if (j < T.size() && T[j] == line)
+      ++j;
+    else
+      missing.push_back(line);
+  }
+  return missing;
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
 void fsync_path(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY);
   if (fd >= 0) {
@@ -178,22 +229,23 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
       throw InputError(where, "checkpoint_version",
                        "checkpoint version " + std::to_string(v) + " is not readable by this gouge (it reads version " +
                            std::to_string(kCheckpointVersion) + ")");
-    if (branch) {
-      if (!h5::has_attr(f, "scene_state_branch"))
-        throw InputError(where, "scene_state_branch", "this checkpoint was written by a gouge too old to branch from");
-      std::string state = h5::read_attr_string(f, "scene_state_branch");
-      if (state != sim.state_defining_yaml(true))
-        throw InputError(where, "scene_state_branch",
+    const char* key = branch ? "scene_state_branch" : "scene_state";
+    if (branch && !h5::has_attr(f, key))
+      throw InputError(where, key, "this checkpoint was written by a gouge too old to branch from");
+    const std::string state = h5::read_attr_string(f, key), ours = sim.state_defining_yaml(branch);
+    if (state != ours) {
+      auto missing = legacy_match(ours, sim.state_defining_yaml(branch, true), state);
+      if (!missing && branch)
+        throw InputError(where, key,
                          "a branch may change only what happens next (the parameters `gouge describe` marks \"may "
                          "change in a branch\": velocity program, healing law, ...), not the state: " +
-                             first_difference(sim.state_defining_yaml(true), state));
-    } else {
-      std::string state = h5::read_attr_string(f, "scene_state");
-      if (state != sim.state_defining_yaml())
-        throw InputError(where, "scene_state",
-                         "the checkpoint was written by a different scene (" +
-                             first_difference(sim.state_defining_yaml(), state) +
+                             first_difference(ours, state));
+      if (!missing)
+        throw InputError(where, key,
+                         "the checkpoint was written by a different scene (" + first_difference(ours, state) +
                              "); resume with the scene and --set options that wrote it, or branch from it with --from");
+      std::cerr << "gouge: note: " << path << " was written before these parameters existed; their defaults are "
+                << "taken: " << join(*missing) << "\n";
     }
     std::vector<std::string> groups = h5::read_strings(f, "groups");
     if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");

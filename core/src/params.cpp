@@ -181,11 +181,12 @@ std::string Params::format(const Value& v) {
   return "?";
 }
 
-std::string Params::canonical(bool for_branch) const {
+std::string Params::canonical(bool for_branch, bool skip_defaulted) const {
   std::string out;
   char buf[64];
   for (const auto& [name, v] : values_) {
     if (for_branch && v.decl->branchable) continue;
+    if (skip_defaulted && v.defaulted) continue;
     out += name + "=";
     if (!v.present) {
       out += "(absent)\n";
@@ -214,7 +215,7 @@ std::string Params::canonical(bool for_branch) const {
       case ParamType::Section:
       case ParamType::Records:
         out += "{\n";
-        for (const auto& rec : v.records) out += rec.canonical(for_branch) + ";\n";
+        for (const auto& rec : v.records) out += rec.canonical(for_branch, skip_defaulted) + ";\n";
         out += "}";
         break;
       case ParamType::Raw: out += v.raw.to_yaml(); break;

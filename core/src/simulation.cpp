@@ -557,16 +557,16 @@ Report Simulation::derived() const {
   return r;
 }
 
-std::string Simulation::state_defining_yaml(bool for_branch) const {
+std::string Simulation::state_defining_yaml(bool for_branch, bool skip_defaulted) const {
   // In SI, from the parsed parameters: equal exactly when the scenes mean the same.
   std::string s = "plugins:";
   for (const auto& p : plugin_names) s += " " + p;
-  s += "\ndomain:\n" + core.section("domain").canonical(for_branch);
-  s += "time:\n" + core.section("time").canonical(for_branch);
-  for (const auto& g : generators) s += "particles " + g.type + " " + g.label + ":\n" + g.params.canonical(for_branch);
+  s += "\ndomain:\n" + core.section("domain").canonical(for_branch, skip_defaulted);
+  s += "time:\n" + core.section("time").canonical(for_branch, skip_defaulted);
+  for (const auto& g : generators) s += "particles " + g.type + " " + g.label + ":\n" + g.params.canonical(for_branch, skip_defaulted);
   for (const auto& e : engines)
     s += "engine " + e.type + " " + e.label + " every " + std::to_string(e.every) + (e.dead ? " dead" : "") + ":\n" +
-         e.params.canonical(for_branch);
+         e.params.canonical(for_branch, skip_defaulted);
   return s;
 }
 

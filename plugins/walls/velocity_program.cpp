@@ -12,6 +12,9 @@ ParamList VelocityProgram::segment_params() {
       Param::real("duration", "s", "segment length in time").opt().above(0),
       Param::real("displacement", "m", "segment length in wall displacement").opt().above(0),
       Param::real("strain", "", "segment length in shear strain (displacement / initial layer thickness)").opt().above(0),
+      Param::real("ramp", "s", "reach the velocity linearly from the previous segment's (the first segment: from rest, "
+                  "or from the wall's velocity at a branch point) over this time; 0: at once")
+          .def("0 s").at_least(0),
   };
 }
 
@@ -37,12 +40,24 @@ VelocityProgram::VelocityProgram(const std::vector<Params>& segs) {
       ++given;
     }
     if (given > 1) throw p.error("velocity", "give one of duration, displacement or strain per segment");
+    s.ramp = p.real("ramp");
+    if (s.until == Segment::Until::Duration && s.ramp > s.amount)
+      throw p.error("ramp", "the ramp (" + std::to_string(s.ramp) + " s) is longer than the segment's duration (" +
+                                std::to_string(s.amount) + " s)");
     if (given == 0 && i + 1 != segs.size())
       throw p.error("velocity", "only the last segment may run forever (no duration, displacement or strain)");
     if ((s.until == Segment::Until::Displacement || s.until == Segment::Until::Strain) && !(s.velocity > 0))
       throw p.error("velocity", "a segment measured in displacement or strain needs a positive velocity");
     segments_.push_back(s);
   }
+}
+
+double VelocityProgram::velocity() const {
+  if (done()) return 0.0;
+  const Segment& s = segments_[index_];
+  if (!(s.ramp > 0) || elapsed_ >= s.ramp) return s.velocity;
+  const double from = index_ == 0 ? v_initial_ : segments_[index_ - 1].velocity;
+  return from + (s.velocity - from) * (elapsed_ / s.ramp);
 }
 
 void VelocityProgram::advance(double dt, double dx, double h0) {
@@ -79,10 +94,13 @@ double VelocityProgram::fraction(double h0) const {
 }
 
 void VelocityProgram::set_state(const std::vector<double>& s) {
-  if (s.size() != 3) throw Error("bad velocity program state in checkpoint");
+  // Checkpoints before the ramp option have three entries (no ramp: the
+  // initial velocity never matters).
+  if (s.size() != 3 && s.size() != 4) throw Error("bad velocity program state in checkpoint");
   index_ = static_cast<std::size_t>(s[0]);
   elapsed_ = s[1];
   displaced_ = s[2];
+  v_initial_ = s.size() == 4 ? s[3] : 0.0;
 }
 
 }  // namespace gouge::walls

@@ -32,7 +32,7 @@ const ParamList& WallController::params() {
       Param::real("wall_damping", "", "local damping of the free wall's normal motion").def("0").bounds(0, 1),
       Param::real("thickness", "m", "out-of-plane thickness t: stress = force / (period_x · t)").def("1 m").above(0),
       Param::records("program", VelocityProgram::segment_params(),
-                     "shear velocity program: segments {velocity, duration | displacement | strain}")
+                     "shear velocity program: segments {velocity, duration | displacement | strain, ramp}")
           .may_branch(),
       Param::boolean("stop_at_end", "end the run when the program's last segment ends").def("true").may_branch(),
   };
@@ -343,9 +343,11 @@ void WallController::load_state(const StateStore& st) {
 // A run branching from this state (`gouge run --from`): the new program
 // starts its first segment now; the displacement, the work, the initial
 // thickness h0 (strain goes on counting) and the servo's state carry on. The
-// wall takes the first segment's velocity at once, as it does at t = 0.
+// wall takes the first segment's velocity at once, as it does at t = 0,
+// unless that segment ramps.
 void WallController::branch(Scene& s) {
-  program_.set_state({0.0, 0.0, 0.0});
+  // A ramped first segment starts from the velocity the wall had.
+  program_.set_state({0.0, 0.0, 0.0, vx_prev_});
   if (members_generation_ != s.particles_generation) find_members(s);
   double* pvx = s.particles.col(s.p.vx).data();
   for (std::int32_t i : wall_) pvx[i] = program_.velocity();

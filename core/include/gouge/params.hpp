@@ -131,8 +131,10 @@ class Params {
   // parameter sets compare equal exactly when they mean the same ("1 ms" and
   // "0.001 s" agree).
   // `for_branch`: leave out the branchable parameters (what a branched run
-  // may change).
-  std::string canonical(bool for_branch = false) const;
+  // may change). `skip_defaulted`: leave out the parameters that took their
+  // declared default (a checkpoint written before a parameter existed lacks
+  // its line; see read_checkpoint).
+  std::string canonical(bool for_branch = false, bool skip_defaulted = false) const;
 
  private:
   friend Params parse_params(const ConfigNode&, const ParamList&, const std::string&,

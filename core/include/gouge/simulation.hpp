@@ -108,7 +108,7 @@ class Simulation {
   // domain, time, particle sources and engines, as SI values. `for_branch`:
   // what must match for a run branching from it (`--from`): the same, less
   // the parameters declared branchable (velocity program, healing law, ...).
-  std::string state_defining_yaml(bool for_branch = false) const;
+  std::string state_defining_yaml(bool for_branch = false, bool skip_defaulted = false) const;
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
