@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <hdf5.h>
+
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
 #include "gouge/h5.hpp"
@@ -217,6 +219,32 @@ output: {every: 1}
   auto steps = h5::read_array<double>(h5::open_group(f, "series"), "step");
   EXPECT_GT(steps.size(), 90u);
   EXPECT_LT(steps.size(), 120u);
+}
+
+// A second writer must not destroy the file of a run that holds it: HDF5
+// truncates before it locks, so create_file probes the lock first.
+TEST(Output, AFileAnotherWriterHoldsIsRefusedAndLeftIntact) {
+  test::TempDir dir;
+  const std::string path = dir.file("held.h5");
+  {
+    h5::Id held = h5::create_file(path);
+    h5::attr(held, "mark", std::string("first run"));
+    H5Fflush(held, H5F_SCOPE_GLOBAL);
+    try {
+      h5::Id second = h5::create_file(path);
+      FAIL() << "a file another writer holds was opened for overwriting";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("open in another process"), std::string::npos) << e.what();
+    }
+    h5::attr(held, "after", std::string("still writable"));
+  }
+  {
+    h5::Id f = h5::open_file(path, false);
+    EXPECT_EQ(h5::read_attr_string(f, "mark"), "first run");
+    EXPECT_EQ(h5::read_attr_string(f, "after"), "still writable");
+  }
+  // Once nobody holds it, the file may be replaced.
+  h5::Id again = h5::create_file(path);
 }
 
 }  // namespace

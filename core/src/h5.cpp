@@ -1,5 +1,10 @@
 #include "gouge/h5.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 
 #include "gouge/error.hpp"
@@ -52,7 +57,25 @@ void drop_attr(hid_t obj, const std::string& name) {
 }
 }  // namespace
 
+namespace {
+// H5Fcreate(H5F_ACC_TRUNC) truncates an existing file before it tries to
+// lock it, so a second run given the first one's output would destroy that
+// file and only then fail. HDF5 holds an flock() on every file it has open
+// (unless HDF5_USE_FILE_LOCKING=FALSE): probe for it first, without
+// truncating, and refuse a file another process (or this one) is writing.
+void refuse_if_in_use(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return;  // no such file (or unreadable: H5Fcreate will say)
+  const bool busy = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);  // releases the probe's lock
+  if (busy)
+    throw Error("'" + path + "' is open in another process (a run writing it, or a reader: HDF5 holds its "
+                "lock): refusing to overwrite it; give this run another output (-o) or close the other first");
+}
+}  // namespace
+
 Id create_file(const std::string& path) {
+  refuse_if_in_use(path);
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // Keep files readable by older HDF5 (h5py in Debian, h5dump).
   H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
