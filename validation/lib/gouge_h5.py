@@ -45,3 +45,25 @@ def block_mean(x, blocks=10):
         return float(np.mean(x)), float("nan")
     m = x[: n * blocks].reshape(blocks, n).mean(axis=1)
     return float(m.mean()), float(m.std(ddof=1) / np.sqrt(blocks))
+
+
+def finished(path):
+    """Whether the sweep case that writes `path` (<case>.h5) has finished:
+    its status file <case>.status says so. A running case's file is locked
+    by the writer and its series incomplete."""
+    import json
+    import os
+    status = os.path.splitext(path)[0] + ".status"
+    if not os.path.exists(path) or not os.path.exists(status):
+        return False
+    with open(status) as f:
+        return json.load(f).get("state") == "finished"
+
+
+def mean_se(values):
+    """Mean and standard error of the finite values (over packings, say);
+    the SE is NaN with fewer than two."""
+    v = np.array([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    if len(v) < 2:
+        return (float(v[0]) if len(v) else float("nan")), float("nan")
+    return float(v.mean()), float(v.std(ddof=1) / np.sqrt(len(v)))

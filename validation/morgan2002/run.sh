@@ -4,7 +4,14 @@
 #   bash validation/morgan2002/run.sh           # the full set (resumable sweeps; see docs/reproduction.md)
 #   bash validation/morgan2002/run.sh --quick   # a 450-disk layer, a few cases, ~1 min; checked in CI
 #
-# Done so far: Figure 1. The other figures' sweeps are not written yet.
+# The full set, in order (each sweep skips finished cases and resumes
+# interrupted ones, so the script can be run again after any interruption):
+#   fig1.yaml                    Figure 1
+#   fig3_slide.yaml              slides to 138 % (Figures 2-4; the branch points of 5-7)
+#   fig3_continue.yaml           their continuations to 150 % (158 % at 0.1 um/s)
+#   fig5_holds.yaml              slide-hold-slide (Figures 5-6)
+#   fig7_down.yaml, fig7_up.yaml velocity steps (Figure 7)
+# then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -13,12 +20,17 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  "$gouge" sweep validation/morgan2002/fig1.yaml -j "${JOBS:-2}"
-  /usr/bin/python3 validation/morgan2002/analyze_fig1.py
+  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up; do
+    "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
+  done
+  for analysis in analyze_fig1 analyze_fig3 analyze_fig5 analyze_fig7; do
+    /usr/bin/python3 "validation/morgan2002/$analysis.py"
+  done
   exit 0
 fi
 # Quick: one packing of 450 disks (2 mm period, the same 9 mm gap),
-# consolidated here, then mu_p 0.1, 0.3, 0.8 x rolling free / none to 30 %.
+# consolidated here, then mu_p 0.1, 0.3, 0.8 x rolling free / none to 30 %
+# (Figure 1) and the small versions of Figures 2-7.
 out=${QUICK_OUT:-$root/out/morgan2002_quick}
 mkdir -p "$out"
 if [ ! -s "$out/packing.txt" ]; then
@@ -38,5 +50,16 @@ grid:
   engines.newton.rolling: [1, 0]
 YAML
 "$gouge" sweep "$out/fig1_quick.yaml" -j "${JOBS:-2}"
-/usr/bin/python3 validation/morgan2002/analyze_fig1.py "$out/fig1" --summary "$out/summary.json" --quick --window 0.1:0.3
-/usr/bin/python3 validation/morgan2002/check_quick.py "$out/summary.json"
+# Figures 2-7 in small: slides at 0.1 and 0.001 um/s (fixed inertia) with and
+# without healing to 25 %, holds of 0, 100, 1000 and 10000 s from their ends, and
+# fixed-inertia velocity steps (make_branch_sweeps.py --quick).
+/usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick "$out" > /dev/null
+for sweep in quick_slide fig5_holds fig7_down fig7_up; do
+  "$gouge" sweep "$out/$sweep.yaml" -j "${JOBS:-2}"
+done
+m=validation/morgan2002
+/usr/bin/python3 $m/analyze_fig1.py "$out/fig1" --summary "$out/summary.json" --quick --window 0.1:0.3
+/usr/bin/python3 $m/analyze_fig3.py --out "$out" --summary "$out/summary.json" --seeds 1 --velocities 0.1,0.001 --window 0.1:0.25
+/usr/bin/python3 $m/analyze_fig5.py --holds "$out/holds" --summary "$out/summary.json" --seeds 1 --hold-times 0,100,1000,10000
+/usr/bin/python3 $m/analyze_fig7.py --out "$out" --summary "$out/summary.json" --seeds 1
+/usr/bin/python3 $m/check_quick.py "$out/summary.json"

@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Figure 7 of Morgan (2002): x1/100 and x100 velocity steps.
+
+From each 138 % state of a 0.1 um/s slide (out/morgan2002/slide), a step
+down (fig7_down.yaml, 10 % strain) and from its end a step back up
+(fig7_up.yaml, 10 %). Two kinds:
+  fixed_inertia  the healing clock x100 at 0.1 um/s: exactly a step to
+                 0.001 um/s with the density scaled by 1e4 (the inertial
+                 number stays ~1e-3); only the contact ages feel the step
+  fixed_density  the wall really goes to 0.001 um/s (I 1e-3 -> 1e-5)
+each with healing (b 0.01) and without (b 0). Control at 0.1 um/s: the
+continuation of the same slide to 158 % (out/morgan2002/continue); at
+0.001 um/s and fixed inertia: the 0.001 um/s slide (its 30-150 % mean).
+
+Per step, with µ_before the mean over the 2 % strain before the step:
+  direct     the extreme of µf (max for up, min for down) within 0.5 %
+             strain after the step, minus µ_before
+  evolution  the mean over the last 4 % of the leg minus µ_before
+  slip length gamma_c from fitting µ_before + evolution + A exp(-(g - g0)/gamma_c)
+             to the leg (least squares over gamma_c), also in mean grain
+             diameters (gamma_c h / d)
+Errors over packings (fixed inertia, 3) or, with one packing, the fit's.
+
+  /usr/bin/python3 validation/morgan2002/analyze_fig7.py [--out DIR] [--summary PATH] [--seeds 1,2,3]
+
+Figures and tables go beside the summary (the quick set: run.sh --quick).
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "validation", "lib"))
+import gouge_h5  # noqa: E402
+
+SEEDS = (1, 2, 3)
+H_OVER_D = 9.0e-3 / 0.2e-3  # layer thickness / mean grain diameter
+BEFORE, DIRECT, LATE = 0.02, 0.005, 0.04
+DEST = HERE
+
+
+def fit_decay(g, mu, g0):
+    """mu = c + A exp(-(g - g0)/gc): the gc of least squares (grid search,
+    c and A linear), with its residual curve for an error estimate."""
+    best = None
+    for gc in np.logspace(np.log10(0.001), np.log10(0.3), 120):
+        X = np.vstack([np.ones_like(g), np.exp(-(g - g0) / gc)]).T
+        coef, *_ = np.linalg.lstsq(X, mu, rcond=None)
+        r = float(np.sum((mu - X @ coef) ** 2))
+        if best is None or r < best[0]:
+            best = (r, gc, coef)
+    return best[1], best[2]
+
+
+def step_measures(before, leg, direction):
+    e0 = leg["shear_strain"][0]
+    wb = before["shear_strain"] >= before["shear_strain"][-1] - BEFORE
+    mu_b = float(np.mean(before["friction"][wb]))
+    g, mu = leg["shear_strain"], leg["friction"]
+    wd = g - e0 <= DIRECT
+    direct = float((np.max(mu[wd]) if direction == "up" else np.min(mu[wd])) - mu_b)
+    wl = g >= g[-1] - LATE
+    evolution = float(np.mean(mu[wl]) - mu_b)
+    gc, coef = fit_decay(g, mu, e0)
+    sl_b = float(np.mean(before["sliding_fraction"][wb]))
+    return {"mu_before": mu_b, "direct": direct, "evolution": evolution, "slip_strain": float(gc),
+            "slip_diameters": float(gc * H_OVER_D), "fit_amplitude": float(coef[1]),
+            "sliding_direct": float((np.max if direction == "up" else np.min)(leg["sliding_fraction"][wd]) - sl_b),
+            "sliding_evolution": float(np.mean(leg["sliding_fraction"][wl]) - sl_b)}
+
+
+def main():
+    global SEEDS, DEST
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", default=os.path.join(ROOT, "out", "morgan2002"))
+    ap.add_argument("--summary", default=os.path.join(HERE, "summary.json"))
+    ap.add_argument("--seeds", default="1,2,3")
+    a = ap.parse_args()
+    SEEDS = tuple(int(x) for x in a.seeds.split(","))
+    DEST = os.path.dirname(os.path.abspath(a.summary))
+    res, curves = {}, {}
+    wall = 0.0
+    for kind in ("fixed_inertia", "fixed_density"):
+        for seed in SEEDS:
+            for b in ("0.01", "0"):
+                name = f"{kind}_seed{seed}_b{b}"
+                pd = os.path.join(a.out, "steps_down", name + ".h5")
+                pu = os.path.join(a.out, "steps_up", name + ".h5")
+                ps = os.path.join(a.out, "slide", f"seed{seed}_v0.1_b{b}.h5")
+                if not (gouge_h5.finished(pd) and gouge_h5.finished(pu) and gouge_h5.finished(ps)):
+                    continue
+                slide, down, up = gouge_h5.series(ps), gouge_h5.series(pd), gouge_h5.series(pu)
+                wall += sum(float(gouge_h5.attrs(p).get("wall_seconds", 0)) for p in (pd, pu))
+                res[(kind, seed, b, "down")] = step_measures(slide, down, "down")
+                res[(kind, seed, b, "up")] = step_measures(down, up, "up")
+                cont = os.path.join(a.out, "continue", f"seed{seed}_v0.1_b{b}.h5")
+                curves[(kind, seed, b)] = (slide, down, up, gouge_h5.series(cont) if gouge_h5.finished(cont) else None)
+    print(f"{len(res)} steps")
+    table = {}
+    for kind in ("fixed_inertia", "fixed_density"):
+        for b in ("0.01", "0"):
+            for d in ("down", "up"):
+                rr = [res[k] for k in res if k[0] == kind and k[2] == b and k[3] == d]
+                if not rr:
+                    continue
+                row = {"branches": len(rr)}
+                for key in rr[0]:
+                    row[key], row[key + "_se"] = gouge_h5.mean_se([r[key] for r in rr])
+                table[f"{kind}_b{b}_{d}"] = row
+    summary = json.load(open(a.summary)) if os.path.exists(a.summary) else {}
+    fi_up, fi_down = table.get("fixed_inertia_b0.01_up", {}), table.get("fixed_inertia_b0.01_down", {})
+    fd_up, fd_down = table.get("fixed_density_b0.01_up", {}), table.get("fixed_density_b0.01_down", {})
+    summary.update({
+        # The paper's steps are at a fixed mass: the fixed-density steps.
+        "fig7_slip_length_strain_up": fd_up.get("slip_strain"),
+        "fig7_slip_length_strain_down": fd_down.get("slip_strain"),
+        "fig7_direct_up": fd_up.get("direct"), "fig7_direct_down": fd_down.get("direct"),
+        "fig7_evolution_up": fd_up.get("evolution"), "fig7_evolution_down": fd_down.get("evolution"),
+        "fig7_fixed_inertia_slip_length_strain_up": fi_up.get("slip_strain"),
+        "fig7_fixed_inertia_slip_length_strain_up_se": fi_up.get("slip_strain_se"),
+        "fig7_fixed_inertia_slip_length_strain_down": fi_down.get("slip_strain"),
+        "fig7_fixed_inertia_slip_length_strain_down_se": fi_down.get("slip_strain_se"),
+        "fig7_table": table,
+    })
+    # The steady-state rate dependence at a fixed density (what the paper's
+    # runs had): the evolution of the two x100 steps, per e-fold of velocity,
+    # d mu / d ln V = (evolution up - evolution down) / (2 ln 100).
+    for b, key in (("0.01", "fig4_dmu_dlnv_healing"), ("0", "fig4_dmu_dlnv_fixed_density_control")):
+        up_, dn = table.get(f"fixed_density_b{b}_up"), table.get(f"fixed_density_b{b}_down")
+        if up_ and dn:
+            summary[key] = (up_["evolution"] - dn["evolution"]) / (2 * np.log(100))
+            summary[key + "_branches"] = up_["branches"]
+    for b, key in (("0.01", "fig7_dmu_dlnv_fixed_inertia_steps"), ("0", "fig7_dmu_dlnv_fixed_inertia_steps_control")):
+        up_, dn = table.get(f"fixed_inertia_b{b}_up"), table.get(f"fixed_inertia_b{b}_down")
+        if up_ and dn:
+            summary[key] = (up_["evolution"] - dn["evolution"]) / (2 * np.log(100))
+            summary[key + "_se"] = float(np.hypot(up_["evolution_se"], dn["evolution_se"]) / (2 * np.log(100)))
+    with open(a.summary, "w") as f:
+        json.dump(summary, f, indent=1, sort_keys=True)
+    summary.setdefault("runtime_s", {})["fig7"] = wall
+    with open(a.summary, "w") as f:
+        json.dump(summary, f, indent=1, sort_keys=True)
+    with open(os.path.join(DEST, "fig7_table.md"), "w") as f:
+        f.write("Velocity steps at 138 % (down) and 148 % (up) strain; µf changes relative to the mean over the 2 % "
+                "before the step; ± SE over packings (fixed density: one packing, no SE).\n\n")
+        f.write("| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) | "
+                "sliding: direct | sliding: evolution |\n|---|---|---|---|---|---|---|---|---|---|\n")
+        for key, r in table.items():
+            kind, rest = key.split("_b", 1)
+            b, d = rest.split("_")
+            f.write(f"| {kind} | {b} | {d} | {r['branches']} | {r['direct']:+.3f} ± {r['direct_se']:.3f} | "
+                    f"{r['evolution']:+.3f} ± {r['evolution_se']:.3f} | {r['slip_strain']:.3f} ± {r['slip_strain_se']:.3f} | "
+                    f"{r['slip_diameters']:.1f} | {r['sliding_direct']:+.3f} | {r['sliding_evolution']:+.3f} |\n")
+    plots(curves)
+
+
+def plots(curves):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(2, 2, figsize=(13, 7.5), sharex=True)
+    for col, kind in enumerate(("fixed_density", "fixed_inertia")):
+        for b, color in (("0.01", "k"), ("0", "0.6")):
+            c = curves.get((kind, SEEDS[0], b))
+            if not c:
+                continue
+            slide, down, up, cont = c
+            w = slide["shear_strain"] >= 1.30
+            for row, key in enumerate(("friction", "sliding_fraction")):
+                ax = axes[row, col]
+                sc = 100 if key == "sliding_fraction" else 1
+                ax.plot(slide["shear_strain"][w], slide[key][w] * sc, color=color, lw=0.6)
+                ax.plot(down["shear_strain"], down[key] * sc, color=color, lw=0.6, alpha=0.8, ls="-",
+                        label=f"steps, b {b}" if row == 0 else None)
+                ax.plot(up["shear_strain"], up[key] * sc, color=color, lw=0.6)
+                if cont is not None:
+                    ax.plot(cont["shear_strain"], cont[key] * sc, color="C0" if b != "0" else "C9", lw=0.5,
+                            alpha=0.6, label=f"constant 0.1 µm/s, b {b}" if row == 0 else None)
+                for e in (down["shear_strain"][0], up["shear_strain"][0]):
+                    ax.axvline(e, color="r", lw=0.6, ls=":")
+        axes[0, col].set_title(("(a) fixed density: 0.1 → 0.001 → 0.1 µm/s" if kind == "fixed_density" else
+                                "(c) fixed inertia: healing clock ×100, then ×1"), fontsize=9)
+        axes[0, col].set_ylabel("µf")
+        axes[1, col].set_ylabel("sliding contacts (%)")
+        axes[1, col].set_xlabel("shear strain")
+        axes[0, col].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(DEST, "fig7_steps.png"), dpi=110)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()

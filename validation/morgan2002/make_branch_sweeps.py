@@ -1,0 +1,201 @@
+#!/usr/bin/python3
+"""Write the second-stage sweep files of the Morgan (2002) reproduction.
+
+Every case here branches (`gouge run --from`) from a 138 % state written by
+fig3_slide.yaml (out/morgan2002/slide/<case>.ckpt.h5), or from a first
+branch, so one explicit case per branch: this script writes them, and the
+files it writes are committed (run it again only to change the design).
+
+  fig3_continue.yaml   each slide continued to 150 % strain (158 % at 0.1 um/s; Figures 2-4, 7)
+  fig5_holds.yaml      slide-hold-slide (Figures 5-6)
+  fig7_down.yaml       x1/100 velocity steps from 0.1 um/s (Figure 7)
+  fig7_up.yaml         x100 steps back up, from the end of fig7_down
+
+  /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
+  /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
+
+--quick writes the quick set's versions into DIR (not committed): its own
+slide sweep (quick_slide.yaml: one 450-disk packing DIR/packing.txt on a 2 mm
+period, 0.1 and 0.001 um/s, to 25 % strain) and short holds and steps from it.
+"""
+import argparse
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+DEST = HERE                                 # where the sweep files go
+SCENE = "../../scenes/morgan2002/shear.yaml"  # relative to DEST
+OUT = "out/morgan2002"                      # the sweeps' output root (relative to the repository root)
+SLIDE = OUT + "/slide"
+SEEDS = (1, 2, 3)
+FAMILIES = (("healing0.01", "0.01", "0.01", ""), ("healing0.03", "0.03", "0.03", ""), ("control", "0", "0", ""),
+            ("frozen0.01", "0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12"))
+VELOCITIES = (("0.1", "3.6e15"), ("0.01", "3.6e17"), ("0.001", "3.6e19"))
+
+# Holds: the stop and the reload are linear ramps over RAMP seconds, about
+# 300 contact response times t_c = pi sqrt(m/kn) = 2.76 s of this layer at
+# density scale 3.6e15: a sudden stop radiates a shear wave that unloads
+# mu_f by ~0.65 (validation/accuracy/hold_ramp.json). The hold time is the
+# time at rest between the two ramps; 0 is the paired baseline.
+RAMP = 830
+HOLDS = (0, 1, 3, 10, 30, 100, 300, 1000, 3000, 10000)
+RELOAD_STRAIN = 0.05
+STEP_STRAIN = 0.10
+# At fixed density the slow leg costs 100x per unit strain (I 1e-5: 22500 s
+# per unit strain on one core): one packing, 6 % strain per leg (the
+# paper's evolution takes 6-8 %).
+FIXED_DENSITY_SEEDS = (1,)
+FIXED_DENSITY_STEP_STRAIN = 0.06
+
+
+def packing(seed, density="3.6e15"):
+    return f"particles.0.file: scenes/morgan2002/packings/seed{seed}.txt, particles.0.density_scale: {density}"
+
+
+def sweep_head(output):
+    return f"sweep: 1\nscene: {SCENE}\noutput_dir: {OUT}/{output}\nthreads: 1\n"
+
+
+def header(title, lines):
+    return "\n".join("# " + line if line else "#" for line in [title, ""] + lines) + "\n"
+
+
+def write(name, text):
+    with open(os.path.join(DEST, name), "w") as f:
+        f.write(text)
+    print("wrote", os.path.join(DEST, name))
+
+
+def continue_sweep():
+    cases = []
+    for seed in SEEDS:
+        for v, dens in VELOCITIES:
+            for b in ("0.01", "0"):
+                cases.append((seed, v, dens, b))
+        cases.append((seed, "0.1", "3.6e15", "0.03"))
+    out = header("Figures 2-4, second stage: each slide of fig3_slide.yaml continued from its 138 % state to 150 %",
+                 ["strain at the same velocity, density and healing law (an unchanged branch continues the run",
+                  "bit for bit); the 0.1 um/s slides to 158 %, the control of the velocity steps (Figure 7).",
+                  "The analysis joins the two parts. ~30-45 s per case.",
+                  "",
+                  "  build/bin/gouge sweep validation/morgan2002/fig3_continue.yaml -j 2"])
+    out += sweep_head("continue") + "cases:\n"
+    for seed, v, dens, b in cases:
+        name = f"seed{seed}_v{v}_b{b}"
+        # The 0.1 um/s slides go on to 158 %: the constant-velocity control of the steps.
+        strain = 0.20 if v == "0.1" else 0.12
+        out += (f"  - {{name: {name}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}, "
+                f"engines.wall.program: [{{velocity: {v} um/s, strain: {strain}}}]}}, "
+                f"args: [--from, {SLIDE}/{name}.ckpt.h5]}}\n")
+    write("fig3_continue.yaml", out)
+
+
+def hold_program(hold):
+    segs = [f"{{velocity: 0 m/s, duration: {RAMP} s, ramp: {RAMP} s}}"]
+    if hold > 0:
+        segs.append(f"{{velocity: 0 m/s, duration: {hold} s}}")
+    segs.append(f"{{velocity: 0.1 um/s, strain: {RELOAD_STRAIN}, ramp: {RAMP} s}}")
+    return "[" + ", ".join(segs) + "]"
+
+
+def holds_sweep():
+    out = header("Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s slides (fig3_slide.yaml)",
+                 [f"Ramp down over {RAMP} s (~300 t_c), hold 0-10000 s, ramp up over {RAMP} s, slide {RELOAD_STRAIN:g}",
+                  "strain. Families (each from its own slide, three packings, ten holds):",
+                  "  healing0.01   the b 0.01 slide held with b 0.01",
+                  "  healing0.03   the b 0.03 slide held with b 0.03",
+                  "  control       the b 0 slide held with b 0: no healing anywhere",
+                  "  frozen0.01    the b 0.01 slide held with b 0.01 but its healing clock stopped at the branch",
+                  "                (clock_factor 1e-12): the paired control, identical up to the branch, so",
+                  "                healing0.01 - frozen0.01 is what aging during the hold and the reload adds",
+                  "~20-60 s per case, 120 cases. Written by make_branch_sweeps.py.",
+                  "",
+                  "  build/bin/gouge sweep validation/morgan2002/fig5_holds.yaml -j 2"])
+    out += sweep_head("holds") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
+    for family, slide_b, b, extra in FAMILIES:
+        for seed in SEEDS:
+            for hold in HOLDS:
+                name = f"{family}_seed{seed}_hold{hold}"
+                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
+                        f"engines.wall.program: {hold_program(hold)}}}, "
+                        f"args: [--from, {SLIDE}/seed{seed}_v0.1_b{slide_b}.ckpt.h5]}}\n")
+    write("fig5_holds.yaml", out)
+
+
+def steps_sweeps():
+    # Fixed inertia: at a fixed inertial number a run at V with density
+    # 3.6e15 (0.1 um/s / V)^2 is the 0.1 um/s run slowed down in time, so a
+    # x1/100 step is exactly a x100 change of the healing clock at 0.1 um/s
+    # (docs/contact-laws.md, clock_factor). Fixed density: the wall really
+    # slows down, the inertial number with it (I 1e-3 -> 1e-5).
+    down = header("Figure 7, steps down (x1/100) from the 138 % states of the 0.1 um/s slides",
+                  [f"fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),",
+                   f"{STEP_STRAIN:g} strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain: one",
+                   f"packing, {FIXED_DENSITY_STEP_STRAIN:g} strain). Each with healing (b 0.01) and without (the b 0 slide).",
+                   "Written by make_branch_sweeps.py. fig7_up.yaml steps back up from these.",
+                   "",
+                   "  build/bin/gouge sweep validation/morgan2002/fig7_down.yaml -j 2"])
+    up = header("Figure 7, steps up (x100) from the ends of fig7_down.yaml",
+                [f"{STEP_STRAIN:g} strain (fixed density: {FIXED_DENSITY_STEP_STRAIN:g}) after the step, back at 0.1 um/s (or at",
+                 "the clock of 0.1 um/s).",
+                 "Written by make_branch_sweeps.py.",
+                 "",
+                 "  build/bin/gouge sweep validation/morgan2002/fig7_up.yaml -j 2"])
+    down += sweep_head("steps_down") + "cases:\n"
+    up += sweep_head("steps_up") + "cases:\n"
+    for kind, seeds in (("fixed_inertia", SEEDS), ("fixed_density", FIXED_DENSITY_SEEDS)):
+        for seed in seeds:
+            for b in ("0.01", "0"):
+                name = f"{kind}_seed{seed}_b{b}"
+                if kind == "fixed_inertia":
+                    d_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
+                    d_extra = ", engines.contact_healing.clock_factor: 100"
+                    u_extra = ", engines.contact_healing.clock_factor: 1"
+                    u_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
+                else:
+                    d_prog = f"[{{velocity: 0.001 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
+                    u_prog = f"[{{velocity: 0.1 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
+                    d_extra = u_extra = ""
+                down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}, "
+                         f"engines.wall.program: {d_prog}}}, args: [--from, {SLIDE}/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
+                up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}, "
+                       f"engines.wall.program: {u_prog}}}, args: [--from, {OUT}/steps_down/{name}.ckpt.h5]}}\n")
+    write("fig7_down.yaml", down)
+    write("fig7_up.yaml", up)
+
+
+def quick(dest):
+    """The quick set: one 450-disk packing, two velocities, three holds, the
+    fixed-inertia steps, all short."""
+    global DEST, SCENE, OUT, SLIDE, SEEDS, HOLDS, RELOAD_STRAIN, STEP_STRAIN, FIXED_DENSITY_SEEDS, FAMILIES, packing
+    DEST = OUT = os.path.abspath(dest)
+    SCENE = os.path.join(ROOT, "scenes", "morgan2002", "shear.yaml")
+    SLIDE = OUT + "/slide"
+    SEEDS, HOLDS, RELOAD_STRAIN, STEP_STRAIN, FIXED_DENSITY_SEEDS = (1,), (0, 100, 1000, 10000), 0.02, 0.03, ()
+    FAMILIES = tuple(f for f in FAMILIES if f[0] != "healing0.03")
+
+    def packing(seed, density="3.6e15"):  # noqa: F811 - the quick layer
+        return f"particles.0.file: {OUT}/packing.txt, domain.period_x: 2 mm, particles.0.density_scale: {density}"
+    slide = header("The quick set's slides (written by make_branch_sweeps.py --quick)", [])
+    # Snapshots every 5 % strain: the wall moves 0.45 mm between two, less than
+    # half the 2 mm period (the displacement field sums minimum images).
+    slide += sweep_head("slide") + "set: [output.snapshot_every=39200]\ncases:\n"
+    for v, dens in (("0.1", "3.6e15"), ("0.001", "3.6e19")):
+        for b in ("0.01", "0"):
+            slide += (f"  - {{name: seed1_v{v}_b{b}, set: {{{packing(1, dens)}, engines.contact_healing.b: {b}, "
+                      f"engines.wall.program: [{{velocity: {v} um/s, strain: 0.25}}]}}}}\n")
+    write("quick_slide.yaml", slide)
+    holds_sweep()
+    steps_sweeps()
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", metavar="DIR", help="write the quick set's sweep files into DIR")
+    a = ap.parse_args()
+    if a.quick:
+        quick(a.quick)
+    else:
+        continue_sweep()
+        holds_sweep()
+        steps_sweeps()
