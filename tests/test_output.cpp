@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include <hdf5.h>
 
@@ -245,6 +247,30 @@ TEST(Output, AFileAnotherWriterHoldsIsRefusedAndLeftIntact) {
   }
   // Once nobody holds it, the file may be replaced.
   h5::Id again = h5::create_file(path);
+}
+
+// Resuming a run that had finished changes nothing: no duplicate last row,
+// no status flip. A longer run.steps resumes it.
+TEST(Output, ResumingAFinishedRunLeavesItsOutputAsItWas) {
+  test::TempDir dir;
+  std::string scene = dir.write("scene.yaml", kScene);
+  std::string out = dir.file("done.h5"), ckpt = dir.file("done.ckpt.h5");
+  ASSERT_EQ(run(scene, out, {}).status, RunOutcome::Status::Finished);
+  auto bytes = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  const std::string before = bytes(out), ckpt_before = bytes(ckpt);
+  RunOutcome r = run(scene, out, {}, ckpt);
+  EXPECT_TRUE(r.nothing_to_do);
+  EXPECT_NE(r.message.find("already finished at step 400"), std::string::npos) << r.message;
+  EXPECT_EQ(r.steps_done, 0);
+  EXPECT_TRUE(bytes(out) == before) << "the finished run's output changed";
+  EXPECT_TRUE(bytes(ckpt) == ckpt_before) << "the finished run's checkpoint changed";
+  RunOutcome more = run(scene, out, {"run.steps=500"}, ckpt);
+  EXPECT_FALSE(more.nothing_to_do);
+  EXPECT_EQ(more.steps_done, 100);
+  EXPECT_EQ(series(out, "step").back(), 500.0);
 }
 
 }  // namespace

@@ -110,6 +110,10 @@ int cmd_run(const Args& a) {
   opt.on_progress = [&](const Progress& p) { progress(p); };
   opt.progress_interval = progress.interval();
   RunOutcome r = run_simulation(sim, opt);
+  if (r.nothing_to_do) {
+    std::fprintf(stderr, "gouge: nothing to resume: %s\n", r.message.c_str());
+    return kOk;
+  }
   std::ostringstream os;
   os << "engine timing:\n";
   for (const auto& e : sim.engines)

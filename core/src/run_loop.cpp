@@ -31,6 +31,17 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
     CheckpointInfo ci = read_checkpoint(opt.resume, sim);
     keep_samples = ci.samples;
     keep_snapshots = ci.snapshots;
+    // A run that had already finished (its program ended, or it reached
+    // run.steps / run.time) has nothing to resume: leave its output exactly
+    // as it is, rather than append a duplicate last sample and flip its
+    // status. Extending run.steps or run.time makes it resumable again.
+    if (sim.finished()) {
+      out.nothing_to_do = true;
+      out.message = "the run had already finished at step " + std::to_string(sim.scene.step) +
+                    (sim.scene.stop_request.empty() ? "" : " (" + sim.scene.stop_request + ")") +
+                    ": its output is left as it is; extend run.steps or run.time to go on, or branch with --from";
+      return out;
+    }
   }
   if (!opt.from.empty()) read_checkpoint(opt.from, sim, LoadMode::Branch);  // a fresh output from that state
   const std::int64_t first_step = sim.scene.step;

@@ -30,6 +30,9 @@ struct RunOutcome {
   // For a stop by the stability guard: where the failed state was written
   // (failed_checkpoint_path); the last good checkpoint is left as it was.
   std::string failed_checkpoint;
+  // A resume of a run that had finished: nothing was run or written
+  // (message says why).
+  bool nothing_to_do = false;
 };
 
 struct RunLoopOptions {
