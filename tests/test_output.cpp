@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <tuple>
 
 #include <hdf5.h>
 
@@ -271,6 +272,28 @@ TEST(Output, ResumingAFinishedRunLeavesItsOutputAsItWas) {
   EXPECT_FALSE(more.nothing_to_do);
   EXPECT_EQ(more.steps_done, 100);
   EXPECT_EQ(series(out, "step").back(), 500.0);
+}
+
+// An output that is an input, or another output, is refused before any file
+// is opened for writing.
+TEST(Output, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
+  test::TempDir dir;
+  std::string scene = dir.write("scene.yaml", kScene);
+  const std::string text = kScene;
+  for (auto [out, sets, expect] :
+       {std::tuple<std::string, std::vector<std::string>, std::string>{scene, {}, "is a scene file"},
+        {dir.file("a.h5"), {"output.checkpoint=" + dir.file("a.h5")}, "are the same file"},
+        {dir.file("b.h5"), {"output.checkpoint=" + scene}, "output.checkpoint"}}) {
+    try {
+      run(scene, out, sets);
+      FAIL() << "output " << out << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+    std::ifstream f(scene);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(f), {}), text) << "the scene file was touched";
+    EXPECT_FALSE(std::filesystem::exists(dir.file("a.h5")));
+  }
 }
 
 }  // namespace

@@ -181,6 +181,13 @@ std::string Params::format(const Value& v) {
   return "?";
 }
 
+std::vector<std::pair<std::string, std::string>> Params::paths() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [name, v] : values_)
+    if (v.present && v.decl->type == ParamType::Path) out.emplace_back(name, v.text);
+  return out;
+}
+
 std::string Params::canonical(bool for_branch, bool skip_defaulted) const {
   std::string out;
   char buf[64];

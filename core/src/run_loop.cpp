@@ -20,7 +20,42 @@ std::string failed_checkpoint_path(const std::string& checkpoint) {
   return (p.parent_path() / (stem + ".failed.ckpt.h5")).string();
 }
 
+// Outputs must not overwrite an input or each other: `-o` given the scene
+// file, an included base, the packing or the checkpoint being resumed, or an
+// output.checkpoint equal to output.file, would replace one file with
+// another. Checked before any file is opened for writing. (The writers'
+// files, CSV and packing text, are named at their open: not checked here.)
+namespace {
+void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt) {
+  namespace fs = std::filesystem;
+  auto key = [](const std::string& p) {
+    std::error_code ec;
+    fs::path c = fs::weakly_canonical(fs::absolute(p), ec);
+    return (ec ? fs::absolute(p).lexically_normal() : c).string();
+  };
+  std::vector<std::pair<std::string, std::string>> inputs;  // what, path
+  for (const auto& [path, text] : sim.source.files) inputs.emplace_back("a scene file", path);
+  for (const auto& g : sim.generators)
+    for (const auto& [name, path] : g.params.paths())
+      inputs.emplace_back("the " + g.type + " particle source's " + name, path);
+  if (!opt.resume.empty()) inputs.emplace_back("the checkpoint being resumed", opt.resume);
+  if (!opt.from.empty()) inputs.emplace_back("the checkpoint branched from", opt.from);
+  const std::pair<std::string, std::string> outputs[] = {{"output.file", sim.output.file},
+                                                         {"output.checkpoint", sim.output.checkpoint}};
+  for (const auto& [okey, opath] : outputs) {
+    for (const auto& [what, ipath] : inputs)
+      // A resumed run rewrites its own checkpoint (atomically): that one is fine.
+      if (key(opath) == key(ipath) && !(okey == "output.checkpoint" && ipath == opt.resume))
+        throw Error(okey + " '" + opath + "' is " + what + " ('" + ipath + "'): refusing to overwrite an input");
+  }
+  if (key(sim.output.file) == key(sim.output.checkpoint))
+    throw Error("output.file and output.checkpoint are the same file '" + sim.output.file +
+                "': one would replace the other");
+}
+}  // namespace
+
 RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
+  refuse_clashing_outputs(sim, opt);
   RunOutcome out;
   const double t_start = omp_get_wtime();
   auto wall = [&] { return omp_get_wtime() - t_start; };

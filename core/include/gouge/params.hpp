@@ -111,6 +111,8 @@ class Params {
   const std::vector<Params>& records(const std::string& name) const;
   const ConfigNode& raw(const std::string& name) const;
   bool has(const std::string& name) const;  // present (given or defaulted)
+  // The present Path-type parameters (files a component reads): name, value.
+  std::vector<std::pair<std::string, std::string>> paths() const;
   const SourceLoc& loc(const std::string& name) const;
   const SourceLoc& where() const { return where_; }  // the mapping itself
   const std::string& context() const { return context_; }
