@@ -296,4 +296,23 @@ TEST(Output, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
   }
 }
 
+// The checkpoint's directory is made at the start, and one that cannot be
+// made stops the run before it begins (not at its first checkpoint).
+TEST(Output, TheCheckpointDirectoryIsMadeOrRefusedUpFront) {
+  test::TempDir dir;
+  std::string scene = dir.write("scene.yaml", kScene);
+  ASSERT_EQ(run(scene, dir.file("a.h5"), {"output.checkpoint=" + dir.file("new/sub/a.ckpt.h5")}).status,
+            RunOutcome::Status::Finished);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("new/sub/a.ckpt.h5")));
+  dir.write("plain", "not a directory");
+  try {
+    run(scene, dir.file("b.h5"), {"output.checkpoint=" + dir.file("plain/b.ckpt.h5")});
+    FAIL() << "a checkpoint under a regular file was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create the directory of output.checkpoint"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("b.h5")));
+}
+
 }  // namespace

@@ -87,6 +87,13 @@ TEST(Runner, BadCommandLineIsExitCode2WithUsage) {
   EXPECT_NE(out.find("--threads"), std::string::npos) << out;
   EXPECT_EQ(test::run_gouge({"check", dir.file("missing.yaml")}, out, dir.file("l3")), 2);
   EXPECT_NE(out.find("cannot open scene file"), std::string::npos) << out;
+  // An empty value is not silently dropped (`-o ''` used to fall back to the
+  // scene's output file).
+  EXPECT_EQ(test::run_gouge({"run", "x.yaml", "-o", ""}, out, dir.file("l4")), 2);
+  EXPECT_NE(out.find("-o was given an empty value"), std::string::npos) << out;
+  // A directory is not an empty scene.
+  EXPECT_EQ(test::run_gouge({"check", dir.path()}, out, dir.file("l5")), 2);
+  EXPECT_NE(out.find("is a directory, not a scene file"), std::string::npos) << out;
 }
 
 TEST(Runner, PluginsListsEachPluginAsASeparateLibrary) {

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     std::string s = argv[i];
     auto value = [&](const char* opt) -> std::string {
       if (i + 1 >= argc) usage_error(std::string(opt) + " needs a value");
+      if (argv[i + 1][0] == '\0') usage_error(std::string(opt) + " was given an empty value");
       return argv[++i];
     };
     if (s == "-o" || s == "--output") a.output = value("-o");

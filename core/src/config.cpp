@@ -144,6 +144,12 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin) {
 }
 
 std::string read_file(const std::string& path, const SourceLoc& from) {
+  // A directory opens as an empty stream: say what it is instead of
+  // reporting the keys an empty scene lacks.
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw InputError(from, "", "'" + path + "' is " + (fs::is_directory(path, ec) ? "a directory" : "not a regular file") +
+                                   ", not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(from, "", "cannot open scene file '" + path + "'");
   std::stringstream ss;

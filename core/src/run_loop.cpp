@@ -52,10 +52,24 @@ void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt) {
     throw Error("output.file and output.checkpoint are the same file '" + sim.output.file +
                 "': one would replace the other");
 }
+
+// The checkpoint's directory is made (or found unmakeable) now, not at the
+// first checkpoint of a long run. (H5Output makes the output file's.)
+void make_checkpoint_directory(const Simulation& sim) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::absolute(sim.output.checkpoint).parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw Error("cannot create the directory of output.checkpoint '" + sim.output.checkpoint + "': " +
+                (ec ? ec.message() : std::string("not a directory")));
+}
+
 }  // namespace
 
 RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   refuse_clashing_outputs(sim, opt);
+  make_checkpoint_directory(sim);
   RunOutcome out;
   const double t_start = omp_get_wtime();
   auto wall = [&] { return omp_get_wtime() - t_start; };
