@@ -3,6 +3,8 @@
 // readers (h5dump, h5py) of the output.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <csignal>
 #include <cstdio>
 
@@ -91,6 +93,16 @@ TEST(Runner, BadCommandLineIsExitCode2WithUsage) {
   // scene's output file).
   EXPECT_EQ(test::run_gouge({"run", "x.yaml", "-o", ""}, out, dir.file("l4")), 2);
   EXPECT_NE(out.find("-o was given an empty value"), std::string::npos) << out;
+  // --no-clobber keeps an existing output.
+  const std::string scene = dir.write("nc.yaml", kLongScene), out_file = dir.file("nc.h5");
+  ASSERT_EQ(test::run_gouge({"run", scene, "-q", "-o", out_file, "--set", "run.steps=10"}, out, dir.file("l6")), 0)
+      << out;
+  const auto size = std::filesystem::file_size(out_file);
+  EXPECT_EQ(test::run_gouge({"run", scene, "-q", "-o", out_file, "--set", "run.steps=10", "--no-clobber"}, out,
+                            dir.file("l7")),
+            2);
+  EXPECT_NE(out.find("--no-clobber"), std::string::npos) << out;
+  EXPECT_EQ(std::filesystem::file_size(out_file), size);
   // A directory is not an empty scene.
   EXPECT_EQ(test::run_gouge({"check", dir.path()}, out, dir.file("l5")), 2);
   EXPECT_NE(out.find("is a directory, not a scene file"), std::string::npos) << out;

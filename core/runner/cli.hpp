@@ -16,6 +16,7 @@ struct Args {
   std::vector<std::string> sets;
   bool json = false;
   bool quiet = false;
+  bool no_clobber = false;
 };
 
 // Exit codes.

@@ -106,6 +106,7 @@ int cmd_run(const Args& a) {
   RunLoopOptions opt;
   opt.resume = a.resume;
   opt.from = a.from;
+  opt.no_clobber = a.no_clobber;
   opt.stop_signal = &g_signal;
   opt.on_progress = [&](const Progress& p) { progress(p); };
   opt.progress_interval = progress.interval();

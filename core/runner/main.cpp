@@ -16,7 +16,7 @@ namespace {
 
 const char* kUsage =
     "usage:\n"
-    "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--quiet]\n"
+    "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--no-clobber] [--quiet]\n"
     "  gouge check SCENE.yaml [--set key.path=value ...]\n"
     "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
     "  gouge plugins [--json]\n"
@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
       a.threads = static_cast<int>(n);
     } else if (s == "--json") a.json = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (s == "--no-clobber") a.no_clobber = true;
     else if (s.size() > 1 && s[0] == '-') usage_error("unknown option '" + s + "'");
     else a.positional.push_back(s);
   }

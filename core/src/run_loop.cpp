@@ -69,6 +69,8 @@ void make_checkpoint_directory(const Simulation& sim) {
 
 RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   refuse_clashing_outputs(sim, opt);
+  if (opt.no_clobber && opt.resume.empty() && std::filesystem::exists(sim.output.file))
+    throw Error("output '" + sim.output.file + "' exists and --no-clobber was given: not replacing it");
   make_checkpoint_directory(sim);
   RunOutcome out;
   const double t_start = omp_get_wtime();

@@ -40,6 +40,10 @@ struct RunLoopOptions {
   // Checkpoint of another run to branch from (checkpoint.hpp, LoadMode::
   // Branch): a new output starting from that state. Exclusive with resume.
   std::string from;
+  // Refuse to start a fresh run (or a branch) whose output file exists. By
+  // default a fresh run replaces an existing output that no other process
+  // holds (h5::create_file refuses one that is held).
+  bool no_clobber = false;
   const std::atomic<int>* stop_signal = nullptr;  // nonzero: finish the step, checkpoint, stop
   std::function<void(const Progress&)> on_progress;  // called about every progress_interval
   double progress_interval = 1.0;                     // s of wall time
