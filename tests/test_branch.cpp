@@ -3,8 +3,10 @@
 // change only what happens next (velocity program, healing law, outputs).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <type_traits>
 
 #include <hdf5.h>
 
@@ -198,6 +200,60 @@ TEST(Branch, ACheckpointFromBeforeAParameterExistedTakesItsDefault) {
     FAIL() << "a parameter the checkpoint predates, set away from its default, was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("damping_frame=shear_flow"), std::string::npos) << e.what();
+  }
+}
+
+// A damaged checkpoint is refused, naming what is wrong, before anything
+// uses it: an index out of range used to crash an engine, a NaN position to
+// be stepped silently.
+template <typename T>
+void poke(const std::string& file, const std::string& dataset, std::size_t row, T value) {
+  h5::Id f = h5::open_file(file, true);
+  h5::Id d(H5Dopen2(f, dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  ASSERT_GE(d.get(), 0) << dataset;
+  h5::Id space(H5Dget_space(d), H5Sclose);
+  hsize_t start = row, one = 1;
+  H5Sselect_hyperslab(space, H5S_SELECT_SET, &start, nullptr, &one, nullptr);
+  h5::Id mem(H5Screate_simple(1, &one, nullptr), H5Sclose);
+  const hid_t type = std::is_same_v<T, double> ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT32;
+  ASSERT_GE(H5Dwrite(d, type, mem, space, H5P_DEFAULT, &value), 0);
+}
+
+TEST(Branch, ADamagedCheckpointIsRefusedNamingTheDamage) {
+  Runs r;
+  struct Damage {
+    std::string dataset;
+    bool real;
+    double value;
+    std::string expect;
+  };
+  const Damage cases[] = {{"particles/uid", false, 99999, "out of range"},
+                          {"particles/uid", false, 1, "a duplicate"},
+                          {"particles/group", false, 85, "group index 85"},
+                          {"particles/x", true, std::nan(""), "x = nan"},
+                          {"particles/mass", true, -1.0, "must be finite and positive"},
+                          {"contacts/id1", false, -3, "out of range or the same"}};
+  int k = 0;
+  for (const auto& c : cases) {
+    const std::string bad = r.dir.file("bad" + std::to_string(k++) + ".ckpt.h5");
+    std::filesystem::copy_file(ckpt(r.base), bad);
+    if (c.real)
+      poke<double>(bad, c.dataset, 3, c.value);
+    else
+      poke<std::int32_t>(bad, c.dataset, 3, static_cast<std::int32_t>(c.value));
+    PluginManager pm;
+    LoadOptions lo;
+    lo.output = r.dir.file("x.h5");
+    lo.overrides = {"engines.wall.program=[{velocity: 0.1 um/s}]"};
+    Simulation sim(kLayer, lo, pm);
+    for (LoadMode mode : {LoadMode::Resume, LoadMode::Branch}) {
+      try {
+        read_checkpoint(bad, sim, mode);
+        FAIL() << c.dataset << " = " << c.value << " was accepted";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+      }
+    }
   }
 }
 

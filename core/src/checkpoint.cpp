@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -141,6 +142,50 @@ std::optional<std::vector<std::string>> legacy_match(const std::string& ours, co
   return missing;
 }
 
+// A checkpoint is checked after its tables are read and before anything
+// uses them (or the output is opened): an index out of range would crash an
+// engine, a non-finite position would be stepped silently.
+void validate_state(const Scene& s, const SourceLoc& where) {
+  const std::size_t n = s.particles.size();
+  const auto& uid = s.particles.col(s.p.uid);
+  const auto& grp = s.particles.col(s.p.group);
+  std::vector<char> seen(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (uid[i] < 0 || static_cast<std::size_t>(uid[i]) >= n || seen[static_cast<std::size_t>(uid[i])])
+      throw InputError(where, "particles/uid",
+                       "row " + std::to_string(i) + " has uid " + std::to_string(uid[i]) +
+                           (uid[i] >= 0 && static_cast<std::size_t>(uid[i]) < n ? ", a duplicate"
+                                                                                  : ", out of range 0.." + std::to_string(n - 1)));
+    seen[static_cast<std::size_t>(uid[i])] = 1;
+    if (grp[i] < 0 || static_cast<std::size_t>(grp[i]) >= s.group_names.size())
+      throw InputError(where, "particles/group",
+                       "particle uid " + std::to_string(uid[i]) + " has group index " + std::to_string(grp[i]) + " of " +
+                           std::to_string(s.group_names.size()));
+  }
+  const std::pair<const char*, ColumnId<double>> finite[] = {
+      {"x", s.p.x}, {"y", s.p.y}, {"vx", s.p.vx}, {"vy", s.p.vy}, {"omega", s.p.omega}, {"theta", s.p.theta},
+      {"radius", s.p.radius}, {"mass", s.p.mass}, {"inertia", s.p.inertia}};
+  for (const auto& [name, col] : finite) {
+    const auto& v = s.particles.col(col);
+    const bool positive = std::string(name) == "radius" || std::string(name) == "mass";
+    for (std::size_t i = 0; i < n; ++i)
+      if (!std::isfinite(v[i]) || (positive && !(v[i] > 0)))
+        throw InputError(where, std::string("particles/") + name,
+                         "particle uid " + std::to_string(uid[i]) + " has " + name + " = " + std::to_string(v[i]) +
+                             (positive ? " (must be finite and positive)" : " (not finite)"));
+  }
+  const auto& a = s.contacts.col(s.c.id1);
+  const auto& b = s.contacts.col(s.c.id2);
+  for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+    const bool bad = a[k] < 0 || b[k] < 0 || static_cast<std::size_t>(a[k]) >= n || static_cast<std::size_t>(b[k]) >= n ||
+                     a[k] == b[k];
+    if (bad)
+      throw InputError(where, "contacts/id1",
+                       "contact row " + std::to_string(k) + " joins particles " + std::to_string(a[k]) + " and " +
+                           std::to_string(b[k]) + " of " + std::to_string(n) + " (out of range or the same)");
+  }
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -251,6 +296,7 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");
     read_table(f, sim.scene.particles, path);
     read_table(f, sim.scene.contacts, path);
+    validate_state(sim.scene, where);
     // The rows may come back in another order than the scene built them
     // (the collider sorts them): engines keeping rows must find them again.
     ++sim.scene.particles_generation;
