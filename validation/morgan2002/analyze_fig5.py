@@ -49,6 +49,7 @@ PEAK_WINDOW = 0.005
 PEAK_WINDOW_WIDE = 0.02
 FAMILIES = ("healing0.01", "healing0.03", "control", "frozen0.01")
 DEST = HERE
+RAMP_S = 830  # the ramps of fig5_holds.yaml (make_branch_sweeps.py), s
 T_C = 2.76  # contact response time pi sqrt(m/kn) of the layer at density scale 3.6e15, s
 
 
@@ -61,7 +62,10 @@ def measure(path, hold):
     seg[0] = 0
     reload_segment = 2 if hold > 0 else 1
     t, mu, e = s["time"], s["friction"], s["shear_strain"]
-    i_stop = int(np.argmax(seg >= 1))                  # first sample after the ramp down
+    # The stop: the last sample at or before the end of the ramp down (samples
+    # are 50 steps, 5.7 s, apart: the first one after it may already be in
+    # the reload of a 1 s or 3 s hold).
+    i_stop = max(int(np.searchsorted(t - t[0], RAMP_S * (1 + 1e-9), side="right")) - 1, 0)
     i_reload = int(np.argmax(seg >= reload_segment))   # first sample of the reload
     mu_stop = float(mu[i_stop])
     after = (t >= t[i_stop]) & (t <= t[i_stop] + 10 * T_C)
