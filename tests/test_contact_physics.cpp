@@ -184,13 +184,19 @@ run: {steps: 1}
 
 // Without damping or friction the leapfrog conserves energy: a compressed
 // hexagonal crystal in a periodic cell, every contact kept closed, shaken by
-// random velocities. E = Σ ½ m v(n-½)·v(n+½) + Σ ½ fn²/kn stays constant.
-TEST(ContactPhysics, EnergyIsConservedWithoutDampingOrFriction) {
+// random velocities. E = Σ ½ m v(n-½)·v(n+½) + Σ ½ fn²/kn stays constant
+// (exactly, for the leapfrog on springs, up to round-off and the small
+// geometric nonlinearity). The error is measured against the kinetic energy
+// put in, not against E: E is dominated by the static prestress of the
+// compressed crystal, so an integrator that damped all motion away would
+// look conserving against it. A weak local damping must fail the same bound.
+// Velocities are read by particle (uid): the collider re-sorts the rows.
+double max_energy_error_over_kinetic(const std::string& damping, std::size_t* contacts0_out,
+                                     std::size_t* contacts_out, std::size_t* n_out) {
   // 6 x 6 hexagonal lattice of r = 1 mm disks at 0.995 of the touching spacing.
   const int nx = 6, ny = 6;
   const double r = 1e-3, a = 2 * r * 0.995, h = a * std::sqrt(3.0) / 2;
   std::string rows;
-  std::vector<std::array<double, 2>> vel;
   Random rng(7);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
@@ -204,21 +210,26 @@ particles:
 engines:
   - type: force_resetter
   - type: verlet_collider
+    sort_every: 1
   - type: cundall_strack
     kn: 1e5 N/m
     ks_ratio: 0
     friction: 0
   - type: newton
+    damping: )" + damping + R"(
 run: {steps: 1}
 )");
   const std::size_t n = s.scene().size();
-  for (std::size_t i = 0; i < n; ++i) {
-    s.vx(i) = 2e-4 * (rng.uniform() - 0.5);
-    s.vy(i) = 2e-4 * (rng.uniform() - 0.5);
+  double ke0 = 0;
+  for (std::size_t u = 0; u < n; ++u) {
+    s.vx(u) = 2e-4 * (rng.uniform() - 0.5);
+    s.vy(u) = 2e-4 * (rng.uniform() - 0.5);
+    ke0 += 0.5 * s.mass(u) * (s.vx(u) * s.vx(u) + s.vy(u) * s.vy(u));
   }
-  auto energy = [&](const std::vector<double>& vx_old, const std::vector<double>& vy_old) {
+  std::vector<double> vx_old(n), vy_old(n);
+  auto energy = [&] {
     double e = 0;
-    for (std::size_t i = 0; i < n; ++i) e += 0.5 * s.mass(i) * (vx_old[i] * s.vx(i) + vy_old[i] * s.vy(i));
+    for (std::size_t u = 0; u < n; ++u) e += 0.5 * s.mass(u) * (vx_old[u] * s.vx(u) + vy_old[u] * s.vy(u));
     const auto& fn = s.creal("fn");
     const auto& kn = s.creal("kn");
     const auto& real = s.cint("real");
@@ -229,21 +240,37 @@ run: {steps: 1}
   double e0 = 0, emax_dev = 0;
   std::size_t contacts0 = 0;
   for (int k = 0; k < 100000; ++k) {
-    std::vector<double> vx_old = s.scene().particles.col(s.scene().p.vx);
-    std::vector<double> vy_old = s.scene().particles.col(s.scene().p.vy);
+    for (std::size_t u = 0; u < n; ++u) {
+      vx_old[u] = s.vx(u);
+      vy_old[u] = s.vy(u);
+    }
     s.step();
-    const double e = energy(vx_old, vy_old);
+    const double e = energy();
     if (k == 0) {
       e0 = e;
       for (auto re : s.cint("real")) contacts0 += re == 1;
     }
-    emax_dev = std::max(emax_dev, std::fabs(e - e0) / e0);
+    emax_dev = std::max(emax_dev, std::fabs(e - e0) / ke0);
   }
   std::size_t contacts = 0;
   for (auto re : s.cint("real")) contacts += re == 1;
-  EXPECT_EQ(contacts, contacts0) << "a contact opened: the test no longer checks a smooth system";
-  EXPECT_EQ(contacts0, 3u * n);  // hexagonal: 6 neighbours each
-  EXPECT_LT(emax_dev, 1e-6);
+  *contacts0_out = contacts0;
+  *contacts_out = contacts;
+  *n_out = n;
+  return emax_dev;
+}
+
+TEST(ContactPhysics, EnergyIsConservedWithoutDampingOrFriction) {
+  std::size_t c0 = 0, c1 = 0, n = 0;
+  const double err = max_energy_error_over_kinetic("0", &c0, &c1, &n);
+  EXPECT_EQ(c1, c0) << "a contact opened: the test no longer checks a smooth system";
+  EXPECT_EQ(c0, 3u * n);  // hexagonal: 6 neighbours each
+  EXPECT_LT(err, 1e-6) << "largest |E - E0| over the kinetic energy put in";  // measured 3.3e-8
+  // A local damping of 0.001 takes a few per cent of the kinetic energy over
+  // the run: the bound catches it.
+  const double damped = max_energy_error_over_kinetic("0.001", &c0, &c1, &n);
+  EXPECT_GT(damped, 1e-2) << "the test cannot tell a damped integrator from a conserving one";
+  std::printf("largest |E - E0| / kinetic energy in: %.2e undamped, %.2e with local damping 0.001\n", err, damped);
 }
 
 // Two disks colliding across the periodic boundary behave as a head-on pair.
