@@ -98,8 +98,9 @@ def hold_program(hold):
     return "[" + ", ".join(segs) + "]"
 
 
-def holds_sweep():
-    out = header("Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s slides (fig3_slide.yaml)",
+def holds_sweep(filename="fig5_holds.yaml", title="Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s "
+                "slides (fig3_slide.yaml)"):
+    out = header(title,
                  [f"Ramp down over {RAMP} s (~300 t_c), hold 0-10000 s, ramp up over {RAMP} s, slide {RELOAD_STRAIN:g}",
                   "strain. Families (each from its own slide, three packings, ten holds):",
                   "  healing0.01   the b 0.01 slide held with b 0.01",
@@ -119,7 +120,7 @@ def holds_sweep():
                 out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
                         f"engines.wall.program: {hold_program(hold)}}}, "
                         f"args: [--from, {SLIDE}/seed{seed}_v0.1_b{slide_b}.ckpt.h5]}}\n")
-    write("fig5_holds.yaml", out)
+    write(filename, out)
 
 
 def steps_sweeps():
@@ -164,6 +165,33 @@ def steps_sweeps():
     write("fig7_up.yaml", up)
 
 
+def reset_never():
+    """The healing age counted from when the contact formed (reset: never)
+    instead of from its last slip (the default, reset: sliding): Morgan
+    tracks "contact duration". One packing: slides at the three velocities
+    with b 0.01, then the healing and stopped-clock holds from the 0.1 um/s
+    state. The b 0 controls are the main sweeps' (b 0 ignores the rule)."""
+    global OUT, SLIDE, SEEDS, FAMILIES
+    OUT = "out/morgan2002/reset_never"
+    SLIDE = OUT + "/slide"
+    SEEDS = (1,)
+    FAMILIES = tuple((f + "", sb, b, extra + ", engines.contact_healing.reset: never") for f, sb, b, extra in FAMILIES
+                     if f in ("healing0.01", "frozen0.01"))
+    slide = header("Variant: the healing age counts from when the contact formed (contact_healing.reset: never)",
+                   ["Slides of packing 1 at 0.1, 0.01 and 0.001 um/s (fixed inertia) to 138 % with b 0.01.",
+                    "Written by make_branch_sweeps.py; the holds from them: variant_reset_never_holds.yaml.",
+                    "",
+                    "  build/bin/gouge sweep validation/morgan2002/variant_reset_never_slide.yaml -j 2"])
+    slide += sweep_head("slide") + "cases:\n"
+    for v, dens in VELOCITIES:
+        slide += (f"  - {{name: seed1_v{v}_b0.01, set: {{{packing(1, dens)}, engines.contact_healing.b: 0.01, "
+                  f"engines.contact_healing.reset: never, engines.wall.program: [{{velocity: {v} um/s, strain: 1.38}}]}}}}\n")
+    write("variant_reset_never_slide.yaml", slide)
+    holds_sweep("variant_reset_never_holds.yaml",
+                "Variant reset: never - the holds of fig5_holds.yaml (families healing0.01 and frozen0.01, packing 1) "
+                "from variant_reset_never_slide.yaml")
+
+
 def quick(dest):
     """The quick set: one 450-disk packing, two velocities, three holds, the
     fixed-inertia steps, all short."""
@@ -199,3 +227,4 @@ if __name__ == "__main__":
         continue_sweep()
         holds_sweep()
         steps_sweeps()
+        reset_never()

@@ -11,6 +11,7 @@
 #   fig3_continue.yaml           their continuations to 150 % (158 % at 0.1 um/s)
 #   fig5_holds.yaml              slide-hold-slide (Figures 5-6)
 #   fig7_down.yaml, fig7_up.yaml velocity steps (Figure 7)
+#   variant_reset_never_*.yaml   the healing age from contact formation (packing 1)
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,12 +21,23 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up; do
+  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up \
+               variant_reset_never_slide variant_reset_never_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
   for analysis in analyze_fig1 analyze_fig3 analyze_fig5 analyze_fig7; do
     /usr/bin/python3 "validation/morgan2002/$analysis.py"
   done
+  # The reset: never variant (packing 1) against the same b 0 controls,
+  # which do not depend on the rule: linked from the main sweeps.
+  v=out/morgan2002/reset_never
+  for f in out/morgan2002/slide/seed1_v*_b0.{h5,status} out/morgan2002/continue/seed1_v*_b0.{h5,status}; do
+    d=$v/$(basename "$(dirname "$f")"); mkdir -p "$d"; ln -sf "$root/$f" "$d/"
+  done
+  for f in out/morgan2002/holds/control_seed1_*.{h5,status}; do ln -sf "$root/$f" "$v/holds/"; done
+  mkdir -p validation/morgan2002/reset_never
+  /usr/bin/python3 validation/morgan2002/analyze_fig3.py --out $v --seeds 1 --summary validation/morgan2002/reset_never/summary.json
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds --seeds 1 --summary validation/morgan2002/reset_never/summary.json
   exit 0
 fi
 # Quick: one packing of 450 disks (2 mm period, the same 9 mm gap),
