@@ -10,6 +10,8 @@ files it writes are committed (run it again only to change the design).
   fig5_holds.yaml      slide-hold-slide (Figures 5-6)
   fig7_down.yaml       x1/100 velocity steps from 0.1 um/s (Figure 7)
   fig7_up.yaml         x100 steps back up, from the end of fig7_down
+  fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
+  variant_reset_never_{slide,holds}.yaml   the healing age from contact formation
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -90,12 +92,35 @@ def continue_sweep():
     write("fig3_continue.yaml", out)
 
 
-def hold_program(hold):
+def hold_program(hold, velocity="0.1", reload_strain=None):
     segs = [f"{{velocity: 0 m/s, duration: {RAMP} s, ramp: {RAMP} s}}"]
     if hold > 0:
         segs.append(f"{{velocity: 0 m/s, duration: {hold} s}}")
-    segs.append(f"{{velocity: 0.1 um/s, strain: {RELOAD_STRAIN}, ramp: {RAMP} s}}")
+    segs.append(f"{{velocity: {velocity} um/s, strain: {reload_strain or RELOAD_STRAIN}, ramp: {RAMP} s}}")
     return "[" + ", ".join(segs) + "]"
+
+
+def slow_holds():
+    """Holds at a quasi-static inertial number: from the ends of the
+    fixed-density step-down legs (packing 1, 6 % strain at 0.001 um/s with
+    the 0.1 um/s density, I ~ 1e-5), reloaded at 0.001 um/s. The wall's
+    velocity is 100x lower, so even a sudden stop would radiate only ~0.007
+    in mu_f; the ramps are kept for uniformity."""
+    out = header("Holds at I ~ 1e-5: from the fixed-density step-down states (fig7_down.yaml), packing 1",
+                 ["Ramp down over 830 s, hold 0-10000 s, ramp up over 830 s to 0.001 um/s, slide 0.4 % strain.",
+                  "healing0.01 / frozen0.01 (clock stopped at the branch) from the b 0.01 state, control from the",
+                  "b 0 state. ~100-130 s per case. Written by make_branch_sweeps.py.",
+                  "",
+                  "  build/bin/gouge sweep validation/morgan2002/fig5_holds_slow.yaml -j 2"])
+    out += sweep_head("holds_slow") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
+    for family, b, extra in (("healing0.01", "0.01", ""), ("control", "0", ""),
+                             ("frozen0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12")):
+        for hold in (0, 100, 1000, 10000):
+            name = f"{family}_seed1_hold{hold}"
+            out += (f"  - {{name: {name}, set: {{{packing(1)}, engines.contact_healing.b: {b}{extra}, "
+                    f"engines.wall.program: {hold_program(hold, '0.001', 0.004)}}}, "
+                    f"args: [--from, {OUT}/steps_down/fixed_density_seed1_b{b}.ckpt.h5]}}\n")
+    write("fig5_holds_slow.yaml", out)
 
 
 def holds_sweep(filename="fig5_holds.yaml", title="Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s "
@@ -227,4 +252,5 @@ if __name__ == "__main__":
         continue_sweep()
         holds_sweep()
         steps_sweeps()
+        slow_holds()
         reset_never()

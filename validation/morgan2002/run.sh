@@ -11,6 +11,7 @@
 #   fig3_continue.yaml           their continuations to 150 % (158 % at 0.1 um/s)
 #   fig5_holds.yaml              slide-hold-slide (Figures 5-6)
 #   fig7_down.yaml, fig7_up.yaml velocity steps (Figure 7)
+#   fig5_holds_slow.yaml         holds at I ~ 1e-5 from the fixed-density steps down
 #   variant_reset_never_*.yaml   the healing age from contact formation (packing 1)
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
@@ -21,13 +22,17 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up \
+  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up fig5_holds_slow \
                variant_reset_never_slide variant_reset_never_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
   for analysis in analyze_fig1 analyze_fig3 analyze_fig5 analyze_fig7; do
     /usr/bin/python3 "validation/morgan2002/$analysis.py"
   done
+  # Holds at I ~ 1e-5 (packing 1), reloaded at 0.001 um/s.
+  mkdir -p validation/morgan2002/holds_slow
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1 \
+    --hold-times 0,100,1000,10000 --summary validation/morgan2002/holds_slow/summary.json
   # The reset: never variant (packing 1) against the same b 0 controls,
   # which do not depend on the rule: linked from the main sweeps.
   v=out/morgan2002/reset_never
