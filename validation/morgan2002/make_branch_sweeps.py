@@ -115,7 +115,7 @@ def slow_holds():
     out += sweep_head("holds_slow") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
     for family, b, extra in (("healing0.01", "0.01", ""), ("control", "0", ""),
                              ("frozen0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12")):
-        for hold in (0, 100, 1000, 10000):
+        for hold in (0, 100, 1000, 10000, 10, 300, 3000):  # the last three added after the first four
             name = f"{family}_seed1_hold{hold}"
             out += (f"  - {{name: {name}, set: {{{packing(1)}, engines.contact_healing.b: {b}{extra}, "
                     f"engines.wall.program: {hold_program(hold, '0.001', 0.004)}}}, "

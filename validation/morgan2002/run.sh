@@ -32,7 +32,7 @@ if [ $quick = 0 ]; then
   # Holds at I ~ 1e-5 (packing 1), reloaded at 0.001 um/s.
   mkdir -p validation/morgan2002/holds_slow
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1 \
-    --hold-times 0,100,1000,10000 --summary validation/morgan2002/holds_slow/summary.json
+    --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json
   # The reset: never variant (packing 1) against the same b 0 controls,
   # which do not depend on the rule: linked from the main sweeps.
   v=out/morgan2002/reset_never
