@@ -334,14 +334,24 @@ def plots(a, runs, table):
               (f"seed{SEEDS[0]}_v{mid}_b0.01", "final", f"(d) healing, {mid} µm/s, {end}")]
     from matplotlib.collections import PatchCollection
     from matplotlib.patches import Circle
-    fig = plt.figure(figsize=(15, 5.2))
+    # Panels about as tall as wide (the layer is ~9.5 mm by the period), the
+    # sidebars sharing the panel's height axis.
+    first0 = displacement_field(a.out, panels[0][0])[0] if gouge_h5.finished(
+        os.path.join(a.out, "slide", panels[0][0] + ".h5")) else None
+    aspect = 1.0
+    if first0 is not None:
+        import h5py
+        with h5py.File(os.path.join(a.out, "slide", panels[0][0] + ".h5"), "r") as f:
+            aspect = (np.ptp(first0["y"]) + 4e-4) / float(f["parameters/scene/domain"].attrs["period_x"])
+    fig = plt.figure(figsize=(15, 0.8 + 3.0 * aspect))
     gs = fig.add_gridspec(1, 8, width_ratios=[3, 0.7] * 4, wspace=0.08)
     for k, (name, which, title) in enumerate(panels):
         if not gouge_h5.finished(os.path.join(a.out, "slide", name + ".h5")):
             continue
         first, last, ux, period, groups = displacement_field(a.out, name)
         snap = first if which == "initial" else last
-        ax, side = fig.add_subplot(gs[0, 2 * k]), fig.add_subplot(gs[0, 2 * k + 1])
+        ax = fig.add_subplot(gs[0, 2 * k])
+        side = fig.add_subplot(gs[0, 2 * k + 1], sharey=ax)
         wall_disp = np.max(ux)
         c = np.zeros_like(ux) if which == "initial" else ux / wall_disp
         x = np.mod(snap["x"], period)
@@ -352,7 +362,6 @@ def plots(a, runs, table):
         ax.add_collection(pc)
         ax.set_xlim(0, period * 1e3)
         ax.set_ylim(snap["y"].min() * 1e3 - 0.2, snap["y"].max() * 1e3 + 0.2)
-        ax.set_aspect("equal")
         ax.set_title(title, fontsize=9)
         ax.set_xlabel("x (mm)")
         if k == 0:
@@ -368,9 +377,8 @@ def plots(a, runs, table):
         if which != "initial":
             side.plot(prof / wall_disp, yc, "k-")
             side.plot(np.linspace(0, 1, 2), [yc[0], yc[-1]], "k:", lw=0.8)
-        side.set_ylim(ax.get_ylim())
         side.set_xlim(-0.05, 1.05)
-        side.set_yticks([])
+        side.tick_params(labelleft=False)
         side.set_xlabel("u_x / wall", fontsize=8)
     fig.suptitle("Particles coloured by x displacement since the start (fraction of the wall's); sidebars: mean "
                  "displacement against height (dotted: uniform shear)", fontsize=10)
