@@ -111,6 +111,8 @@ def main():
     ap.add_argument("--summary", default=os.path.join(HERE, "summary.json"))
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--hold-times", default=",".join(str(h) for h in HOLDS))
+    ap.add_argument("--label", default="Slide-hold-slide at 138 % strain, 0.1 µm/s",
+                    help="what the holds are, for the table's first line")
     a = ap.parse_args()
     SEEDS = tuple(int(x) for x in a.seeds.split(","))
     HOLDS = tuple(int(x) for x in a.hold_times.split(","))
@@ -181,8 +183,7 @@ def main():
         json.dump(summary, f, indent=1, sort_keys=True)
 
     with open(os.path.join(DEST, "fig5_table.md"), "w") as f:
-        f.write("Slide-hold-slide at 138 % strain, 0.1 µm/s; ramps of 830 s (~300 t_c) down and up. "
-                "Means ± SE over packings.\n\n")
+        f.write(f"{a.label}; ramps of 830 s (~300 t_c) down and up. Means ± SE over packings.\n\n")
         f.write("| family | hold (s) | packings | µf at stop | max change in 10 t_c | relaxation in hold | "
                 "peak (0.5 %) − µf at stop | peak (2 %) − µf at stop | lowest µf in 2 % − µf at stop |\n"
                 "|---|---|---|---|---|---|---|---|---|\n")

@@ -32,17 +32,21 @@ if [ $quick = 0 ]; then
   # Holds at I ~ 1e-5 (packing 1), reloaded at 0.001 um/s.
   mkdir -p validation/morgan2002/holds_slow
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1 \
-    --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json
+    --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json \
+    --label "Holds at I ~ 1e-5 from the fixed-density steps down (144 % strain), reloaded at 0.001 µm/s"
   # The reset: never variant (packing 1) against the same b 0 controls,
   # which do not depend on the rule: linked from the main sweeps.
   v=out/morgan2002/reset_never
-  for f in out/morgan2002/slide/seed1_v*_b0.{h5,status} out/morgan2002/continue/seed1_v*_b0.{h5,status}; do
+  for f in out/morgan2002/slide/seed1_v*_b0.{h5,status}; do  # slides only: the variant has no continuation
     d=$v/$(basename "$(dirname "$f")"); mkdir -p "$d"; ln -sf "$root/$f" "$d/"
   done
   for f in out/morgan2002/holds/control_seed1_*.{h5,status}; do ln -sf "$root/$f" "$v/holds/"; done
   mkdir -p validation/morgan2002/reset_never
-  /usr/bin/python3 validation/morgan2002/analyze_fig3.py --out $v --seeds 1 --summary validation/morgan2002/reset_never/summary.json
-  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds --seeds 1 --summary validation/morgan2002/reset_never/summary.json
+  /usr/bin/python3 validation/morgan2002/analyze_fig3.py --out $v --seeds 1 --window 0.3:1.38 \
+    --summary validation/morgan2002/reset_never/summary.json
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds --seeds 1 \
+    --summary validation/morgan2002/reset_never/summary.json --label "Holds with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
+  /usr/bin/python3 validation/morgan2002/write_report.py
   exit 0
 fi
 # Quick: one packing of 450 disks (2 mm period, the same 9 mm gap),

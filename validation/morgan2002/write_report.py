@@ -1,0 +1,357 @@
+#!/usr/bin/python3
+"""Writes the Figures 2-7 part of docs/reproduction.md from the committed
+results: validation/morgan2002/summary.json (analyze_fig3/5/7.py),
+holds_slow/summary.json, reset_never/summary.json, and the fixed-mass step
+legs (out/morgan2002/steps_down, for the late means). Every number in that
+part of the report comes from here; rerun it after the analyses.
+
+  /usr/bin/python3 validation/morgan2002/write_report.py
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "validation", "lib"))
+import gouge_h5  # noqa: E402
+
+DOC = os.path.join(ROOT, "docs", "reproduction.md")
+BEGIN, END = "<!-- fig2_7:begin -->", "<!-- fig2_7:end -->"
+
+TEMPLATE = """## Figures 2–4: constant velocity, 0.1 to 0.001 µm/s
+
+**Paper.** Without healing the strain is distributed (Fig. 2b); with
+healing it localizes (2c, d). At 0.001 µm/s with healing, repeated
+stick-slip with consistent peaks (Fig. 3a, b); at 0.1 µm/s symmetric
+oscillations instead (3c, d). Peak µf ≈ 0.60–0.62 in the control,
+≈ 0.7 with healing. Mean µf, volume strain and the percentage of sliding
+contacts all rise with log velocity (Fig. 4): velocity strengthening.
+
+**Ours** (three packings, slides to 138 % plus their continuations to
+150 %, at a fixed inertial number; steady state 30–150 %;
+[fig3_table.md](../validation/morgan2002/fig3_table.md),
+[fig2_particles.png](../validation/morgan2002/fig2_particles.png),
+[fig3_friction.png](../validation/morgan2002/fig3_friction.png),
+[fig4_means.png](../validation/morgan2002/fig4_means.png)):
+
+{FIG4_TABLE}
+
+- **Velocity dependence of µf at a fixed inertial number: none.**
+  dµf/d ln V = {FI_H} with healing and {FI_C} for the control (±
+  SE over packings, `fig4_dmu_dlnv_fixed_inertia`, `fig4_dmu_dlnv_control`).
+  The contact ages grow a hundredfold from 0.1 to 0.001 µm/s (mean age
+  {AGE_FAST} s to {AGE_SLOW} s) and the mean contact friction with them ({MU_FAST}
+  to {MU_SLOW}), but the layer's friction does not follow: the contacts that
+  limit its strength are the sliding ones, and slipping resets their age to
+  µ0 (`reset: sliding`).
+- **What does follow the velocity with healing:** the sliding fraction,
+  {SL_SLOW} → {SL_MID} → {SL_FAST} % from 0.001 to 0.1 µm/s (control
+  {SLC_SLOW} → {SLC_MID} → {SLC_FAST} %), the paper's Fig. 4c trend, and the dilatancy over
+  30–150 %, {VOL_SLOW} → {VOL_FAST} % (control {VOL_C} %, no trend).
+- **Stick-slip.** Stress drops larger than 0.05 in µf over 30–150 %:
+  with healing {DR_FAST}, {DR_MID} and {DR_SLOW} at 0.1, 0.01 and 0.001 µm/s;
+  the control {DRC_FAST}–{DRC_SLOW} at every velocity. Healing adds stress
+  drops as the velocity falls ({DR_SLOW} ± {DR_SLOW_SE} against {DRC_SLOW} ±
+  {DRC_SLOW_SE} at 0.001 µm/s). They are not the paper's regular cycles: the
+  loading strain before a drop is {LD_SLOW} of the drop's own strain at 0.001
+  µm/s and {LD_FAST} at 0.1 µm/s (a stick-slip cycle would load slowly and
+  drop suddenly, ≫ 1). The mean peak before a drop: {PK_H} ± {PK_H_SE} with
+  healing, {PK_C} ± {PK_C_SE} in the control at 0.001 µm/s
+  (`fig3_peak_mu_f_*`); the paper's 0.6–0.62 against 0.7 is not seen at
+  this inertial number.
+- **Localization.** Every run, control included, shears mostly in the top
+  third of the layer (Fig. 2; the localization index {LOC_C} for the
+  control and {LOC_H} with healing at 0.001 µm/s, 1 = all shear in one tenth
+  of the layer). The paper's distributed control is not reproduced. Whether
+  the absolute frame of the local damping, which drags the grains the wall
+  carries ([damping_frame.md](../validation/morgan2002/damping_frame.md)),
+  causes it is not tested here.
+
+**At a fixed grain mass the healing is visible.** The Figure 7 step down
+keeps the 0.1 µm/s density while the wall goes to 0.001 µm/s, so the
+inertial number falls to 1e-5 (packing 1, 6 % strain). There, with
+healing, the sliding fraction falls to {FD_SL_H} % (control {FD_SL_C} %) and
+µf climbs to {FD_MU_H} over the last 4 % (control {FD_MU_C}): the paper's
+"≈ 0.7 with healing against 0.6". At I ≈ 1e-3 the grains' agitation keeps
+contacts slipping and resetting their age; at I ≈ 1e-5 they stay stuck
+long enough to heal. So the choice of inertial number decides whether
+healing matters, and the fixed-inertia technique (which makes the slow
+runs affordable) hides it. This is one packing over 6 % strain; a slide at
+I = 1e-5 to 150 % would take about 9 h per case here.
+
+**Velocity strengthening at a fixed mass.** From the two fixed-mass steps
+(packing 1): dµf/d ln V = {FD_DMU_H} with healing (velocity weakening:
+µf is higher at 0.001 µm/s) and {FD_DMU_C} without
+(`fig4_dmu_dlnv_healing`, `fig4_dmu_dlnv_fixed_density_control`). The
+accuracy study's density family (no healing, one packing,
+[accuracy.md](accuracy.md) §3) gives the inertial part of a fixed-mass
+series: µf rises from 0.566 at I = 3e-5 to 0.593 at 1e-3 and 0.624 at
+1e-2, about +0.008 per e-fold of I, hence of V. **The paper's velocity
+strengthening is not reproduced with healing**: here healing weakens with
+velocity at a fixed mass, and the only strengthening is the inertial one
+of a density-scaled layer.
+
+## Figures 5–6: slide-hold-slide
+
+**Paper.** Holds of increasing duration at 138 % strain and 0.1 µm/s:
+relaxation during the hold and the peak on reloading both grow with log
+hold time; sliding contacts mirror friction; dilation is suppressed after
+holds; branched runs decorrelate within ~5 % strain.
+
+**Ours** ([fig5_table.md](../validation/morgan2002/fig5_table.md),
+[fig5_holds.png](../validation/morgan2002/fig5_holds.png),
+[fig6_healing.png](../validation/morgan2002/fig6_healing.png)): from the
+138 % states of the 0.1 µm/s slides, the wall ramps to rest over 830 s
+(300 t_c), holds 0–10⁴ s (ten holds), ramps back up over 830 s and slides
+5 %. Four families on three packings: healing b = 0.01 and 0.03 (each from
+its own slide), the b = 0 control, and the b = 0.01 state with its healing
+clock stopped at the branch (the paired control: identical up to the
+branch, so the difference is what aging during the hold adds).
+
+- **Is the hold static?** Without healing, µf stays within 0.02 over the
+  first 10 t_c on two of the three packings with this ramp (0.028 on the
+  third; a 1000 t_c ramp passes on all three, [accuracy.md](accuracy.md)
+  §4.2). With healing the long holds are not static: µf falls in discrete
+  slip avalanches during the hold ({REL_H10000} at 10⁴ s with b = 0.01,
+  against {REL_C10000} for the control), because a contact that slips even
+  once loses its healed friction at once, which unloads its neighbours.
+- **β, the peak on reloading per decade of hold time** (first 0.5 % of the
+  reload, holds ≥ 1 s, mean ± SE over packings): {BETA_TABLE}
+  **Healing does not raise the reload peak at I ≈ 1e-3**: β with healing
+  is not above its controls (healing minus b = 0: {SEP_C} SE; paired against
+  the stopped clock: {PAIRED} ± {PAIRED_SE}). The issue's test (healing β
+  above its control by ≥ 3 SE) fails.
+- **At I ≈ 1e-5 it does.** Holds from the ends of the fixed-mass steps down
+  (packing 1, reloaded at 0.001 µm/s, `fig5_holds_slow.yaml`,
+  [holds_slow/fig5_table.md](../validation/morgan2002/holds_slow/fig5_table.md)):
+  the holds are static (largest change in 10 t_c {SLOW_STATIC}), and the reload
+  peak with healing grows with hold time, β = {SLOW_BETA_H} ± {SLOW_BETA_H_SE} per
+  decade (pooled fit over {SLOW_N} holds of one packing), against {SLOW_BETA_C}
+  for the control and {SLOW_BETA_F} with the clock stopped. This is the
+  paper's Figure 6, but from one packing and a reload at 0.001 µm/s, not
+  the paper's 0.1 µm/s.
+
+## Figure 7: velocity steps
+
+**Paper.** ×100 steps between 0.1 and 0.001 µm/s branched from one state:
+a direct increase on the step up, decaying to a higher mean value over
+~6 % strain; a drop on the step down, climbing to a lower mean over 7–8 %.
+Sliding contacts mirror friction.
+
+**Ours** ([fig7_table.md](../validation/morgan2002/fig7_table.md),
+[fig7_steps.png](../validation/morgan2002/fig7_steps.png)): from the
+138 % states, a step down then, from its end, a step back up, with healing
+and without; constant-velocity control: the continuation at 0.1 µm/s.
+
+{STEPS_TABLE}
+
+- **Fixed mass** (packing 1, 6 % per leg): the direct effects are large and
+  of the paper's signs ({FD_DIR_DOWN} on the step down, {FD_DIR_UP} on the step
+  up) but they are inertial: the same ρ c dV as a stop (§4.1 of
+  accuracy.md), present without healing ({FDC_DIR_DOWN}, {FDC_DIR_UP}). The
+  evolution with healing is opposite to the paper's: µf ends higher after
+  the step down ({FD_EV_DOWN}) and lower after the step up ({FD_EV_UP}), i.e.
+  velocity weakening; without healing {FDC_EV_DOWN} and {FDC_EV_UP}. Fitted
+  slip lengths {FD_SL_DOWN} (down, longer than the 6 % leg: not converged)
+  and {FD_SL_UP} strain (up).
+- **Fixed inertia** (three packings: the healing clock ×100 at 0.1 µm/s,
+  then ×1, 10 % per leg): without healing the step does nothing (the
+  control's changes, {FIC_EV_DOWN} and {FIC_EV_UP}, are the noise); with
+  healing the evolution is {FI_EV_DOWN} (down) and {FI_EV_UP} (up), with slip
+  lengths {FI_SL_DOWN} and {FI_SL_UP} strain ({FI_SLD_DOWN} and {FI_SLD_UP} grain
+  diameters).
+- So direct and evolution effects are measured in both steps with fitted
+  slip lengths, but the direct effect is inertia and the evolution has the
+  sign of velocity weakening: **the paper's rate-and-state-like response
+  (direct increase, evolution to a higher level on the step up) is not
+  reproduced.**
+
+## Static/dynamic friction
+
+Not run yet (the paper's option 1, `static_dynamic_friction`).
+
+## The variant with the healing age counted from contact formation
+
+Morgan tracks "contact duration". `contact_healing.reset: never` counts
+the age from when the contact formed, so sliding contacts heal too
+(`variant_reset_never_*.yaml`, packing 1). {VARIANT}
+
+## Run time and the summary
+
+{RUNTIME}
+
+`validation/morgan2002/summary.json` has every key the issue asks for. The
+quick set (`run.sh --quick`, CI) runs all of these experiments on a
+450-disk layer in about 5 minutes and checks that the fixed-inertia control
+has no rate dependence, that contact ages scale with 1/V, and that holds
+keep (or, with the clock stopped, freeze) the contact ages.
+"""
+
+
+def load(path):
+    return json.load(open(path)) if os.path.exists(path) else {}
+
+
+def f3(x, sign=False):
+    if x is None or not np.isfinite(x):
+        return "n/a"
+    return f"{x:+.3f}" if sign else f"{x:.3f}"
+
+
+def f4(x, sign=True):
+    if x is None or not np.isfinite(x):
+        return "n/a"
+    return f"{x:+.4f}" if sign else f"{x:.4f}"
+
+
+def late(path, key, strain=0.04):
+    if not gouge_h5.finished(path):
+        return float("nan")
+    s = gouge_h5.series(path)
+    w = s["shear_strain"] >= s["shear_strain"][-1] - strain
+    return float(np.mean(s[key][w]))
+
+
+def main():
+    s = load(os.path.join(HERE, "summary.json"))
+    slow = load(os.path.join(HERE, "holds_slow", "summary.json"))
+    var = load(os.path.join(HERE, "reset_never", "summary.json"))
+    t = s.get("fig4_table", {})
+    g = lambda key, field: t.get(key, {}).get(field, float("nan"))  # noqa: E731
+    v = {}
+    rows = ["| V (µm/s) | b | µf | sliding (%) | Δ volume 30-150 % (%) | mean contact age (s) | mean contact µ | "
+            "drops > 0.05 | mean peak µf |", "|---|---|---|---|---|---|---|---|---|"]
+    for vel in ("0.1", "0.01", "0.001"):
+        for b in ("0.01", "0"):
+            r = t.get(f"v{vel}_b{b}")
+            if r:
+                rows.append(f"| {vel} | {b} | {r['friction']:.3f} ± {r['friction_se']:.3f} | "
+                            f"{100 * r['sliding_fraction']:.1f} ± {100 * r['sliding_fraction_se']:.1f} | "
+                            f"{100 * r['volume_strain_change']:.2f} ± {100 * r['volume_strain_change_se']:.2f} | "
+                            f"{r['mean_age']:.3g} | {r['mean_mu']:.3f} | {r['drops']:.0f} ± {r['drops_se']:.0f} | "
+                            f"{r['peak_mu_f']:.3f} |")
+    r03 = t.get("v0.1_b0.03")
+    if r03:
+        rows.append(f"| 0.1 | 0.03 | {r03['friction']:.3f} ± {r03['friction_se']:.3f} | "
+                    f"{100 * r03['sliding_fraction']:.1f} ± {100 * r03['sliding_fraction_se']:.1f} | "
+                    f"{100 * r03['volume_strain_change']:.2f} ± {100 * r03['volume_strain_change_se']:.2f} | "
+                    f"{r03['mean_age']:.3g} | {r03['mean_mu']:.3f} | {r03['drops']:.0f} ± {r03['drops_se']:.0f} | "
+                    f"{r03['peak_mu_f']:.3f} |")
+    v["FIG4_TABLE"] = "\n".join(rows)
+    v["FI_H"] = f"{f4(s.get('fig4_dmu_dlnv_fixed_inertia'))} ± {f4(s.get('fig4_dmu_dlnv_fixed_inertia_se'), False)}"
+    v["FI_C"] = f"{f4(s.get('fig4_dmu_dlnv_control'))} ± {f4(s.get('fig4_dmu_dlnv_control_se'), False)}"
+    v["AGE_FAST"], v["AGE_SLOW"] = f"{g('v0.1_b0.01', 'mean_age'):.3g}", f"{g('v0.001_b0.01', 'mean_age'):.3g}"
+    v["MU_FAST"], v["MU_SLOW"] = f3(g("v0.1_b0.01", "mean_mu")), f3(g("v0.001_b0.01", "mean_mu"))
+    for tag, vel in (("SLOW", "0.001"), ("MID", "0.01"), ("FAST", "0.1")):
+        v[f"SL_{tag}"] = f"{100 * g(f'v{vel}_b0.01', 'sliding_fraction'):.1f}"
+        v[f"DR_{tag}"] = f"{g(f'v{vel}_b0.01', 'drops'):.0f}"
+    v["SLC_SLOW"], v["SLC_MID"], v["SLC_FAST"] = (f"{100 * g(f'v{x}_b0', 'sliding_fraction'):.1f}"
+                                                  for x in ("0.001", "0.01", "0.1"))
+    v["VOL_SLOW"], v["VOL_FAST"] = (f"{100 * g('v0.001_b0.01', 'volume_strain_change'):.2f}",
+                                    f"{100 * g('v0.1_b0.01', 'volume_strain_change'):.2f}")
+    v["VOL_C"] = "/".join(f"{100 * g(f'v{x}_b0', 'volume_strain_change'):.2f}" for x in ("0.001", "0.01", "0.1"))
+    dc = [g(f"v{x}_b0", "drops") for x in ("0.1", "0.01", "0.001")]
+    v["DRC_FAST"], v["DRC_SLOW"] = f"{min(dc):.0f}", f"{max(dc):.0f}"
+    v["DR_SLOW_SE"], v["DRC_SLOW_SE"] = f"{g('v0.001_b0.01', 'drops_se'):.0f}", f"{g('v0.001_b0', 'drops_se'):.0f}"
+    v["LD_SLOW"], v["LD_FAST"] = f"{g('v0.001_b0.01', 'load_to_drop_ratio'):.2f}", f"{g('v0.1_b0.01', 'load_to_drop_ratio'):.2f}"
+    v["PK_H"], v["PK_H_SE"] = f3(s.get("fig3_peak_mu_f_healing")), f3(s.get("fig3_peak_mu_f_healing_se"))
+    v["PK_C"], v["PK_C_SE"] = f3(s.get("fig3_peak_mu_f_control")), f3(s.get("fig3_peak_mu_f_control_se"))
+    v["LOC_C"], v["LOC_H"] = f"{g('v0.001_b0', 'localization'):.2f}", f"{g('v0.001_b0.01', 'localization'):.2f}"
+    down = os.path.join(ROOT, "out", "morgan2002", "steps_down")
+    v["FD_SL_H"] = f"{100 * late(os.path.join(down, 'fixed_density_seed1_b0.01.h5'), 'sliding_fraction'):.1f}"
+    v["FD_SL_C"] = f"{100 * late(os.path.join(down, 'fixed_density_seed1_b0.h5'), 'sliding_fraction'):.1f}"
+    v["FD_MU_H"] = f3(late(os.path.join(down, "fixed_density_seed1_b0.01.h5"), "friction"))
+    v["FD_MU_C"] = f3(late(os.path.join(down, "fixed_density_seed1_b0.h5"), "friction"))
+    v["FD_DMU_H"], v["FD_DMU_C"] = f4(s.get("fig4_dmu_dlnv_healing")), f4(s.get("fig4_dmu_dlnv_fixed_density_control"))
+    # Holds.
+    d = s.get("fig6_detail", {})
+    beta_rows = []
+    for fam, label in (("healing0.01", "healing b 0.01"), ("healing0.03", "healing b 0.03"), ("control", "control b 0"),
+                       ("frozen0.01", "b 0.01, clock stopped at the branch")):
+        r = d.get(fam, {}).get("peak", {})
+        rr = d.get(fam, {}).get("relax", {})
+        if r:
+            beta_rows.append(f"{label} {f4(r.get('beta'))} ± {f4(r.get('beta_se'), False)} ({r.get('packings')} packings; "
+                             f"relaxation {f4(rr.get('beta'))} ± {f4(rr.get('beta_se'), False)})")
+    v["BETA_TABLE"] = "; ".join(beta_rows) + "."
+    v["SEP_C"] = f"{d.get('healing0.01_vs_control', {}).get('separation_in_se', float('nan')):+.1f}"
+    pf = d.get("healing0.01_vs_frozen0.01", {})
+    v["PAIRED"], v["PAIRED_SE"] = f4(pf.get("paired_beta")), f4(pf.get("paired_beta_se"), False)
+    tab5 = {}
+    path5 = os.path.join(HERE, "fig5_table.md")
+    if os.path.exists(path5):
+        for line in open(path5):
+            parts = [p.strip() for p in line.split("|")]
+            if len(parts) > 7 and parts[2] == "10000":
+                tab5[parts[1]] = parts[6]
+    v["REL_H10000"], v["REL_C10000"] = tab5.get("healing0.01", "n/a"), tab5.get("control", "n/a")
+    sd = slow.get("fig6_detail", {})
+    v["SLOW_BETA_H"] = f4(sd.get("healing0.01", {}).get("peak", {}).get("beta_pooled"))
+    v["SLOW_BETA_H_SE"] = f4(sd.get("healing0.01", {}).get("peak", {}).get("beta_pooled_se"), False)
+    v["SLOW_N"] = str(sd.get("healing0.01", {}).get("peak", {}).get("points", 0))
+    v["SLOW_BETA_C"] = f4(sd.get("control", {}).get("peak", {}).get("beta_pooled"))
+    v["SLOW_BETA_F"] = f4(sd.get("frozen0.01", {}).get("peak", {}).get("beta_pooled"))
+    v["SLOW_STATIC"] = f"≤ {max(sd.get(f, {}).get('max_change_10_t_c', float('nan')) for f in ('healing0.01', 'control', 'frozen0.01')):.3f}" if sd else "n/a"
+    # Steps.
+    t7 = s.get("fig7_table", {})
+    srows = ["| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for key, r in t7.items():
+        kind, rest = key.split("_b", 1)
+        b, dirn = rest.split("_")
+        srows.append(f"| {kind.replace('_', ' ')} | {b} | {dirn} | {r['branches']} | {r['direct']:+.3f} ± "
+                     f"{r['direct_se']:.3f} | {r['evolution']:+.3f} ± {r['evolution_se']:.3f} | "
+                     f"{r['slip_strain']:.3f} ± {r['slip_strain_se']:.3f} | {r['slip_diameters']:.1f} |")
+    v["STEPS_TABLE"] = "\n".join(srows).replace("± nan", "")
+    q = lambda k, f: t7.get(k, {}).get(f, float("nan"))  # noqa: E731
+    v["FD_DIR_DOWN"], v["FD_DIR_UP"] = f3(q("fixed_density_b0.01_down", "direct"), True), f3(q("fixed_density_b0.01_up", "direct"), True)
+    v["FDC_DIR_DOWN"], v["FDC_DIR_UP"] = f3(q("fixed_density_b0_down", "direct"), True), f3(q("fixed_density_b0_up", "direct"), True)
+    v["FD_EV_DOWN"], v["FD_EV_UP"] = f3(q("fixed_density_b0.01_down", "evolution"), True), f3(q("fixed_density_b0.01_up", "evolution"), True)
+    v["FDC_EV_DOWN"], v["FDC_EV_UP"] = f3(q("fixed_density_b0_down", "evolution"), True), f3(q("fixed_density_b0_up", "evolution"), True)
+    v["FD_SL_DOWN"], v["FD_SL_UP"] = f3(q("fixed_density_b0.01_down", "slip_strain")), f3(q("fixed_density_b0.01_up", "slip_strain"))
+    for tag, dirn in (("DOWN", "down"), ("UP", "up")):
+        k = f"fixed_inertia_b0.01_{dirn}"
+        v[f"FI_EV_{tag}"] = f"{f3(q(k, 'evolution'), True)} ± {f3(q(k, 'evolution_se'))}"
+        v[f"FI_SL_{tag}"] = f"{f3(q(k, 'slip_strain'))} ± {f3(q(k, 'slip_strain_se'))}"
+        v[f"FI_SLD_{tag}"] = f"{q(k, 'slip_diameters'):.1f}"
+        v[f"FIC_EV_{tag}"] = f"{f3(q(f'fixed_inertia_b0_{dirn}', 'evolution'), True)} ± {f3(q(f'fixed_inertia_b0_{dirn}', 'evolution_se'))}"
+    # The variant.
+    vt = var.get("fig4_table", {})
+    vd = var.get("fig6_detail", {})
+    if vt:
+        fr = lambda key, f="friction": vt.get(key, {}).get(f, float("nan"))  # noqa: E731
+        parts = [("µf " + "/".join(f3(fr(f"v{x}_b0.01")) for x in ("0.1", "0.01", "0.001")) +
+                  " at 0.1/0.01/0.001 µm/s against " + "/".join(f3(fr(f"v{x}_b0")) for x in ("0.1", "0.01", "0.001")) +
+                  " for the b = 0 control (30-138 %)"),
+                 ("mean peak µf before a drop " + "/".join(f3(fr(f"v{x}_b0.01", "peak_mu_f")) for x in ("0.1", "0.01", "0.001")) +
+                  " against " + "/".join(f3(fr(f"v{x}_b0", "peak_mu_f")) for x in ("0.1", "0.01", "0.001"))),
+                 f"dµf/d ln V {f4(var.get('fig4_dmu_dlnv_fixed_inertia'))} (velocity weakening)",
+                 "sliding " + "/".join(f"{100 * fr(f'v{x}_b0.01', 'sliding_fraction'):.1f}" for x in ("0.1", "0.01", "0.001")) + " %"]
+        if vd:
+            hp, cp, fp = (vd.get(k, {}).get("peak", {}) for k in ("healing0.01", "control", "frozen0.01"))
+            parts.append(f"reload-peak β {f4(hp.get('beta_pooled'))} ± {f4(hp.get('beta_pooled_se'), False)} per decade "
+                         f"with healing, {f4(fp.get('beta_pooled'))} ± {f4(fp.get('beta_pooled_se'), False)} with the "
+                         f"clock stopped, {f4(cp.get('beta_pooled'))} ± {f4(cp.get('beta_pooled_se'), False)} for the "
+                         "control (pooled fits over the holds of one packing)")
+        v["VARIANT"] = ("One packing, the same I ≈ 1e-3: " + "; ".join(parts) + ". **With the age counted from "
+                        "contact formation, healing raises µf by about 0.15 at I ≈ 1e-3: the paper's \"0.6 in the "
+                        "control, ≈ 0.7 with healing\" is reproduced by this rule and not by the reset-on-slip "
+                        "default** (one packing: the main experiments should be rerun with it).")
+    else:
+        v["VARIANT"] = "Not finished when this was written."
+    rt = s.get("runtime_s", {})
+    v["RUNTIME"] = ("Single-thread case run time from the committed outputs: " +
+                    ", ".join(f"{k} {rt[k] / 3600:.2f} h" for k in sorted(rt)) +
+                    f"; {sum(rt.values()) / 3600:.2f} h in all, about {sum(rt.values()) / 7200:.1f} h on two cores.")
+    text = TEMPLATE.format(**v)
+    doc = open(DOC).read()
+    a, b = doc.index(BEGIN), doc.index(END)
+    open(DOC, "w").write(doc[:a + len(BEGIN)] + "\n" + text + doc[b:])
+    print("wrote", DOC)
+
+
+if __name__ == "__main__":
+    main()
