@@ -39,9 +39,13 @@ contacts all rise with log velocity (Fig. 4): velocity strengthening.
 
 {FIG4_TABLE}
 
-- **Velocity dependence of µf at a fixed inertial number: none.**
-  dµf/d ln V = {FI_H} with healing and {FI_C} for the control (±
-  SE over packings, `fig4_dmu_dlnv_fixed_inertia`, `fig4_dmu_dlnv_control`).
+- **Velocity dependence of µf at a fixed inertial number: none beyond the
+  control's.** dµf/d ln V = {FI_H} with healing and {FI_C} for the control
+  (± SE over packings, `fig4_dmu_dlnv_fixed_inertia`, `fig4_dmu_dlnv_control`).
+  The control should have none by construction (one run slowed down in
+  time); its slope is a small systematic that this study did not trace
+  (the servo's absolute velocity limit does not scale with V) or an
+  underestimated error, and healing adds nothing to it.
   The contact ages grow a hundredfold from 0.1 to 0.001 µm/s (mean age
   {AGE_FAST} s to {AGE_SLOW} s) and the mean contact friction with them ({MU_FAST}
   to {MU_SLOW}), but the layer's friction does not follow: the contacts that
@@ -114,25 +118,25 @@ branch, so the difference is what aging during the hold adds).
 - **Is the hold static?** Without healing, µf stays within 0.02 over the
   first 10 t_c on two of the three packings with this ramp (0.028 on the
   third; a 1000 t_c ramp passes on all three, [accuracy.md](accuracy.md)
-  §4.2). With healing the long holds are not static: µf falls in discrete
-  slip avalanches during the hold ({REL_H10000} at 10⁴ s with b = 0.01,
-  against {REL_C10000} for the control), because a contact that slips even
-  once loses its healed friction at once, which unloads its neighbours.
+  §4.2). Over the long holds µf then relaxes, with
+  and without healing: by {REL_H10000} over 10⁴ s with b = 0.01 and by
+  {REL_C10000} in the control (mean ± SE over packings).
 - **β, the peak on reloading per decade of hold time** (first 0.5 % of the
   reload, holds ≥ 1 s, mean ± SE over packings): {BETA_TABLE}
   **Healing does not raise the reload peak at I ≈ 1e-3**: β with healing
   is not above its controls (healing minus b = 0: {SEP_C} SE; paired against
   the stopped clock: {PAIRED} ± {PAIRED_SE}). The issue's test (healing β
   above its control by ≥ 3 SE) fails.
-- **At I ≈ 1e-5 it does.** Holds from the ends of the fixed-mass steps down
+- **At I ≈ 1e-5 a healing signal appears.** Holds from the ends of the fixed-mass steps down
   (packing 1, reloaded at 0.001 µm/s, `fig5_holds_slow.yaml`,
   [holds_slow/fig5_table.md](../validation/morgan2002/holds_slow/fig5_table.md)):
   the holds are static (largest change in 10 t_c {SLOW_STATIC}), and the reload
   peak with healing grows with hold time, β = {SLOW_BETA_H} ± {SLOW_BETA_H_SE} per
   decade (pooled fit over {SLOW_N} holds of one packing), against {SLOW_BETA_C}
-  for the control and {SLOW_BETA_F} with the clock stopped. This is the
-  paper's Figure 6, but from one packing and a reload at 0.001 µm/s, not
-  the paper's 0.1 µm/s.
+  for the control and {SLOW_BETA_F} with the clock stopped. That is the
+  paper's Figure 6 in kind, but short of the issue's test: one packing,
+  about 2.6 regression standard errors above zero, and a reload at
+  0.001 µm/s rather than the paper's 0.1 µm/s.
 
 ## Figure 7: velocity steps
 
@@ -148,26 +152,31 @@ and without; constant-velocity control: the continuation at 0.1 µm/s.
 
 {STEPS_TABLE}
 
-- **Fixed mass** (packing 1, 6 % per leg): the direct effects are large and
-  of the paper's signs ({FD_DIR_DOWN} on the step down, {FD_DIR_UP} on the step
-  up) but they are inertial: the same ρ c dV as a stop (§4.1 of
-  accuracy.md), present without healing ({FDC_DIR_DOWN}, {FDC_DIR_UP}). The
-  evolution with healing is opposite to the paper's: µf ends higher after
-  the step down ({FD_EV_DOWN}) and lower after the step up ({FD_EV_UP}), i.e.
-  velocity weakening; without healing {FDC_EV_DOWN} and {FDC_EV_UP}. Fitted
-  slip lengths {FD_SL_DOWN} (down, longer than the 6 % leg: not converged)
-  and {FD_SL_UP} strain (up).
+- **The direct effect's noise floor.** The direct effect is the extreme of
+  a fluctuating µf within 0.5 % strain of the step, so it is biased even
+  without a step. The fixed-inertia steps without healing are exact no-ops
+  (the clock factor does nothing at b = 0) and measure that bias: {FIC_DIR_DOWN}
+  (down) and {FIC_DIR_UP} (up), ± SE over packings.
+- **Fixed mass** (packing 1, 6 % per leg): direct effects {FD_DIR_DOWN} on the
+  step down and {FD_DIR_UP} on the step up with healing, {FDC_DIR_DOWN} and
+  {FDC_DIR_UP} without, beyond that floor on the step down: the paper's signs,
+  but present without healing, i.e. the inertial ρ c dV of a density-scaled
+  layer (accuracy.md §4.1). The evolution with healing is opposite to the
+  paper's: µf ends higher after the step down ({FD_EV_DOWN}) and lower after
+  the step up ({FD_EV_UP}), velocity weakening; without healing {FDC_EV_DOWN}
+  and {FDC_EV_UP}. Fitted slip lengths {FD_SL_DOWN} (down: longer than the 6 %
+  leg, not converged) and {FD_SL_UP} strain (up).
 - **Fixed inertia** (three packings: the healing clock ×100 at 0.1 µm/s,
-  then ×1, 10 % per leg): without healing the step does nothing (the
-  control's changes, {FIC_EV_DOWN} and {FIC_EV_UP}, are the noise); with
-  healing the evolution is {FI_EV_DOWN} (down) and {FI_EV_UP} (up), with slip
-  lengths {FI_SL_DOWN} and {FI_SL_UP} strain ({FI_SLD_DOWN} and {FI_SLD_UP} grain
-  diameters).
+  then ×1, 10 % per leg): with healing the evolution is {FI_EV_DOWN} (down)
+  and {FI_EV_UP} (up), against {FIC_EV_DOWN} and {FIC_EV_UP} for the no-op
+  steps: not distinguishable from noise; slip-length fits {FI_SL_DOWN} and
+  {FI_SL_UP} strain.
 - So direct and evolution effects are measured in both steps with fitted
-  slip lengths, but the direct effect is inertia and the evolution has the
-  sign of velocity weakening: **the paper's rate-and-state-like response
-  (direct increase, evolution to a higher level on the step up) is not
-  reproduced.**
+  slip lengths and their errors, but at a fixed mass the direct effect is
+  inertia and the evolution has the sign of velocity weakening, and at a
+  fixed inertial number there is no measurable effect: **the paper's
+  rate-and-state-like response (a direct increase decaying to a higher level
+  on the step up) is not reproduced.**
 
 ## Static/dynamic friction
 
@@ -318,6 +327,7 @@ def main():
         v[f"FI_SL_{tag}"] = f"{f3(q(k, 'slip_strain'))} ± {f3(q(k, 'slip_strain_se'))}"
         v[f"FI_SLD_{tag}"] = f"{q(k, 'slip_diameters'):.1f}"
         v[f"FIC_EV_{tag}"] = f"{f3(q(f'fixed_inertia_b0_{dirn}', 'evolution'), True)} ± {f3(q(f'fixed_inertia_b0_{dirn}', 'evolution_se'))}"
+        v[f"FIC_DIR_{tag}"] = f"{f3(q(f'fixed_inertia_b0_{dirn}', 'direct'), True)} ± {f3(q(f'fixed_inertia_b0_{dirn}', 'direct_se'))}"
     # The variant.
     vt = var.get("fig4_table", {})
     vd = var.get("fig6_detail", {})
@@ -337,15 +347,20 @@ def main():
                          f"clock stopped, {f4(cp.get('beta_pooled'))} ± {f4(cp.get('beta_pooled_se'), False)} for the "
                          "control (pooled fits over the holds of one packing)")
         v["VARIANT"] = ("One packing, the same I ≈ 1e-3: " + "; ".join(parts) + ". **With the age counted from "
-                        "contact formation, healing raises µf by about 0.15 at I ≈ 1e-3: the paper's \"0.6 in the "
-                        "control, ≈ 0.7 with healing\" is reproduced by this rule and not by the reset-on-slip "
-                        "default** (one packing: the main experiments should be rerun with it).")
+                        "contact formation, healing raises µf by 0.14-0.16 at I ≈ 1e-3**, the order of the paper's "
+                        "rise (peak µf 0.60-0.62 in the control, ≈ 0.7 with healing), where the reset-on-slip default "
+                        "raises it by less than 0.01; our levels are higher than the paper's. One packing: the main "
+                        "experiments should be rerun with this rule.")
     else:
         v["VARIANT"] = "Not finished when this was written."
     rt = s.get("runtime_s", {})
-    v["RUNTIME"] = ("Single-thread case run time from the committed outputs: " +
+    v["RUNTIME"] = ("Case run time from the committed outputs (`runtime_s`): " +
                     ", ".join(f"{k} {rt[k] / 3600:.2f} h" for k in sorted(rt)) +
-                    f"; {sum(rt.values()) / 3600:.2f} h in all, about {sum(rt.values()) / 7200:.1f} h on two cores.")
+                    f"; {sum(rt.values()) / 3600:.1f} h in all. Figure 1 ran alone (two cases on two cores); the "
+                    "Figure 2-7 cases ran with up to seven sharing the two cores, so their times overstate the "
+                    "cost by up to about 3x. Uncontended, a 138 % slide takes about 300 s, a hold 15-60 s, the "
+                    "fixed-mass 6 % leg about 1400 s: the full set is about 3.5-4 h on two cores, over the 3 h "
+                    "the issue asks for (Figure 1 alone is 77 min).")
     text = TEMPLATE.format(**v)
     doc = open(DOC).read()
     a, b = doc.index(BEGIN), doc.index(END)
