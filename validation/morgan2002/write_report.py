@@ -43,9 +43,12 @@ contacts all rise with log velocity (Fig. 4): velocity strengthening.
   control's.** dµf/d ln V = {FI_H} with healing and {FI_C} for the control
   (± SE over packings, `fig4_dmu_dlnv_fixed_inertia`, `fig4_dmu_dlnv_control`).
   The control should have none by construction (one run slowed down in
-  time); its slope is a small systematic that this study did not trace
-  (the servo's absolute velocity limit does not scale with V) or an
-  underestimated error, and healing adds nothing to it.
+  time); its slope is a small systematic that this study did not trace,
+  or an underestimated error, and healing adds nothing to it. Not the
+  servo's absolute velocity limit: it is never reached (largest |v_n|
+  4.5e-8 m/s at 0.1 µm/s against 1e-6). But σn fluctuates differently at
+  the three velocities (standard deviation 0.70 MPa at 0.1 µm/s, 0.93 at
+  0.01 µm/s, packing 1), so the servo is the next suspect.
   The contact ages grow a hundredfold from 0.1 to 0.001 µm/s (mean age
   {AGE_FAST} s to {AGE_SLOW} s) and the mean contact friction with them ({MU_FAST}
   to {MU_SLOW}), but the layer's friction does not follow: the contacts that
