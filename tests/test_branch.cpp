@@ -43,6 +43,23 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 std::string ckpt(const std::string& h5) { return h5.substr(0, h5.size() - 3) + ".ckpt.h5"; }
 
+// Loads `checkpoint` into the layer built with `overrides`: the refusal's
+// message, or "" when the checkpoint was accepted.
+std::string refusal(const std::string& checkpoint, const std::vector<std::string>& overrides, LoadMode mode,
+                    const std::string& output) {
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = output;
+  lo.overrides = overrides;
+  Simulation sim(kLayer, lo, pm);
+  try {
+    read_checkpoint(checkpoint, sim, mode);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // The base run to step 600, and the same layer run straight to 1200.
 struct Runs {
   test::TempDir dir;
@@ -104,32 +121,18 @@ TEST(Branch, AHoldStopsTheWallAtOnceAndKeepsTheContactAges) {
 
 TEST(Branch, ChangingTheStateIsRefusedNamingTheParameter) {
   Runs r;
-  PluginManager pm;
-  LoadOptions lo;
-  lo.output = r.dir.file("bad.h5");
-  lo.overrides = {"engines.cundall_strack.kn=9e10 N/m", "engines.wall.program=[{velocity: 0.1 um/s}]"};
-  Simulation sim(kLayer, lo, pm);
-  try {
-    read_checkpoint(ckpt(r.base), sim, LoadMode::Branch);
-    FAIL() << "a branch with another stiffness was accepted";
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("engine cundall_strack cundall_strack"), std::string::npos) << m;
-    EXPECT_NE(m.find("kn=90000000000"), std::string::npos) << m;
-    EXPECT_NE(m.find("kn=80000000000"), std::string::npos) << m;
-  }
+  const std::string m = refusal(ckpt(r.base), {"engines.cundall_strack.kn=9e10 N/m", "engines.wall.program=[{velocity: 0.1 um/s}]"},
+                                LoadMode::Branch, r.dir.file("bad.h5"));
+  ASSERT_FALSE(m.empty()) << "a branch with another stiffness was accepted";
+  EXPECT_NE(m.find("engine cundall_strack cundall_strack"), std::string::npos) << m;
+  EXPECT_NE(m.find("kn=90000000000"), std::string::npos) << m;
+  EXPECT_NE(m.find("kn=80000000000"), std::string::npos) << m;
   // The same scene resumes only what it wrote: a changed program is refused
   // there, with the way to branch instead.
-  LoadOptions lo2;
-  lo2.output = r.dir.file("bad2.h5");
-  lo2.overrides = {"engines.wall.program=[{velocity: 0 m/s, duration: 1 s}]"};
-  Simulation sim2(kLayer, lo2, pm);
-  try {
-    read_checkpoint(ckpt(r.base), sim2, LoadMode::Resume);
-    FAIL() << "a resume with another program was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--from"), std::string::npos) << e.what();
-  }
+  const std::string m2 = refusal(ckpt(r.base), {"engines.wall.program=[{velocity: 0 m/s, duration: 1 s}]"},
+                                 LoadMode::Resume, r.dir.file("bad2.h5"));
+  ASSERT_FALSE(m2.empty()) << "a resume with another program was accepted";
+  EXPECT_NE(m2.find("--from"), std::string::npos) << m2;
 }
 
 // A ramped stop (the holds of docs/reproduction.md): the branch's first
@@ -190,17 +193,10 @@ TEST(Branch, ACheckpointFromBeforeAParameterExistedTakesItsDefault) {
   }
   const std::string b = r.dir.file("from_old.h5");
   run(b, {"run.steps=700"}, old);  // accepted, with a note naming the line
-  PluginManager pm;
-  LoadOptions lo;
-  lo.output = r.dir.file("bad.h5");
-  lo.overrides = {"engines.newton.damping_frame=shear_flow", "engines.wall.program=[{velocity: 0.1 um/s}]"};
-  Simulation sim(kLayer, lo, pm);
-  try {
-    read_checkpoint(old, sim, LoadMode::Branch);
-    FAIL() << "a parameter the checkpoint predates, set away from its default, was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("damping_frame=shear_flow"), std::string::npos) << e.what();
-  }
+  const std::string m = refusal(old, {"engines.newton.damping_frame=shear_flow", "engines.wall.program=[{velocity: 0.1 um/s}]"},
+                                LoadMode::Branch, r.dir.file("bad.h5"));
+  ASSERT_FALSE(m.empty()) << "a parameter the checkpoint predates, set away from its default, was accepted";
+  EXPECT_NE(m.find("damping_frame=shear_flow"), std::string::npos) << m;
 }
 
 // A damaged checkpoint is refused, naming what is wrong, before anything
@@ -241,18 +237,10 @@ TEST(Branch, ADamagedCheckpointIsRefusedNamingTheDamage) {
       poke<double>(bad, c.dataset, 3, c.value);
     else
       poke<std::int32_t>(bad, c.dataset, 3, static_cast<std::int32_t>(c.value));
-    PluginManager pm;
-    LoadOptions lo;
-    lo.output = r.dir.file("x.h5");
-    lo.overrides = {"engines.wall.program=[{velocity: 0.1 um/s}]"};
-    Simulation sim(kLayer, lo, pm);
     for (LoadMode mode : {LoadMode::Resume, LoadMode::Branch}) {
-      try {
-        read_checkpoint(bad, sim, mode);
-        FAIL() << c.dataset << " = " << c.value << " was accepted";
-      } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
-      }
+      const std::string m = refusal(bad, {"engines.wall.program=[{velocity: 0.1 um/s}]"}, mode, r.dir.file("x.h5"));
+      ASSERT_FALSE(m.empty()) << c.dataset << " = " << c.value << " was accepted";
+      EXPECT_NE(m.find(c.expect), std::string::npos) << m;
     }
   }
 }

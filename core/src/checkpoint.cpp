@@ -73,34 +73,6 @@ void read_table(hid_t parent, Table& t, const std::string& file) {
                        "checkpoint has a column the scene does not use: was it written by another scene?");
 }
 
-// "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
-// checkpoint": the first line where two state texts differ, with the
-// section it belongs to.
-std::string first_difference(const std::string& ours, const std::string& theirs) {
-  auto lines = [](const std::string& s) {
-    std::vector<std::string> v;
-    std::size_t a = 0;
-    while (a <= s.size()) {
-      std::size_t b = s.find('\n', a);
-      if (b == std::string::npos) b = s.size();
-      v.push_back(s.substr(a, b - a));
-      a = b + 1;
-    }
-    return v;
-  };
-  const auto A = lines(ours), B = lines(theirs);
-  std::string section;
-  for (std::size_t i = 0; i < std::max(A.size(), B.size()); ++i) {
-    const std::string a = i < A.size() ? A[i] : "(nothing)", b = i < B.size() ? B[i] : "(nothing)";
-    if (a == b) {
-      if (!a.empty() && a.back() == ':') section = a.substr(0, a.size() - 1);
-      continue;
-    }
-    return (section.empty() ? std::string() : "in " + section + ": ") + "the scene has '" + a + "', the checkpoint '" + b + "'";
-  }
-  return "";
-}
-
 std::vector<std::string> split_lines(const std::string& s) {
   std::vector<std::string> v;
   std::size_t a = 0;
@@ -111,6 +83,23 @@ std::vector<std::string> split_lines(const std::string& s) {
     a = b + 1;
   }
   return v;
+}
+
+// "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
+// checkpoint": the first line where two state texts differ, with the
+// section it belongs to.
+std::string first_difference(const std::string& ours, const std::string& theirs) {
+  const auto A = split_lines(ours), B = split_lines(theirs);
+  std::string section;
+  for (std::size_t i = 0; i < std::max(A.size(), B.size()); ++i) {
+    const std::string a = i < A.size() ? A[i] : "(nothing)", b = i < B.size() ? B[i] : "(nothing)";
+    if (a == b) {
+      if (!a.empty() && a.back() == ':') section = a.substr(0, a.size() - 1);
+      continue;
+    }
+    return (section.empty() ? std::string() : "in " + section + ": ") + "the scene has '" + a + "', the checkpoint '" + b + "'";
+  }
+  return "";
 }
 
 bool is_subsequence(const std::vector<std::string>& small, const std::vector<std::string>& big) {
@@ -129,8 +118,8 @@ bool is_subsequence(const std::vector<std::string>& small, const std::vector<std
 // when the two differ otherwise.
 std::optional<std::vector<std::string>> legacy_match(const std::string& ours, const std::string& ours_given,
                                                      const std::string& theirs) {
-  const auto A = split_lines(ours), G = split_lines(ours_given), T = split_lines(theirs);
-  if (!is_subsequence(T, A) || !is_subsequence(G, T)) return std::nullopt;
+  const auto A = split_lines(ours), T = split_lines(theirs);
+  if (!is_subsequence(split_lines(ours_given), T)) return std::nullopt;
   std::vector<std::string> missing;
   std::size_t j = 0;
   for (const auto& line : A) {
@@ -139,6 +128,7 @@ std::optional<std::vector<std::string>> legacy_match(const std::string& ours, co
     else
       missing.push_back(line);
   }
+  if (j != T.size()) return std::nullopt;  // the checkpoint has a line the scene lacks
   return missing;
 }
 

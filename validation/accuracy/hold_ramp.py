@@ -18,11 +18,9 @@ hold. Writes validation/accuracy/hold_ramp.json and hold_ramp.png.
 """
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 
@@ -34,13 +32,6 @@ import gouge_h5  # noqa: E402
 TOLERANCE = 0.02
 N_TC = 10
 HOLD_TC = 50
-
-
-def contact_time(path, kn):
-    """t_c = pi sqrt(m / kn), m the mean gouge-grain mass (density-scaled)."""
-    snap = gouge_h5.snapshot(path, 0)
-    gouge = np.array([snap["groups"][g] == "gouge" for g in snap["group"]])
-    return math.pi * math.sqrt(float(np.mean(snap["mass"][gouge])) / kn)
 
 
 def main():
@@ -64,12 +55,11 @@ def main():
         for R in ramps:
             out = os.path.join(a.out, f"seed{seed}_ramp{R:g}.h5")
             if tc is None:
-                tc = contact_time(os.path.join(a.slide, f"seed{seed}_v0.1_b0.h5"), a.kn)
+                tc = gouge_h5.contact_time(os.path.join(a.slide, f"seed{seed}_v0.1_b0.h5"), a.kn)
             hold = HOLD_TC * tc
             prog = (f"[{{velocity: 0 m/s, duration: {hold!r} s}}]" if R == 0 else
                     f"[{{velocity: 0 m/s, duration: {R * tc!r} s, ramp: {R * tc!r} s}}, "
                     f"{{velocity: 0 m/s, duration: {hold!r} s}}]")
-            t0 = time.time()
             if not os.path.exists(out):
                 subprocess.run([a.gouge, "run", os.path.join(ROOT, "scenes", "morgan2002", "shear.yaml"), "-q",
                                 "-o", out, "--from", ck,
@@ -78,7 +68,7 @@ def main():
                                 "--set", f"engines.wall.program={prog}",
                                 "--set", "output.every=2", "--set", "output.snapshot_every=0"],
                                check=True, cwd=ROOT)
-            wall = time.time() - t0
+            wall = float(gouge_h5.attrs(out).get("wall_seconds", float("nan")))  # the run's own
             s = gouge_h5.series(out)
             t = (s["time"] - s["time"][0]) / tc
             mu = s["friction"]

@@ -14,9 +14,7 @@ Writes validation/accuracy/hold.json and hold_relaxation.png.
   /usr/bin/python3 validation/accuracy/hold_test.py [--cases base,I_3.6e14,...]
 """
 import argparse
-import csv
 import json
-import math
 import os
 import subprocess
 import sys
@@ -40,9 +38,7 @@ def main():
     ap.add_argument("--cases", default="I_3.6e17,I_3.6e16,base,I_3.6e14,I_3.6e13,I_3.6e12,damping0,damping0.2,kappa1e4")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.study, "index.csv")) as f:
-        index = {r["case"]: r for r in csv.DictReader(f)}
-    params = [k for k in next(iter(index.values())) if "." in k]
+    index, params = gouge_h5.sweep_index(a.study)
     rows = []
     for case in a.cases.split(","):
         r = index.get(case)
@@ -64,10 +60,7 @@ def main():
         for s in sets:
             cmd += ["--set", s]
         subprocess.run(cmd, check=True)
-        snap = gouge_h5.snapshot(out, 0)
-        gouge = np.array([snap["groups"][g] == "gouge" for g in snap["group"]])
-        m = float(np.mean(snap["mass"][gouge]))
-        tc = math.pi * math.sqrt(m / kn)
+        tc = gouge_h5.contact_time(out, kn)
         s = gouge_h5.series(out)
         t = s["time"] - s["time"][0]
         mu = s["friction"]

@@ -16,13 +16,10 @@ Writes validation/accuracy/reload.json and reload.png.
   /usr/bin/python3 validation/accuracy/reload_test.py
 """
 import argparse
-import csv
 import json
-import math
 import os
 import subprocess
 import sys
-import time
 
 import numpy as np
 
@@ -42,27 +39,18 @@ def main():
     ap.add_argument("--cases", default="I_3.6e16,base,I_3.6e14,I_3.6e13,I_3.6e12")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.study, "index.csv")) as f:
-        index = {r["case"]: r for r in csv.DictReader(f)}
-    params = [k for k in next(iter(index.values())) if "." in k]
+    index, params = gouge_h5.sweep_index(a.study)
     rows, curves = [], []
     for case in a.cases.split(","):
         r = index.get(case)
         if not r or r["status"] != "finished":
             print(f"skipping {case}: not finished in {a.study}")
             continue
-        src = os.path.join(a.study, case + ".h5")
-        snap = gouge_h5.snapshot(src, 0)
-        gouge = np.array([snap["groups"][g] == "gouge" for g in snap["group"]])
-        import h5py
-        with h5py.File(src, "r") as f:
-            kn = float(f["derived"].attrs["kn"])
-        tc = math.pi * math.sqrt(float(np.mean(snap["mass"][gouge])) / kn)
+        tc = gouge_h5.contact_time(os.path.join(a.study, case + ".h5"))
         ramp, hold = RAMP_TC * tc, HOLD_TC * tc
         prog = (f"[{{velocity: 0 m/s, duration: {ramp!r} s, ramp: {ramp!r} s}}, {{velocity: 0 m/s, duration: {hold!r} s}}, "
                 f"{{velocity: 0.1 um/s, strain: {RELOAD_STRAIN}, ramp: {ramp!r} s}}]")
         out = os.path.join(a.out, case + ".h5")
-        t0 = time.time()
         if not os.path.exists(out):
             cmd = [a.gouge, "run", os.path.join(ROOT, "scenes", "shear_basic.yaml"), "-q", "-o", out,
                    "--from", os.path.join(a.study, case + ".ckpt.h5"), "--set", f"engines.wall.program={prog}",
@@ -71,7 +59,7 @@ def main():
                 if r[k]:
                     cmd += ["--set", f"{k}={r[k]}"]
             subprocess.run(cmd, check=True)
-        wall = time.time() - t0
+        wall = float(gouge_h5.attrs(out).get("wall_seconds", float("nan")))  # the run's own
         s = gouge_h5.series(out)
         seg = s["wall.segment"].astype(int)
         seg[0] = 0

@@ -67,3 +67,26 @@ def mean_se(values):
     if len(v) < 2:
         return (float(v[0]) if len(v) else float("nan")), float("nan")
     return float(v.mean()), float(v.std(ddof=1) / np.sqrt(len(v)))
+
+
+def contact_time(path, kn=None):
+    """The contact response time t_c = pi sqrt(m / kn) of a run: m the mean
+    gouge-grain mass of its first snapshot (after density scaling), kn the
+    run's (/derived) unless given."""
+    import math
+    snap = snapshot(path, 0)
+    gouge = np.array([snap["groups"][g] == "gouge" for g in snap["group"]])
+    if kn is None:
+        with h5py.File(path, "r") as f:
+            kn = float(f["derived"].attrs["kn"])
+    return math.pi * math.sqrt(float(np.mean(snap["mass"][gouge])) / kn)
+
+
+def sweep_index(study):
+    """A sweep's index.csv as {case: row} and the parameter columns (the
+    key.path ones)."""
+    import csv
+    import os
+    with open(os.path.join(study, "index.csv")) as f:
+        index = {r["case"]: r for r in csv.DictReader(f)}
+    return index, [k for k in next(iter(index.values())) if "." in k]

@@ -336,13 +336,11 @@ def plots(a, runs, table):
     from matplotlib.patches import Circle
     # Panels about as tall as wide (the layer is ~9.5 mm by the period), the
     # sidebars sharing the panel's height axis.
-    first0 = displacement_field(a.out, panels[0][0])[0] if gouge_h5.finished(
-        os.path.join(a.out, "slide", panels[0][0] + ".h5")) else None
     aspect = 1.0
-    if first0 is not None:
-        import h5py
-        with h5py.File(os.path.join(a.out, "slide", panels[0][0] + ".h5"), "r") as f:
-            aspect = (np.ptp(first0["y"]) + 4e-4) / float(f["parameters/scene/domain"].attrs["period_x"])
+    first_slide = os.path.join(a.out, "slide", panels[0][0] + ".h5")
+    if gouge_h5.finished(first_slide):
+        snap0 = gouge_h5.snapshot(first_slide, 0)
+        aspect = (np.ptp(snap0["y"]) + 4e-4) / snap0["period_x"]
     fig = plt.figure(figsize=(15, 0.8 + 3.0 * aspect))
     gs = fig.add_gridspec(1, 8, width_ratios=[3, 0.7] * 4, wspace=0.08)
     for k, (name, which, title) in enumerate(panels):

@@ -60,7 +60,7 @@ contacts all rise with log velocity (Fig. 4): velocity strengthening.
   30–150 %, {VOL_SLOW} → {VOL_FAST} % (control {VOL_C} %, no trend).
 - **Stick-slip.** Stress drops larger than 0.05 in µf over 30–150 %:
   with healing {DR_FAST}, {DR_MID} and {DR_SLOW} at 0.1, 0.01 and 0.001 µm/s;
-  the control {DRC_FAST}–{DRC_SLOW} at every velocity. Healing adds stress
+  the control {DRC_MIN}–{DRC_MAX} at every velocity. Healing adds stress
   drops as the velocity falls ({DR_SLOW} ± {DR_SLOW_SE} against {DRC_SLOW} ±
   {DRC_SLOW_SE} at 0.001 µm/s). They are not the paper's regular cycles: the
   loading strain before a drop is {LD_SLOW} of the drop's own strain at 0.001
@@ -266,7 +266,8 @@ def main():
                                     f"{100 * g('v0.1_b0.01', 'volume_strain_change'):.2f}")
     v["VOL_C"] = "/".join(f"{100 * g(f'v{x}_b0', 'volume_strain_change'):.2f}" for x in ("0.001", "0.01", "0.1"))
     dc = [g(f"v{x}_b0", "drops") for x in ("0.1", "0.01", "0.001")]
-    v["DRC_FAST"], v["DRC_SLOW"] = f"{min(dc):.0f}", f"{max(dc):.0f}"
+    v["DRC_MIN"], v["DRC_MAX"] = f"{min(dc):.0f}", f"{max(dc):.0f}"
+    v["DRC_SLOW"] = f"{g('v0.001_b0', 'drops'):.0f}"
     v["DR_SLOW_SE"], v["DRC_SLOW_SE"] = f"{g('v0.001_b0.01', 'drops_se'):.0f}", f"{g('v0.001_b0', 'drops_se'):.0f}"
     v["LD_SLOW"], v["LD_FAST"] = f"{g('v0.001_b0.01', 'load_to_drop_ratio'):.2f}", f"{g('v0.1_b0.01', 'load_to_drop_ratio'):.2f}"
     v["PK_H"], v["PK_H_SE"] = f3(s.get("fig3_peak_mu_f_healing")), f3(s.get("fig3_peak_mu_f_healing_se"))
