@@ -70,7 +70,9 @@ def step_measures(before, leg, direction):
     return {"mu_before": mu_b, "direct": direct, "evolution": evolution, "slip_strain": float(gc),
             "slip_diameters": float(gc * H_OVER_D), "fit_amplitude": float(coef[1]),
             "sliding_direct": float((np.max if direction == "up" else np.min)(leg["sliding_fraction"][wd]) - sl_b),
-            "sliding_evolution": float(np.mean(leg["sliding_fraction"][wl]) - sl_b)}
+            "sliding_evolution": float(np.mean(leg["sliding_fraction"][wl]) - sl_b),
+            "mu_late": float(np.mean(mu[wl])), "sliding_late": float(np.mean(leg["sliding_fraction"][wl])),
+            "wall_seconds": float(leg.get("_wall_seconds", np.nan))}
 
 
 def main():
@@ -95,6 +97,8 @@ def main():
                     continue
                 slide, down, up = gouge_h5.series(ps), gouge_h5.series(pd), gouge_h5.series(pu)
                 wall += sum(float(gouge_h5.attrs(p).get("wall_seconds", 0)) for p in (pd, pu))
+                down["_wall_seconds"] = gouge_h5.attrs(pd).get("wall_seconds", np.nan)
+                up["_wall_seconds"] = gouge_h5.attrs(pu).get("wall_seconds", np.nan)
                 res[(kind, seed, b, "down")] = step_measures(slide, down, "down")
                 res[(kind, seed, b, "up")] = step_measures(down, up, "up")
                 cont = os.path.join(a.out, "continue", f"seed{seed}_v0.1_b{b}.h5")
@@ -125,6 +129,8 @@ def main():
         "fig7_fixed_inertia_slip_length_strain_down": fi_down.get("slip_strain"),
         "fig7_fixed_inertia_slip_length_strain_down_se": fi_down.get("slip_strain_se"),
         "fig7_table": table,
+        # Every branch on its own (accuracy.md §4.4 quotes packing 1's).
+        "fig7_branches": {f"{k[0]}_seed{k[1]}_b{k[2]}_{k[3]}": r for k, r in res.items()},
     })
     # The steady-state rate dependence at a fixed density (what the paper's
     # runs had): the evolution of the two x100 steps, per e-fold of velocity,

@@ -9,14 +9,10 @@ part of the report comes from here; rerun it after the analyses.
 """
 import json
 import os
-import sys
-
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "validation", "lib"))
-import gouge_h5  # noqa: E402
 
 DOC = os.path.join(ROOT, "docs", "reproduction.md")
 BEGIN, END = "<!-- fig2_7:begin -->", "<!-- fig2_7:end -->"
@@ -219,14 +215,6 @@ def f4(x, sign=True):
     return f"{x:+.4f}" if sign else f"{x:.4f}"
 
 
-def late(path, key, strain=0.04):
-    if not gouge_h5.finished(path):
-        return float("nan")
-    s = gouge_h5.series(path)
-    w = s["shear_strain"] >= s["shear_strain"][-1] - strain
-    return float(np.mean(s[key][w]))
-
-
 def main():
     s = load(os.path.join(HERE, "summary.json"))
     slow = load(os.path.join(HERE, "holds_slow", "summary.json"))
@@ -273,11 +261,12 @@ def main():
     v["PK_H"], v["PK_H_SE"] = f3(s.get("fig3_peak_mu_f_healing")), f3(s.get("fig3_peak_mu_f_healing_se"))
     v["PK_C"], v["PK_C_SE"] = f3(s.get("fig3_peak_mu_f_control")), f3(s.get("fig3_peak_mu_f_control_se"))
     v["LOC_C"], v["LOC_H"] = f"{g('v0.001_b0', 'localization'):.2f}", f"{g('v0.001_b0.01', 'localization'):.2f}"
-    down = os.path.join(ROOT, "out", "morgan2002", "steps_down")
-    v["FD_SL_H"] = f"{100 * late(os.path.join(down, 'fixed_density_seed1_b0.01.h5'), 'sliding_fraction'):.1f}"
-    v["FD_SL_C"] = f"{100 * late(os.path.join(down, 'fixed_density_seed1_b0.h5'), 'sliding_fraction'):.1f}"
-    v["FD_MU_H"] = f3(late(os.path.join(down, "fixed_density_seed1_b0.01.h5"), "friction"))
-    v["FD_MU_C"] = f3(late(os.path.join(down, "fixed_density_seed1_b0.h5"), "friction"))
+    br = s.get("fig7_branches", {})
+    bget = lambda key, f: br.get(key, {}).get(f, float("nan"))  # noqa: E731
+    v["FD_SL_H"] = f"{100 * bget('fixed_density_seed1_b0.01_down', 'sliding_late'):.1f}"
+    v["FD_SL_C"] = f"{100 * bget('fixed_density_seed1_b0_down', 'sliding_late'):.1f}"
+    v["FD_MU_H"] = f3(bget("fixed_density_seed1_b0.01_down", "mu_late"))
+    v["FD_MU_C"] = f3(bget("fixed_density_seed1_b0_down", "mu_late"))
     v["FD_DMU_H"], v["FD_DMU_C"] = f4(s.get("fig4_dmu_dlnv_healing")), f4(s.get("fig4_dmu_dlnv_fixed_density_control"))
     # Holds.
     d = s.get("fig6_detail", {})
@@ -362,8 +351,9 @@ def main():
                     ", ".join(f"{k} {rt[k] / 3600:.2f} h" for k in sorted(rt)) +
                     f"; {sum(rt.values()) / 3600:.1f} h in all. Figure 1 ran alone (two cases on two cores); the "
                     "Figure 2-7 cases ran with up to seven sharing the two cores, so their times overstate the "
-                    "cost by up to about 3x. Uncontended, a 138 % slide takes about 300 s, a hold 15-60 s, the "
-                    "fixed-mass 6 % leg about 1400 s: the full set is about 3.5-4 h on two cores, over the 3 h "
+                    "cost by up to about 3x. Uncontended, a 138 % slide takes about 300 s (288 s measured with two "
+                    "cases on two cores), a hold 15-60 s, the fixed-mass 6 % leg an estimated 1400 s (2840 s measured "
+                    "while shared): the full set is about 3.5-4 h on two cores, over the 3 h "
                     "the issue asks for (Figure 1 alone is 77 min).")
     text = TEMPLATE.format(**v)
     doc = open(DOC).read()
