@@ -19,7 +19,7 @@ Per step, with µ_before the mean over the 2 % strain before the step:
   slip length gamma_c from fitting µ_before + evolution + A exp(-(g - g0)/gamma_c)
              to the leg (least squares over gamma_c), also in mean grain
              diameters (gamma_c h / d)
-Errors over packings (fixed inertia, 3) or, with one packing, the fit's.
+Errors: standard errors over packings (NaN with one packing).
 
   /usr/bin/python3 validation/morgan2002/analyze_fig7.py [--out DIR] [--summary PATH] [--seeds 1,2,3]
 
@@ -120,10 +120,10 @@ def main():
     fd_up, fd_down = table.get("fixed_density_b0.01_up", {}), table.get("fixed_density_b0.01_down", {})
     summary.update({
         # The paper's steps are at a fixed mass: the fixed-density steps.
-        "fig7_slip_length_strain_up": fd_up.get("slip_strain"),
-        "fig7_slip_length_strain_down": fd_down.get("slip_strain"),
-        "fig7_direct_up": fd_up.get("direct"), "fig7_direct_down": fd_down.get("direct"),
-        "fig7_evolution_up": fd_up.get("evolution"), "fig7_evolution_down": fd_down.get("evolution"),
+        **{f"fig7_{name}_{d}{se}": row.get(key + se)
+           for d, row in (("up", fd_up), ("down", fd_down)) for se in ("", "_se")
+           for name, key in (("slip_length_strain", "slip_strain"), ("slip_length_diameters", "slip_diameters"),
+                             ("direct", "direct"), ("evolution", "evolution"))},
         "fig7_fixed_inertia_slip_length_strain_up": fi_up.get("slip_strain"),
         "fig7_fixed_inertia_slip_length_strain_up_se": fi_up.get("slip_strain_se"),
         "fig7_fixed_inertia_slip_length_strain_down": fi_down.get("slip_strain"),
@@ -139,6 +139,7 @@ def main():
         up_, dn = table.get(f"fixed_density_b{b}_up"), table.get(f"fixed_density_b{b}_down")
         if up_ and dn:
             summary[key] = (up_["evolution"] - dn["evolution"]) / (2 * np.log(100))
+            summary[key + "_se"] = float(np.hypot(up_["evolution_se"], dn["evolution_se"]) / (2 * np.log(100)))
             summary[key + "_branches"] = up_["branches"]
     for b, key in (("0.01", "fig7_dmu_dlnv_fixed_inertia_steps"), ("0", "fig7_dmu_dlnv_fixed_inertia_steps_control")):
         up_, dn = table.get(f"fixed_inertia_b{b}_up"), table.get(f"fixed_inertia_b{b}_down")
@@ -152,7 +153,7 @@ def main():
         json.dump(summary, f, indent=1, sort_keys=True)
     with open(os.path.join(DEST, "fig7_table.md"), "w") as f:
         f.write("Velocity steps at 138 % (down) and 148 % (up) strain; µf changes relative to the mean over the 2 % "
-                "before the step; ± SE over packings (fixed density: one packing, no SE).\n\n")
+                "before the step; ± SE over packings (nan: one packing).\n\n")
         f.write("| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) | "
                 "sliding: direct | sliding: evolution |\n|---|---|---|---|---|---|---|---|---|---|\n")
         for key, r in table.items():

@@ -43,10 +43,10 @@ RAMP = 830
 HOLDS = (0, 1, 3, 10, 30, 100, 300, 1000, 3000, 10000)
 RELOAD_STRAIN = 0.05
 STEP_STRAIN = 0.10
-# At fixed density the slow leg costs 100x per unit strain (I 1e-5: 22500 s
-# per unit strain on one core): one packing, 6 % strain per leg (the
-# paper's evolution takes 6-8 %).
-FIXED_DENSITY_SEEDS = (1,)
+# At fixed density the slow leg costs 100x per unit strain (I 1e-5: ~47
+# min per 6 % leg on one core): 6 % strain per leg (the paper's evolution
+# takes 6-8 %). Packing 1 was run first (session 5), packings 2 and 3 after.
+FIXED_DENSITY_SEEDS = (1, 2, 3)
 FIXED_DENSITY_STEP_STRAIN = 0.06
 
 
@@ -102,24 +102,25 @@ def hold_program(hold, velocity="0.1", reload_strain=None):
 
 def slow_holds():
     """Holds at a quasi-static inertial number: from the ends of the
-    fixed-density step-down legs (packing 1, 6 % strain at 0.001 um/s with
-    the 0.1 um/s density, I ~ 1e-5), reloaded at 0.001 um/s. The wall's
-    velocity is 100x lower, so even a sudden stop would radiate only ~0.007
-    in mu_f; the ramps are kept for uniformity."""
-    out = header("Holds at I ~ 1e-5: from the fixed-density step-down states (fig7_down.yaml), packing 1",
+    fixed-density step-down legs (6 % strain at 0.001 um/s with the 0.1 um/s
+    density, I ~ 1e-5), reloaded at 0.001 um/s. The wall's velocity is 100x
+    lower, so even a sudden stop would radiate only ~0.007 in mu_f; the
+    ramps are kept for uniformity."""
+    out = header("Holds at I ~ 1e-5: from the fixed-density step-down states (fig7_down.yaml)",
                  ["Ramp down over 830 s, hold 0-10000 s, ramp up over 830 s to 0.001 um/s, slide 0.4 % strain.",
                   "healing0.01 / frozen0.01 (clock stopped at the branch) from the b 0.01 state, control from the",
-                  "b 0 state. ~100-130 s per case. Written by make_branch_sweeps.py.",
+                  "b 0 state. ~130-380 s per case. Written by make_branch_sweeps.py.",
                   "",
                   "  build/bin/gouge sweep validation/morgan2002/fig5_holds_slow.yaml -j 2"])
     out += sweep_head("holds_slow") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
-    for family, b, extra in (("healing0.01", "0.01", ""), ("control", "0", ""),
-                             ("frozen0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12")):
-        for hold in (0, 100, 1000, 10000, 10, 300, 3000):  # the last three added after the first four
-            name = f"{family}_seed1_hold{hold}"
-            out += (f"  - {{name: {name}, set: {{{packing(1)}, engines.contact_healing.b: {b}{extra}, "
-                    f"engines.wall.program: {hold_program(hold, '0.001', 0.004)}}}, "
-                    f"args: [--from, {OUT}/steps_down/fixed_density_seed1_b{b}.ckpt.h5]}}\n")
+    for family, b, extra in (("healing0.01", "0.01", ""), ("frozen0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12"),
+                             ("control", "0", "")):
+        for seed in FIXED_DENSITY_SEEDS:
+            for hold in (0, 100, 1000, 10000, 10, 300, 3000):  # the last three added after the first four
+                name = f"{family}_seed{seed}_hold{hold}"
+                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
+                        f"engines.wall.program: {hold_program(hold, '0.001', 0.004)}}}, "
+                        f"args: [--from, {OUT}/steps_down/fixed_density_seed{seed}_b{b}.ckpt.h5]}}\n")
     write("fig5_holds_slow.yaml", out)
 
 
@@ -156,8 +157,8 @@ def steps_sweeps():
     # slows down, the inertial number with it (I 1e-3 -> 1e-5).
     down = header("Figure 7, steps down (x1/100) from the 138 % states of the 0.1 um/s slides",
                   [f"fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),",
-                   f"{STEP_STRAIN:g} strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain: one",
-                   f"packing, {FIXED_DENSITY_STEP_STRAIN:g} strain). Each with healing (b 0.01) and without (the b 0 slide).",
+                   f"{STEP_STRAIN:g} strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain:",
+                   f"{FIXED_DENSITY_STEP_STRAIN:g} strain, ~47 min per leg). Each with healing (b 0.01) and without (the b 0 slide).",
                    "Written by make_branch_sweeps.py. fig7_up.yaml steps back up from these.",
                    "",
                    "  build/bin/gouge sweep validation/morgan2002/fig7_down.yaml -j 2"])
@@ -169,23 +170,25 @@ def steps_sweeps():
                  "  build/bin/gouge sweep validation/morgan2002/fig7_up.yaml -j 2"])
     down += sweep_head("steps_down") + "cases:\n"
     up += sweep_head("steps_up") + "cases:\n"
-    for kind, seeds in (("fixed_inertia", SEEDS), ("fixed_density", FIXED_DENSITY_SEEDS)):
-        for seed in seeds:
-            for b in ("0.01", "0"):
-                name = f"{kind}_seed{seed}_b{b}"
-                if kind == "fixed_inertia":
-                    d_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
-                    d_extra = ", engines.contact_healing.clock_factor: 100"
-                    u_extra = ", engines.contact_healing.clock_factor: 1"
-                    u_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
-                else:
-                    d_prog = f"[{{velocity: 0.001 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
-                    u_prog = f"[{{velocity: 0.1 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
-                    d_extra = u_extra = ""
-                down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}, "
-                         f"engines.wall.program: {d_prog}}}, args: [--from, {SLIDE}/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
-                up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}, "
-                       f"engines.wall.program: {u_prog}}}, args: [--from, {OUT}/steps_down/{name}.ckpt.h5]}}\n")
+    # Fixed density: every packing's healing leg before the controls (the
+    # -j 2 sweep then runs the healing legs, the most expensive cases, first).
+    order = [("fixed_inertia", seed, b) for seed in SEEDS for b in ("0.01", "0")]
+    order += [("fixed_density", seed, b) for b in ("0.01", "0") for seed in FIXED_DENSITY_SEEDS]
+    for kind, seed, b in order:
+        name = f"{kind}_seed{seed}_b{b}"
+        if kind == "fixed_inertia":
+            d_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
+            d_extra = ", engines.contact_healing.clock_factor: 100"
+            u_extra = ", engines.contact_healing.clock_factor: 1"
+            u_prog = f"[{{velocity: 0.1 um/s, strain: {STEP_STRAIN}}}]"
+        else:
+            d_prog = f"[{{velocity: 0.001 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
+            u_prog = f"[{{velocity: 0.1 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
+            d_extra = u_extra = ""
+        down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}, "
+                 f"engines.wall.program: {d_prog}}}, args: [--from, {SLIDE}/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
+        up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}, "
+               f"engines.wall.program: {u_prog}}}, args: [--from, {OUT}/steps_down/{name}.ckpt.h5]}}\n")
     write("fig7_down.yaml", down)
     write("fig7_up.yaml", up)
 
