@@ -75,6 +75,12 @@ foreach(part basic resume mpi slurm errors)
   set_tests_properties(sweep_${part} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 endforeach()
 
+# The hostile-input corpus (issue P8): each case's exit code and message, and
+# no earlier output or input changed (tests/hostile/cases.py).
+add_test(NAME hostile_corpus
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py" "$<TARGET_FILE:gouge>")
+set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 300)
+
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
 add_test(NAME study_selftest
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/study_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")

@@ -114,15 +114,25 @@ SourceLoc loc_of(const YAML::Mark& m, const std::string& origin) {
   return l;
 }
 
-ConfigNode convert(const YAML::Node& y, const std::string& origin) {
+// yaml-cpp shares an aliased node instead of copying it, but the conversion
+// below copies: ten aliases of ten aliases, nine levels deep, are a few lines
+// that expand to 1e9 nodes. The budget bounds the expanded size (a scene is
+// thousands of nodes; large particle lists belong in a packing file).
+constexpr std::size_t kMaxYamlNodes = 2'000'000;
+
+ConfigNode convert(const YAML::Node& y, const std::string& origin, std::size_t& budget) {
   SourceLoc loc = loc_of(y.Mark(), origin);
+  if (budget == 0)
+    throw InputError(loc, "", "the YAML expands to more than " + std::to_string(kMaxYamlNodes) +
+                                  " nodes (aliases of aliases?); put large particle lists in a packing file (type: text_file)");
+  --budget;
   switch (y.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null: return ConfigNode::null(loc);
     case YAML::NodeType::Scalar: return ConfigNode::scalar(y.Scalar(), loc);
     case YAML::NodeType::Sequence: {
       ConfigNode n = ConfigNode::sequence(loc);
-      for (const auto& c : y) n.push_back(convert(c, origin));
+      for (const auto& c : y) n.push_back(convert(c, origin, budget));
       return n;
     }
     case YAML::NodeType::Map: {
@@ -135,7 +145,7 @@ ConfigNode convert(const YAML::Node& y, const std::string& origin) {
           throw InputError(kl, key, "key appears twice in the same mapping (first at line " +
                                         std::to_string(n.find_entry(key)->key_loc.line) + ")");
         }
-        n.set(key, kl, convert(kv.second, origin));
+        n.set(key, kl, convert(kv.second, origin, budget));
       }
       return n;
     }
@@ -166,7 +176,13 @@ void load_recursive(const std::string& path, const SourceLoc& from, std::vector<
   std::string text = read_file(path, from);
   src.files.emplace_back(path, text);
   ConfigNode here = parse_yaml(text, path);
-  if (here.is_null()) here = ConfigNode::map(SourceLoc{path, 1, 1});
+  if (here.is_null()) {
+    // An empty included file adds nothing; an empty scene is a mistake (a
+    // wrong file, or one truncated by a failed copy) better named as such.
+    if (stack.size() == 1)
+      throw InputError(SourceLoc{path, 1, 1}, "", "the scene file is empty (no keys; a scene needs at least particles and engines)");
+    here = ConfigNode::map(SourceLoc{path, 1, 1});
+  }
   if (!here.is_map()) throw InputError(here.loc(), "", "a scene file must be a mapping of keys to values");
 
   ConfigNode merged = ConfigNode::map(here.loc());
@@ -221,7 +237,8 @@ ConfigNode parse_yaml(const std::string& text, const std::string& origin) {
   } catch (const YAML::Exception& e) {
     throw InputError(loc_of(e.mark, origin), "", "YAML syntax error: " + e.msg);
   }
-  return convert(y, origin);
+  std::size_t budget = kMaxYamlNodes;
+  return convert(y, origin, budget);
 }
 
 SceneSource load_scene_file(const std::string& path) {

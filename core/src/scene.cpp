@@ -102,6 +102,13 @@ std::int32_t Scene::group_id(const std::string& name) const {
 }
 std::int32_t Scene::add_group(const std::string& name) {
   if (std::int32_t g = group_id(name); g >= 0) return g;
+  // Group names are single tokens: packing files write them as the fourth
+  // column and HDF5 stores them as strings, so an empty name or one with a
+  // space would not read back as the same group.
+  if (name.empty()) throw Error("a group name must not be empty");
+  for (unsigned char ch : name)
+    if (ch <= ' ' || ch == 0x7f)
+      throw Error("group name '" + name + "' contains a space or a control character; use one word, e.g. 'gouge'");
   group_names.push_back(name);
   return static_cast<std::int32_t>(group_names.size() - 1);
 }

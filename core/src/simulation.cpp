@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -176,6 +178,54 @@ class InlineParticles final : public Generator {
   double unit_ = 1.0;
   std::vector<std::array<double, 3>> xyr_;
 };
+
+// Two particles with the same centre have no contact normal: the contact
+// law divides by their distance, and the run would fail on its first step
+// with a non-finite force ("the timestep is probably too large"), which
+// points the wrong way. They are almost always an input mistake (a line
+// pasted twice, a packing concatenated with itself), so refuse them here,
+// naming both. Sorting by x makes it O(N log N).
+struct GeneratedRows {
+  std::size_t first = 0, count = 0;
+  const GeneratorSlot* slot = nullptr;
+};
+
+void refuse_coincident_centres(const Scene& s, const std::vector<GeneratedRows>& made) {
+  const auto& P = s.particles;
+  const double* x = P.col(s.p.x).data();
+  const double* y = P.col(s.p.y).data();
+  const double* r = P.col(s.p.radius).data();
+  const std::size_t n = P.size();
+  if (n < 2) return;
+  constexpr double kTol = 1e-9;  // of the smaller radius
+  double rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, r[i]);
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b] || (x[a] == x[b] && a < b); });
+  auto source = [&](std::size_t row) -> const GeneratedRows& {
+    for (const auto& g : made)
+      if (row >= g.first && row < g.first + g.count) return g;
+    return made.back();
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t i = order[a];
+    for (std::size_t b = a + 1; b < n && x[order[b]] - x[i] <= kTol * rmax; ++b) {
+      const std::size_t j = order[b];
+      if (!(std::hypot(x[j] - x[i], y[j] - y[i]) <= kTol * std::min(r[i], r[j]))) continue;
+      const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+      const GeneratedRows &g_lo = source(lo), &g_hi = source(hi);
+      const std::string first = g_lo.slot == g_hi.slot ? "its particle " + std::to_string(lo - g_lo.first + 1)
+                                                        : "particle " + std::to_string(lo - g_lo.first + 1) + " of generator '" +
+                                                              g_lo.slot->label + "' (" + g_lo.slot->loc.str() + ")";
+      char at[96];
+      std::snprintf(at, sizeof at, "(%.9g, %.9g) m", x[hi], y[hi]);
+      throw InputError(g_hi.slot->loc, g_hi.slot->label,
+                       "particle " + std::to_string(hi - g_hi.first + 1) + " has the same centre " + at + " as " + first +
+                           ": two particles cannot share a centre (their contact has no normal)");
+    }
+  }
+}
 
 }  // namespace
 
@@ -390,7 +440,9 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   const std::vector<std::string> reserved = {"type", "label"};
   generators = build_list<Generator, GeneratorSlot>(core.raw("particles"), "particles", ComponentKind::Generator,
                                                     reserved, plugins, scene);
+  std::vector<GeneratedRows> made;
   for (auto& g : generators) {
+    const std::size_t before = scene.particles.size();
     try {
       g.object->generate(scene);
     } catch (const InputError&) {
@@ -398,7 +450,9 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     } catch (const Error& e) {
       throw InputError(g.loc, g.label, "generator '" + g.label + "': " + e.what());
     }
+    made.push_back({before, scene.particles.size() - before, &g});
   }
+  refuse_coincident_centres(scene, made);
   scene.assign_uids();
 
   // Engines: built, order-checked, then set up.

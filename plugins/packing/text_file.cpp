@@ -1,4 +1,6 @@
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -7,6 +9,23 @@
 #include "packing.hpp"
 
 namespace gouge::packing {
+
+namespace {
+// A token for an error message, control characters (a NUL, say) shown as \xNN.
+std::string printable(const std::string& token) {
+  std::string out;
+  for (unsigned char c : token) {
+    if (c >= ' ' && c != 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char buf[5];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    }
+  }
+  return out;
+}
+}  // namespace
 
 const ParamList& TextFile::params() {
   static const ParamList p = [] {
@@ -45,6 +64,10 @@ TextFile::TextFile(const Params& p, Scene&) : p_(p), mat_(p) {
     throw p.error("blocked_groups", "expected a mapping {group: letters}");
   }
   const std::string& path = p.str("file");
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw p.error("file", "'" + path + "' is " + (std::filesystem::is_directory(path, ec) ? "a directory" : "not a regular file") +
+                              ", not a packing file");
   std::ifstream in(path);
   if (!in) throw p.error("file", "cannot open packing file '" + path + "'");
   const bool yade = p.str("format") == "yade";
@@ -58,8 +81,11 @@ TextFile::TextFile(const Params& p, Scene&) : p_(p), mat_(p) {
     auto num = [&](std::size_t i) {
       char* end = nullptr;
       double v = std::strtod(cols[i].c_str(), &end);
-      if (*end || !std::isfinite(v))
-        throw InputError(SourceLoc{path, lineno, 0}, "", "column " + std::to_string(i + 1) + " ('" + cols[i] + "') is not a number");
+      // The whole token: strtod stops at an embedded NUL as at the end.
+      if (end != cols[i].c_str() + cols[i].size() || !std::isfinite(v)) {
+        throw InputError(SourceLoc{path, lineno, 0}, "", "column " + std::to_string(i + 1) + " ('" + printable(cols[i]) +
+                                                             "') is not a number");
+      }
       return v * unit;
     };
     Row r;
