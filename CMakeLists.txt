@@ -41,6 +41,14 @@ endif()
 # results are the same IEEE values, only errno is no longer set.
 add_compile_options(-fno-math-errno)
 
+# Sanitizers (issue P8; scripts/sanitize.sh): e.g. -DGOUGE_SANITIZE=address,undefined.
+# Every error halts (no recovery), so a test that trips one fails.
+set(GOUGE_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(GOUGE_SANITIZE)
+  add_compile_options(-fsanitize=${GOUGE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${GOUGE_SANITIZE})
+endif()
+
 include(cmake/GougePlugin.cmake)
 
 add_subdirectory(core)

@@ -77,8 +77,12 @@ endforeach()
 
 # The hostile-input corpus (issue P8): each case's exit code and message, and
 # no earlier output or input changed (tests/hostile/cases.py).
+set(_corpus_flags "")
+if(GOUGE_SANITIZE MATCHES "address")
+  set(_corpus_flags --sanitized)
+endif()
 add_test(NAME hostile_corpus
-         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py" "$<TARGET_FILE:gouge>")
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py" "$<TARGET_FILE:gouge>" ${_corpus_flags})
 set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 300)
 
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.

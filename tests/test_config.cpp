@@ -409,12 +409,21 @@ TEST(LoadScene, SceneMustBeAMapping) {
   EXPECT_EQ(e.loc().line, 1);
 }
 
-TEST(LoadScene, EmptyFileIsAnEmptyScene) {
+// An empty scene is refused as such (a wrong or truncated file); an empty
+// included file adds nothing.
+TEST(LoadScene, EmptySceneIsRefusedAnEmptyIncludeAddsNothing) {
   TempDir dir;
   std::string scene = dir.write("scene.yaml", "# nothing yet\n");
+  InputError e = input_error_of([&] { load_scene_file(scene); });
+  EXPECT_TRUE(contains(e.message(), "the scene file is empty")) << e.what();
+  EXPECT_EQ(e.loc().line, 1);
+
+  dir.write("empty.yaml", "# nothing yet\n");
+  scene = dir.write("scene.yaml", "include: empty.yaml\ntitle: t\n");
   ConfigNode r = load_scene_file(scene).root;
-  EXPECT_TRUE(r.is_map());
-  EXPECT_TRUE(r.entries().empty());
+  ASSERT_TRUE(r.is_map());
+  ASSERT_EQ(r.entries().size(), 1u);
+  EXPECT_EQ(r.entries()[0].key, "title");
 }
 
 TEST(LoadScene, IncludeMustBeFileNames) {

@@ -12,7 +12,9 @@ prior.ckpt.h5) and the inputs; the case passes when
   /usr/bin/python3 tests/hostile/run_corpus.py GOUGE [--case NAME] [-v]
 
 Each child runs with a 2 GB address-space limit and a timeout, so an input
-that exhausts memory or hangs fails its case instead of the machine.
+that exhausts memory or hangs fails its case instead of the machine. Under
+AddressSanitizer (--sanitized), which reserves terabytes of address space,
+the limit is ASan's own resident-memory limit instead.
 """
 import argparse
 import hashlib
@@ -42,8 +44,12 @@ def digest(root):
     return out
 
 
+SANITIZED = False
+
+
 def limit():
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+    if not SANITIZED:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
 
 
@@ -116,7 +122,13 @@ def main():
     ap.add_argument("gouge")
     ap.add_argument("--case", action="append", help="run only this case (repeatable)")
     ap.add_argument("-v", "--verbose", action="store_true", help="print every case's first lines of output")
+    ap.add_argument("--sanitized", action="store_true", help="GOUGE is an AddressSanitizer build")
     a = ap.parse_args()
+    global SANITIZED
+    SANITIZED = a.sanitized
+    if SANITIZED:
+        opts = os.environ.get("ASAN_OPTIONS", "")
+        os.environ["ASAN_OPTIONS"] = (opts + ":" if opts else "") + f"hard_rss_limit_mb={MEMORY_LIMIT >> 20}"
     gouge = os.path.abspath(a.gouge)
     names = [c.name for c in corpus.CASES]
     dup = {n for n in names if names.count(n) > 1}
