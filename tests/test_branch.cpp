@@ -228,7 +228,9 @@ TEST(Branch, ADamagedCheckpointIsRefusedNamingTheDamage) {
                           {"particles/group", false, 85, "group index 85"},
                           {"particles/x", true, std::nan(""), "x = nan"},
                           {"particles/mass", true, -1.0, "must be finite and positive"},
-                          {"contacts/id1", false, -3, "out of range or the same"}};
+                          {"contacts/id1", false, -3, "joins particle -3"},
+                          // id2 < 0 names a flat wall, -(index + 1): this layer has none.
+                          {"contacts/id2", false, -3, "flat wall 2, with 2081 particles and 0 flat walls"}};
   int k = 0;
   for (const auto& c : cases) {
     const std::string bad = r.dir.file("bad" + std::to_string(k++) + ".ckpt.h5");

@@ -164,15 +164,20 @@ void validate_state(const Scene& s, const SourceLoc& where) {
                          "particle uid " + std::to_string(uid[i]) + " has " + name + " = " + std::to_string(v[i]) +
                              (positive ? " (must be finite and positive)" : " (not finite)"));
   }
+  // id1 is a particle row; id2 a particle row, or a flat wall as
+  // -(wall index + 1) (scene.hpp).
   const auto& a = s.contacts.col(s.c.id1);
   const auto& b = s.contacts.col(s.c.id2);
+  const std::int64_t walls = static_cast<std::int64_t>(s.flat_walls.size());
   for (std::size_t k = 0; k < s.contacts.size(); ++k) {
-    const bool bad = a[k] < 0 || b[k] < 0 || static_cast<std::size_t>(a[k]) >= n || static_cast<std::size_t>(b[k]) >= n ||
-                     a[k] == b[k];
-    if (bad)
-      throw InputError(where, "contacts/id1",
-                       "contact row " + std::to_string(k) + " joins particles " + std::to_string(a[k]) + " and " +
-                           std::to_string(b[k]) + " of " + std::to_string(n) + " (out of range or the same)");
+    const bool bad_a = a[k] < 0 || static_cast<std::size_t>(a[k]) >= n;
+    const bool bad_b = b[k] >= 0 ? static_cast<std::size_t>(b[k]) >= n || a[k] == b[k] : -static_cast<std::int64_t>(b[k]) > walls;
+    if (bad_a || bad_b)
+      throw InputError(where, bad_a ? "contacts/id1" : "contacts/id2",
+                       "contact row " + std::to_string(k) + " joins particle " + std::to_string(a[k]) + " and " +
+                           (b[k] >= 0 ? "particle " + std::to_string(b[k]) : "flat wall " + std::to_string(-b[k] - 1)) +
+                           ", with " + std::to_string(n) + " particles and " + std::to_string(walls) +
+                           " flat walls (out of range, or a particle with itself)");
   }
 }
 
