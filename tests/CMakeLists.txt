@@ -85,6 +85,12 @@ add_test(NAME hostile_corpus
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py" "$<TARGET_FILE:gouge>" ${_corpus_flags})
 set_tests_properties(hostile_corpus PROPERTIES TIMEOUT 300)
 
+# Restart exactness and determinism over 1-4 threads, on the real runner,
+# for every state a run carries (tests/restart/restart_matrix.py).
+add_test(NAME restart_matrix
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/restart/restart_matrix.py" "$<TARGET_FILE:gouge>")
+set_tests_properties(restart_matrix PROPERTIES TIMEOUT 900)
+
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
 add_test(NAME study_selftest
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/study_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")

@@ -7,7 +7,11 @@ src=$1 build=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
-cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/plugin" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+# The same C++ compiler as gouge's: the loader refuses a plugin of another
+# compiler ABI (a clang-built sanitizer tree, say).
+cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
+cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/plugin" -DCMAKE_PREFIX_PATH="$work/prefix" \
+      ${cxx:+-DCMAKE_CXX_COMPILER="$cxx"} >/dev/null
 cmake --build "$work/plugin" >/dev/null
 test -f "$work/plugin/gouge_anchor_spring.so"
 cd "$work"

@@ -17,7 +17,15 @@ class ConfigNode {
  public:
   enum class Kind { Null, Scalar, Sequence, Map };
 
-  ConfigNode() = default;
+  // Declared here, defaulted below where Entry is complete: clang (14) with
+  // C++20's constexpr std::vector instantiates a vector's destructor at an
+  // in-class default, and Entry holds a ConfigNode.
+  ConfigNode();
+  ~ConfigNode();
+  ConfigNode(const ConfigNode&);
+  ConfigNode(ConfigNode&&) noexcept;
+  ConfigNode& operator=(const ConfigNode&);
+  ConfigNode& operator=(ConfigNode&&) noexcept;
   static ConfigNode scalar(std::string text, SourceLoc loc);
   static ConfigNode null(SourceLoc loc);
   static ConfigNode sequence(SourceLoc loc);
@@ -66,6 +74,13 @@ struct ConfigNode::Entry {
   SourceLoc key_loc;
   ConfigNode value;
 };
+
+inline ConfigNode::ConfigNode() = default;
+inline ConfigNode::~ConfigNode() = default;
+inline ConfigNode::ConfigNode(const ConfigNode&) = default;
+inline ConfigNode::ConfigNode(ConfigNode&&) noexcept = default;
+inline ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+inline ConfigNode& ConfigNode::operator=(ConfigNode&&) noexcept = default;
 
 // Parses YAML text; `origin` names it in errors (a file path, "--set ...").
 ConfigNode parse_yaml(const std::string& text, const std::string& origin);

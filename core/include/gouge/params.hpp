@@ -87,6 +87,16 @@ using Param = ParamDecl;
 // when a component is built, never in a per-particle or per-contact loop.
 class Params {
  public:
+  // Declared here, defaulted after the class: Value holds a vector of
+  // Params, and clang (14) with C++20's constexpr std::vector instantiates
+  // its destructor while Params is still incomplete.
+  Params();
+  ~Params();
+  Params(const Params&);
+  Params(Params&&) noexcept;
+  Params& operator=(const Params&);
+  Params& operator=(Params&&) noexcept;
+
   struct Value {
     const ParamDecl* decl = nullptr;
     bool present = false;    // false only for an absent optional parameter
@@ -147,6 +157,13 @@ class Params {
   std::string context_;
   std::string label_;
 };
+
+inline Params::Params() = default;
+inline Params::~Params() = default;
+inline Params::Params(const Params&) = default;
+inline Params::Params(Params&&) noexcept = default;
+inline Params& Params::operator=(const Params&) = default;
+inline Params& Params::operator=(Params&&) noexcept = default;
 
 // Parses a mapping against declarations. Unknown keys are errors with a
 // "did you mean" suggestion; wrong types, units and bounds say what was
