@@ -175,7 +175,7 @@ void validate_state(const Scene& s, const SourceLoc& where) {
     if (bad_a || bad_b)
       throw InputError(where, bad_a ? "contacts/id1" : "contacts/id2",
                        "contact row " + std::to_string(k) + " joins particle " + std::to_string(a[k]) + " and " +
-                           (b[k] >= 0 ? "particle " + std::to_string(b[k]) : "flat wall " + std::to_string(-b[k] - 1)) +
+                           (b[k] >= 0 ? "particle " + std::to_string(b[k]) : "flat wall " + std::to_string(-static_cast<std::int64_t>(b[k]) - 1)) +
                            ", with " + std::to_string(n) + " particles and " + std::to_string(walls) +
                            " flat walls (out of range, or a particle with itself)");
   }
@@ -299,6 +299,15 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     sim.scene.step = h5::read_attr_int(f, "step");
     sim.scene.time = h5::read_attr_double(f, "time");
     sim.scene.dt = h5::read_attr_double(f, "dt");
+    // The clocks: a step count that cannot be counted on (it is a 64-bit
+    // integer incremented every step), a time or a timestep that is not a
+    // finite number.
+    constexpr std::int64_t kMaxStep = std::int64_t{1} << 53;
+    if (sim.scene.step < 0 || sim.scene.step > kMaxStep)
+      throw InputError(where, "step", "step " + std::to_string(sim.scene.step) + " is outside 0.." + std::to_string(kMaxStep));
+    if (!std::isfinite(sim.scene.time)) throw InputError(where, "time", "the time is not a finite number");
+    if (!(std::isfinite(sim.scene.dt) && sim.scene.dt > 0))
+      throw InputError(where, "dt", "the timestep is not a finite positive number");
     // A branch goes on after the run it starts from ended: its own engines
     // decide when it stops.
     sim.scene.stop_request = branch ? std::string() : h5::read_attr_string(f, "stop_request");
@@ -308,6 +317,9 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     for (std::size_t w = 0; w < sim.scene.flat_walls.size(); ++w) {
       FlatWall& fw = sim.scene.flat_walls[w];
       const double* wv = walls.data() + 6 * w;
+      for (int c = 0; c < 6; ++c)
+        if (!std::isfinite(wv[c])) throw InputError(where, "flat_walls", "flat wall " + std::to_string(w) + " has a non-finite value");
+      if (!(std::hypot(wv[2], wv[3]) > 0)) throw InputError(where, "flat_walls", "flat wall " + std::to_string(w) + " has a zero normal");
       fw.point[0] = wv[0];
       fw.point[1] = wv[1];
       fw.normal[0] = wv[2];
@@ -336,13 +348,24 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
         e.calls = h5::read_attr_int(g, "calls");
         e.seconds = h5::read_attr_double(g, "seconds");
       }
-      e.engine->load_state(st);
+      // A plugin reads its own state: whatever it throws on a damaged one
+      // (an Error, or std::out_of_range from a too-short array) is this
+      // checkpoint's fault, named as such.
+      try {
+        e.engine->load_state(st);
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& ex) {
+        throw InputError(where, "engines/" + e.label, std::string("damaged engine state: ") + ex.what());
+      }
     }
     if (branch)
       for (auto& e : sim.engines) e.engine->branch(sim.scene);
     CheckpointInfo info;
     info.samples = h5::read_attr_int(f, "output_samples");
     info.snapshots = h5::read_attr_int(f, "output_snapshots");
+    if (info.samples < 0 || info.snapshots < 0)
+      throw InputError(where, "output_samples", "negative counts of output rows or snapshots");
     return info;
   } catch (const InputError&) {
     throw;

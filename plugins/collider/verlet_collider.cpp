@@ -145,6 +145,10 @@ void VerletCollider::load_state(const StateStore& st) {
   ref_walls_ = st.real("ref_walls");
   built_ = st.ints("built").at(0) != 0;
   rebuilds_ = st.has("rebuilds") ? st.ints("rebuilds").at(0) : 0;
+  // needs_rebuild() reads ref_x and ref_y side by side, ref_walls in pairs.
+  if (ref_x_.size() != ref_y_.size() || ref_walls_.size() % 2 != 0)
+    throw Error("verlet_collider: reference positions of inconsistent lengths (ref_x " + std::to_string(ref_x_.size()) +
+                ", ref_y " + std::to_string(ref_y_.size()) + ", ref_walls " + std::to_string(ref_walls_.size()) + ")");
 }
 
 }  // namespace gouge::collider
