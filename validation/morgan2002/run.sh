@@ -29,9 +29,9 @@ if [ $quick = 0 ]; then
   for analysis in analyze_fig1 analyze_fig3 analyze_fig5 analyze_fig7; do
     /usr/bin/python3 "validation/morgan2002/$analysis.py"
   done
-  # Holds at I ~ 1e-5 (packing 1), reloaded at 0.001 um/s.
+  # Holds at I ~ 1e-5 (three packings), reloaded at 0.001 um/s.
   mkdir -p validation/morgan2002/holds_slow
-  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1 \
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1,2,3 \
     --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json \
     --label "Holds at I ~ 1e-5 from the fixed-density steps down (144 % strain), reloaded at 0.001 µm/s"
   # The reset: never variant (packing 1) against the same b 0 controls,

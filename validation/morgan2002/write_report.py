@@ -73,29 +73,35 @@ contacts all rise with log velocity (Fig. 4): velocity strengthening.
   carries ([damping_frame.md](../validation/morgan2002/damping_frame.md)),
   causes it is not tested here.
 
-**At a fixed grain mass the healing is visible.** The Figure 7 step down
-keeps the 0.1 µm/s density while the wall goes to 0.001 µm/s, so the
-inertial number falls to 1e-5 (packing 1, 6 % strain). There, with
-healing, the sliding fraction falls to {FD_SL_H} % (control {FD_SL_C} %) and
-µf climbs to {FD_MU_H} over the last 4 % (control {FD_MU_C}): the paper's
-"≈ 0.7 with healing against 0.6". At I ≈ 1e-3 the grains' agitation keeps
-contacts slipping and resetting their age; at I ≈ 1e-5 they stay stuck
-long enough to heal. So the choice of inertial number decides whether
-healing matters, and the fixed-inertia technique (which makes the slow
-runs affordable) hides it. This is one packing over 6 % strain; a slide at
+**At a fixed grain mass the healing locks the contacts; µf rises within
+its scatter.** The Figure 7 step down keeps the 0.1 µm/s density while the
+wall goes to 0.001 µm/s, so the inertial number falls to 1e-5 ({FD_N}
+packings, 6 % strain each). There, with healing, the sliding fraction over
+the last 4 % falls to {FD_SL_H} % on every packing (control {FD_SL_C} %), and
+µf is {FD_MU_H} (control {FD_MU_C}; mean ± SE over packings). The sliding
+fraction is the robust signal: at I ≈ 1e-3 the grains' agitation keeps
+contacts slipping and resetting their age, at I ≈ 1e-5 they stay stuck
+long enough to heal. The rise of µf, {FD_MU_DIFF}, is about one standard
+error: packing 1 alone gave 0.684 against 0.575 (the paper's "≈ 0.7
+against 0.6"), packings 2 and 3 gave {FD_MU_23}. So the choice of
+inertial number decides whether the contacts heal, and the fixed-inertia
+technique (which makes the slow runs affordable) hides it; whether the
+layer's friction follows needs longer slides than 6 %. A slide at
 I = 1e-5 to 150 % would take about 9 h per case here.
 
 **Velocity strengthening at a fixed mass.** From the two fixed-mass steps
-(packing 1): dµf/d ln V = {FD_DMU_H} with healing (velocity weakening:
-µf is higher at 0.001 µm/s) and {FD_DMU_C} without
-(`fig4_dmu_dlnv_healing`, `fig4_dmu_dlnv_fixed_density_control`). The
+({FD_N} packings): dµf/d ln V = {FD_DMU_H} with healing and {FD_DMU_C}
+without (± SE over packings; `fig4_dmu_dlnv_healing`,
+`fig4_dmu_dlnv_fixed_density_control`). Packing 1 alone had given −0.0185
+with healing (velocity weakening); over three packings the healing slope
+is indistinguishable from zero. The
 accuracy study's density family (no healing, one packing,
 [accuracy.md](accuracy.md) §3) gives the inertial part of a fixed-mass
 series: µf rises from 0.566 at I = 3e-5 to 0.593 at 1e-3 and 0.624 at
 1e-2, about +0.008 per e-fold of I, hence of V. **The paper's velocity
-strengthening is not reproduced with healing**: here healing weakens with
-velocity at a fixed mass, and the only strengthening is the inertial one
-of a density-scaled layer.
+strengthening is not reproduced with healing**: at a fixed mass healing
+adds no measurable rate dependence, and the only strengthening is the
+inertial one of a density-scaled layer.
 
 ## Figures 5–6: slide-hold-slide
 
@@ -126,16 +132,21 @@ branch, so the difference is what aging during the hold adds).
   is not above its controls (healing minus b = 0: {SEP_C} SE; paired against
   the stopped clock: {PAIRED} ± {PAIRED_SE}). The issue's test (healing β
   above its control by ≥ 3 SE) fails.
-- **At I ≈ 1e-5 a healing signal appears.** Holds from the ends of the fixed-mass steps down
-  (packing 1, reloaded at 0.001 µm/s, `fig5_holds_slow.yaml`,
+- **At I ≈ 1e-5 the holds are static, and healing still does not raise the
+  reload peak beyond its controls.** Holds from the ends of the fixed-mass
+  steps down ({SLOW_PACKINGS} packings, seven holds 0–10⁴ s, reloaded at
+  0.001 µm/s, `fig5_holds_slow.yaml`,
   [holds_slow/fig5_table.md](../validation/morgan2002/holds_slow/fig5_table.md)):
-  the holds are static (largest change in 10 t_c {SLOW_STATIC}), and the reload
-  peak with healing grows with hold time, β = {SLOW_BETA_H} ± {SLOW_BETA_H_SE} per
-  decade (pooled fit over {SLOW_N} holds of one packing), against {SLOW_BETA_C}
-  for the control and {SLOW_BETA_F} with the clock stopped. That is the
-  paper's Figure 6 in kind, but short of the issue's test: one packing,
-  about 2.6 regression standard errors above zero, and a reload at
-  0.001 µm/s rather than the paper's 0.1 µm/s.
+  the largest change of µf in the first 10 t_c is {SLOW_STATIC}. β per decade
+  (mean ± SE over packings): {SLOW_BETA_H} ± {SLOW_BETA_H_SE} with healing,
+  {SLOW_BETA_C} ± {SLOW_BETA_C_SE} for the control, {SLOW_BETA_F} ±
+  {SLOW_BETA_F_SE} with the clock stopped; healing against the control
+  {SLOW_SEP_C} SE, paired against the stopped clock {SLOW_PAIRED} ±
+  {SLOW_PAIRED_SE}. Packing 1 alone had shown β = +0.0066 ± 0.0025 (2.6
+  regression SE); the other two packings do not repeat it. The reload peak
+  with healing is large at every hold, zero included ({SLOW_PEAK0} at hold 0):
+  the locked, healed contacts must break on reloading whatever the hold.
+  **The issue's test fails at I ≈ 1e-5 too.**
 
 ## Figure 7: velocity steps
 
@@ -156,15 +167,16 @@ and without; constant-velocity control: the continuation at 0.1 µm/s.
   without a step. The fixed-inertia steps without healing are exact no-ops
   (the clock factor does nothing at b = 0) and measure that bias: {FIC_DIR_DOWN}
   (down) and {FIC_DIR_UP} (up), ± SE over packings.
-- **Fixed mass** (packing 1, 6 % per leg): direct effects {FD_DIR_DOWN} on the
+- **Fixed mass** ({FD_N} packings, 6 % per leg): direct effects {FD_DIR_DOWN} on the
   step down and {FD_DIR_UP} on the step up with healing, {FDC_DIR_DOWN} and
   {FDC_DIR_UP} without, beyond that floor on the step down: the paper's signs,
   but present without healing, i.e. the inertial ρ c dV of a density-scaled
-  layer (accuracy.md §4.1). The evolution with healing is opposite to the
-  paper's: µf ends higher after the step down ({FD_EV_DOWN}) and lower after
-  the step up ({FD_EV_UP}), velocity weakening; without healing {FDC_EV_DOWN}
-  and {FDC_EV_UP}. Fitted slip lengths {FD_SL_DOWN} (down: longer than the 6 %
-  leg, not converged) and {FD_SL_UP} strain (up).
+  layer (accuracy.md §4.1). The evolution with healing is {FD_EV_DOWN} after
+  the step down and {FD_EV_UP} after the step up; without healing {FDC_EV_DOWN}
+  and {FDC_EV_UP}: none is resolved beyond its scatter over packings (packing
+  1 alone had suggested velocity weakening, +0.053 and −0.117). Fitted slip
+  lengths {FD_SL_DOWN} (down) and {FD_SL_UP} strain (up); several fits end at the
+  grid's bound (0.3) or below 0.01, so the slip length is not determined.
 - **Fixed inertia** (three packings: the healing clock ×100 at 0.1 µm/s,
   then ×1, 10 % per leg): with healing the evolution is {FI_EV_DOWN} (down)
   and {FI_EV_UP} (up), against {FIC_EV_DOWN} and {FIC_EV_UP} for the no-op
@@ -172,8 +184,8 @@ and without; constant-velocity control: the continuation at 0.1 µm/s.
   {FI_SL_UP} strain.
 - So direct and evolution effects are measured in both steps with fitted
   slip lengths and their errors, but at a fixed mass the direct effect is
-  inertia and the evolution has the sign of velocity weakening, and at a
-  fixed inertial number there is no measurable effect: **the paper's
+  inertia and the evolution is within its scatter, and at a fixed inertial
+  number there is no measurable effect: **the paper's
   rate-and-state-like response (a direct increase decaying to a higher level
   on the step up) is not reproduced.**
 
@@ -263,11 +275,21 @@ def main():
     v["LOC_C"], v["LOC_H"] = f"{g('v0.001_b0', 'localization'):.2f}", f"{g('v0.001_b0.01', 'localization'):.2f}"
     br = s.get("fig7_branches", {})
     bget = lambda key, f: br.get(key, {}).get(f, float("nan"))  # noqa: E731
-    v["FD_SL_H"] = f"{100 * bget('fixed_density_seed1_b0.01_down', 'sliding_late'):.1f}"
-    v["FD_SL_C"] = f"{100 * bget('fixed_density_seed1_b0_down', 'sliding_late'):.1f}"
-    v["FD_MU_H"] = f3(bget("fixed_density_seed1_b0.01_down", "mu_late"))
-    v["FD_MU_C"] = f3(bget("fixed_density_seed1_b0_down", "mu_late"))
-    v["FD_DMU_H"], v["FD_DMU_C"] = f4(s.get("fig4_dmu_dlnv_healing")), f4(s.get("fig4_dmu_dlnv_fixed_density_control"))
+    t7 = s.get("fig7_table", {})
+    fdh, fdc = t7.get("fixed_density_b0.01_down", {}), t7.get("fixed_density_b0_down", {})
+    nan = float("nan")
+    v["FD_N"] = str(fdh.get("branches", 0))
+    v["FD_SL_H"] = f"{100 * fdh.get('sliding_late', nan):.1f} ± {100 * fdh.get('sliding_late_se', nan):.1f}"
+    v["FD_SL_C"] = f"{100 * fdc.get('sliding_late', nan):.1f} ± {100 * fdc.get('sliding_late_se', nan):.1f}"
+    v["FD_MU_H"] = f"{f3(fdh.get('mu_late'))} ± {f3(fdh.get('mu_late_se'))}"
+    v["FD_MU_C"] = f"{f3(fdc.get('mu_late'))} ± {f3(fdc.get('mu_late_se'))}"
+    v["FD_MU_DIFF"] = f"{f3(fdh.get('mu_late', nan) - fdc.get('mu_late', nan), True)} ± " \
+                      f"{f3(float(np.hypot(fdh.get('mu_late_se', nan), fdc.get('mu_late_se', nan))))}"
+    v["FD_MU_23"] = " and ".join(f3(bget(f"fixed_density_seed{k}_b0.01_down", "mu_late")) + " against " +
+                                 f3(bget(f"fixed_density_seed{k}_b0_down", "mu_late")) for k in (2, 3))
+    v["FD_DMU_H"] = f"{f4(s.get('fig4_dmu_dlnv_healing'))} ± {f4(s.get('fig4_dmu_dlnv_healing_se'), False)}"
+    v["FD_DMU_C"] = f"{f4(s.get('fig4_dmu_dlnv_fixed_density_control'))} ± " \
+                    f"{f4(s.get('fig4_dmu_dlnv_fixed_density_control_se'), False)}"
     # Holds.
     d = s.get("fig6_detail", {})
     beta_rows = []
@@ -291,14 +313,22 @@ def main():
                 tab5[parts[1]] = parts[6]
     v["REL_H10000"], v["REL_C10000"] = tab5.get("healing0.01", "n/a"), tab5.get("control", "n/a")
     sd = slow.get("fig6_detail", {})
-    v["SLOW_BETA_H"] = f4(sd.get("healing0.01", {}).get("peak", {}).get("beta_pooled"))
-    v["SLOW_BETA_H_SE"] = f4(sd.get("healing0.01", {}).get("peak", {}).get("beta_pooled_se"), False)
-    v["SLOW_N"] = str(sd.get("healing0.01", {}).get("peak", {}).get("points", 0))
-    v["SLOW_BETA_C"] = f4(sd.get("control", {}).get("peak", {}).get("beta_pooled"))
-    v["SLOW_BETA_F"] = f4(sd.get("frozen0.01", {}).get("peak", {}).get("beta_pooled"))
+    for tag, fam in (("H", "healing0.01"), ("C", "control"), ("F", "frozen0.01")):
+        pk = sd.get(fam, {}).get("peak", {})
+        v[f"SLOW_BETA_{tag}"], v[f"SLOW_BETA_{tag}_SE"] = f4(pk.get("beta")), f4(pk.get("beta_se"), False)
+    v["SLOW_PACKINGS"] = str(sd.get("healing0.01", {}).get("peak", {}).get("packings", 0))
+    v["SLOW_SEP_C"] = f"{sd.get('healing0.01_vs_control', {}).get('separation_in_se', nan):.1f}"
+    spf = sd.get("healing0.01_vs_frozen0.01", {})
+    v["SLOW_PAIRED"], v["SLOW_PAIRED_SE"] = f4(spf.get("paired_beta")), f4(spf.get("paired_beta_se"), False)
+    v["SLOW_PEAK0"] = "n/a"
+    path5s = os.path.join(HERE, "holds_slow", "fig5_table.md")
+    if os.path.exists(path5s):
+        for line in open(path5s):
+            parts = [p.strip() for p in line.split("|")]
+            if len(parts) > 7 and parts[1] == "healing0.01" and parts[2] == "0":
+                v["SLOW_PEAK0"] = parts[7]
     v["SLOW_STATIC"] = f"≤ {max(sd.get(f, {}).get('max_change_10_t_c', float('nan')) for f in ('healing0.01', 'control', 'frozen0.01')):.3f}" if sd else "n/a"
     # Steps.
-    t7 = s.get("fig7_table", {})
     srows = ["| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) |",
              "|---|---|---|---|---|---|---|---|"]
     for key, r in t7.items():
