@@ -30,7 +30,7 @@ import study  # noqa: E402
 
 FAMILIES = {  # the reference first; the derived number that labels the cases
     "dt_safety": (["dt0.1", "dt0.2", "base", "dt0.8"], "dt/dt_crit"),
-    "inertial_number": (["I_3.6e12", "I_3.6e13", "I_3.6e14", "base", "I_3.6e16", "I_3.6e17"], "inertial_number"),
+    "inertial_number": (["I_3.6e11", "I_3.6e12", "I_3.6e13", "I_3.6e14", "base", "I_3.6e16", "I_3.6e17"], "inertial_number"),
     "stiffness_number": (["kappa1e5", "kappa1e4", "base", "kappa1e3"], "stiffness_number"),
     "damping": (["damping0", "base", "damping0.1", "damping0.2"], "damping"),
 }
@@ -53,15 +53,23 @@ def main():
                          "/usr/bin/python3 validation/accuracy/analyze_layer.py")
     with open(os.path.join(HERE, "layer.json"), "w") as f:
         json.dump(result, f, indent=1)
-    lines = ["| family | case | setting | wall s | mu_f | err | sliding | err | dilatancy 10-30 % | err | mu_f curve RMS |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["Each point: the mean over its realizations (n: the case and its round-off realizations <case>_r1, _r2) "
+             "± their standard deviation; err: |point - reference| ± its standard error.", "",
+             "| family | case | setting | n | wall s | mu_f | err | sliding | err | dilatancy 10-30 % | err | mu_f curve RMS |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def pm(r, k, digits):
+        sc, se = r[k + "_scatter"], r[k + "_error_se"]
+        v = f"{r[k]:.{digits}f}" + (f" ± {sc:.{digits}f}" if sc == sc else "")
+        e = f"{r[k + '_error']:.{digits}f}" + (f" ± {se:.{digits}f}" if se == se else "")
+        return v, e
+
     for fam, F in result["families"].items():
         for r in F["rows"]:
             ref = " (reference)" if r["case"] == F["reference"] else ""
-            lines.append(f"| {fam} | {r['case']}{ref} | {F['label']} = {r[F['label']]:.3g} | {r['wall_s']:.0f} | "
-                         f"{r['friction']:.3f} | {r['friction_error']:.3f} | {r['sliding_fraction']:.3f} | "
-                         f"{r['sliding_fraction_error']:.3f} | {r['volume_strain']:.4f} | {r['volume_strain_error']:.4f} | "
-                         f"{r['curve_rms_error']:.3f} |")
+            (mu, emu), (sl, esl), (vo, evo) = pm(r, "friction", 3), pm(r, "sliding_fraction", 3), pm(r, "volume_strain", 4)
+            lines.append(f"| {fam} | {r['case']}{ref} | {F['label']} = {r[F['label']]:.3g} | {r['realizations']} | "
+                         f"{r['wall_s']:.0f} | {mu} | {emu} | {sl} | {esl} | {vo} | {evo} | {r['curve_rms_error']:.3f} |")
     noise = result["realization_scatter_std"]
     lines += ["", "Realization scatter, std over " + ", ".join(result["realizations"]) + ": " +
               ", ".join(f"{k} {v:.4f}" for k, v in noise.items())]

@@ -69,20 +69,42 @@ def analyze(out_dir, families, realizations, window, means, changes, reference_f
                                                     for c in real[1:]])))
     result = {"window": list(window), "realizations": real, "realization_scatter_std": noise,
               "reference": reference_file or "first case of each family", "families": {}}
+
+    # A point's round-off realizations are the cases named <case>_r1, _r2, ...
+    # (the base's are `realizations`): a point is their mean, with their
+    # scatter, so a reader can tell a systematic error from noise point by point.
+    def group(c):
+        if c == (realizations[0] if realizations else None):
+            return real
+        return [c] + sorted(x for x in m if x.startswith(c + "_r") and x[len(c) + 2:].isdigit())
+
+    def point(c):
+        g = group(c)
+        p = {k: float(np.mean([m[x][k] for x in g])) for k in keys}
+        p.update({k + "_scatter": float(np.std([m[x][k] for x in g], ddof=1)) if len(g) > 1 else float("nan")
+                  for k in keys})
+        p["_n"], p["_curve"], p["_wall"] = len(g), m[c]["_curve"], float(np.mean([wall[x] for x in g]))
+        return p
+
     for fam, cases in families.items():
         present = [c for c in cases if c in m]
-        ref = ext if ext else (m[cases[0]] if cases[0] in m else None)
-        if ref is None:
+        if not present:
             continue
+        ref = ext if ext else point(present[0])  # the most converged case that has run
         rows = []
         for c in present:
-            r = {"case": c, "wall_s": wall[c]}
+            pc = point(c)
+            r = {"case": c, "wall_s": pc["_wall"], "realizations": pc["_n"]}
             for k in keys:
-                r[k] = m[c][k]
-                r[k + "_error"] = abs(m[c][k] - ref[k])
-            r["curve_rms_error"] = float(np.sqrt(np.mean((m[c]["_curve"] - ref["_curve"]) ** 2)))
+                r[k] = pc[k]
+                r[k + "_scatter"] = pc[k + "_scatter"]
+                r[k + "_error"] = abs(pc[k] - ref[k])
+                # The error's standard error: both points' scatter over their realizations.
+                r[k + "_error_se"] = float(np.hypot(pc[k + "_scatter"] / np.sqrt(pc["_n"]),
+                                                    ref.get(k + "_scatter", 0.0) / np.sqrt(ref.get("_n", 1))))
+            r["curve_rms_error"] = float(np.sqrt(np.mean((pc["_curve"] - ref["_curve"]) ** 2)))
             rows.append(r)
-        result["families"][fam] = {"reference": "file" if ext else cases[0], "rows": rows}
+        result["families"][fam] = {"reference": "file" if ext else present[0], "rows": rows}
     with open(os.path.join(out_dir, "study.json"), "w") as f:
         json.dump(result, f, indent=1)
     with open(os.path.join(out_dir, "study.csv"), "w", newline="") as f:
@@ -106,7 +128,12 @@ def plot(result, keys, path, title):
             rows = [r for r in F["rows"] if r["case"] != F["reference"]]
             if not rows:
                 continue
-            ax.loglog([r["wall_s"] for r in rows], [max(r[k + "_error"], 1e-6) for r in rows], "o-", label=fam)
+            err = [max(r[k + "_error"], 1e-6) for r in rows]
+            se = [r.get(k + "_error_se", float("nan")) for r in rows]
+            line, = ax.loglog([r["wall_s"] for r in rows], err, "o-", label=fam)
+            if any(np.isfinite(se)):  # each point's standard error from its realizations
+                ax.errorbar([r["wall_s"] for r in rows], err, yerr=[min(e, x) if np.isfinite(x) else 0 for e, x in zip(err, se)],
+                            fmt="none", ecolor=line.get_color(), elinewidth=0.8, capsize=2)
             for r in rows:
                 ax.annotate(r["case"], (r["wall_s"], max(r[k + "_error"], 1e-6)), fontsize=6)
         if k in noise:
