@@ -329,15 +329,10 @@ def main():
                 v["SLOW_PEAK0"] = parts[7]
     v["SLOW_STATIC"] = f"≤ {max(sd.get(f, {}).get('max_change_10_t_c', float('nan')) for f in ('healing0.01', 'control', 'frozen0.01')):.3f}" if sd else "n/a"
     # Steps.
-    srows = ["| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) |",
-             "|---|---|---|---|---|---|---|---|"]
-    for key, r in t7.items():
-        kind, rest = key.split("_b", 1)
-        b, dirn = rest.split("_")
-        srows.append(f"| {kind.replace('_', ' ')} | {b} | {dirn} | {r['branches']} | {r['direct']:+.3f} ± "
-                     f"{r['direct_se']:.3f} | {r['evolution']:+.3f} ± {r['evolution_se']:.3f} | "
-                     f"{r['slip_strain']:.3f} ± {r['slip_strain_se']:.3f} | {r['slip_diameters']:.1f} |")
-    v["STEPS_TABLE"] = "\n".join(srows).replace("± nan", "")
+    # The table analyze_fig7.py wrote (one formatting of the rows, not two).
+    path7 = os.path.join(HERE, "fig7_table.md")
+    srows = [line.rstrip("\n") for line in open(path7) if line.startswith("|")] if os.path.exists(path7) else []
+    v["STEPS_TABLE"] = "\n".join(srows).replace(" ± nan", "")
     q = lambda k, f: t7.get(k, {}).get(f, float("nan"))  # noqa: E731
     v["FD_DIR_DOWN"], v["FD_DIR_UP"] = f3(q("fixed_density_b0.01_down", "direct"), True), f3(q("fixed_density_b0.01_up", "direct"), True)
     v["FDC_DIR_DOWN"], v["FDC_DIR_UP"] = f3(q("fixed_density_b0_down", "direct"), True), f3(q("fixed_density_b0_up", "direct"), True)
