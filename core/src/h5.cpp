@@ -57,7 +57,6 @@ void drop_attr(hid_t obj, const std::string& name) {
 }
 }  // namespace
 
-namespace {
 // H5Fcreate(H5F_ACC_TRUNC) truncates an existing file before it tries to
 // lock it, so a second run given the first one's output would destroy that
 // file and only then fail. HDF5 holds an flock() on every file it has open
@@ -72,7 +71,6 @@ void refuse_if_in_use(const std::string& path) {
     throw Error("'" + path + "' is open in another process (a run writing it, or a reader: HDF5 holds its "
                 "lock): refusing to overwrite it; give this run another output (-o) or close the other first");
 }
-}  // namespace
 
 Id create_file(const std::string& path) {
   refuse_if_in_use(path);

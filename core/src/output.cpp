@@ -79,18 +79,14 @@ H5Output::H5Output(const std::string& path, const Simulation& sim, std::int64_t 
     flush(0.0);
     return;
   }
-  // Resume: the file must be this run's, with at least the checkpointed rows.
+  // Resume: the file must be this run's, with at least the checkpointed
+  // rows; every series is checked before any is truncated.
+  check_resumable(path, sim, keep_samples);
   file_ = h5::open_file(path, true);
   h5::Id g = h5::open_group(file_, "series");
   for (const auto& s : specs_) {
-    if (!h5::exists(g, s.name))
-      throw Error("cannot resume into '" + path + "': it has no series '" + s.name + "' (was it written by this scene?)");
     hid_t d = H5Dopen2(g, s.name.c_str(), H5P_DEFAULT);
     series_.emplace_back(d, H5Dclose);
-    std::int64_t n = h5::length(g, s.name);
-    if (n < keep_samples)
-      throw Error("cannot resume into '" + path + "': series '" + s.name + "' has " + std::to_string(n) +
-                  " rows, the checkpoint expects " + std::to_string(keep_samples));
     h5::truncate(series_.back(), static_cast<hsize_t>(keep_samples));
   }
   written_ = keep_samples;
@@ -104,6 +100,21 @@ H5Output::H5Output(const std::string& path, const Simulation& sim, std::int64_t 
   h5::attr(file_, "status", std::string("running (resumed)"));
   h5::attr(file_, "resumed_at_step", static_cast<std::int64_t>(sim.scene.step));
   flush(0.0);
+}
+
+void H5Output::check_resumable(const std::string& path, const Simulation& sim, std::int64_t keep_samples) {
+  h5::quiet();
+  h5::refuse_if_in_use(path);
+  h5::Id f = h5::open_file(path, false);
+  h5::Id g = h5::open_group(f, "series");
+  for (const auto& s : sim.series()) {
+    if (!h5::exists(g, s.name))
+      throw Error("cannot resume into '" + path + "': it has no series '" + s.name + "' (was it written by this scene?)");
+    const std::int64_t n = h5::length(g, s.name);
+    if (n < keep_samples)
+      throw Error("cannot resume into '" + path + "': series '" + s.name + "' has " + std::to_string(n) +
+                  " rows, the checkpoint expects " + std::to_string(keep_samples));
+  }
 }
 
 void H5Output::provenance(const std::string& key, const std::string& value) { h5::attr(file_, key.c_str(), value); }

@@ -96,18 +96,28 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   }
   if (!opt.from.empty()) read_checkpoint(opt.from, sim, LoadMode::Branch);  // a fresh output from that state
   const std::int64_t first_step = sim.scene.step;
-  H5Output h5out(sim.output.file, sim, keep_samples, keep_snapshots);
-  if (!opt.from.empty()) {
-    h5out.provenance("branched_from", std::filesystem::absolute(opt.from).string());
-    h5out.provenance("branched_at_step", static_cast<std::int64_t>(first_step));
-  }
-
   RunInfo info;
   info.scene_path = sim.source.path;
   info.output_path = sim.output.file;
   info.series = sim.series();
   info.resumed_samples = keep_samples;
-  for (auto& w : sim.writers) w.object->open(sim.scene, info);
+  // A refused resume must change nothing. Reopening the output truncates
+  // it to the checkpoint and marks it resumed, so when resuming, check it
+  // read-only first and let the writers (a CSV that must exist, say) refuse
+  // before it is touched. A fresh run opens the output first: its lock
+  // check keeps the writers from overwriting another run's files.
+  const bool resuming = keep_samples >= 0;
+  if (resuming) {
+    H5Output::check_resumable(sim.output.file, sim, keep_samples);
+    for (auto& w : sim.writers) w.object->open(sim.scene, info);
+  }
+  H5Output h5out(sim.output.file, sim, keep_samples, keep_snapshots);
+  if (!opt.from.empty()) {
+    h5out.provenance("branched_from", std::filesystem::absolute(opt.from).string());
+    h5out.provenance("branched_at_step", static_cast<std::int64_t>(first_step));
+  }
+  if (!resuming)
+    for (auto& w : sim.writers) w.object->open(sim.scene, info);
 
   std::size_t live = static_cast<std::size_t>(-1);
   for (std::size_t i = 0; i < info.series.size(); ++i)

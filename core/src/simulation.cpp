@@ -227,6 +227,33 @@ void refuse_coincident_centres(const Scene& s, const std::vector<GeneratedRows>&
   }
 }
 
+// A flat wall is a half-plane: a particle whose centre lies behind it (on
+// the side its normal points away from) is inside the wall, and its first
+// contact force would throw it out at the wall's full stiffness. Almost
+// always a wall placed or oriented by mistake: refuse, naming both.
+void refuse_particles_behind_walls(const Scene& s, const std::vector<GeneratedRows>& made,
+                                   const std::vector<Params>& wall_records) {
+  const auto& P = s.particles;
+  const double* x = P.col(s.p.x).data();
+  const double* y = P.col(s.p.y).data();
+  for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
+    const FlatWall& fw = s.flat_walls[w];
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double d = (x[i] - fw.point[0]) * fw.normal[0] + (y[i] - fw.point[1]) * fw.normal[1];
+      if (d >= 0) continue;
+      const GeneratedRows* g = &made.back();
+      for (const auto& m : made)
+        if (i >= m.first && i < m.first + m.count) g = &m;
+      char at[128];
+      std::snprintf(at, sizeof at, "its centre (%.9g, %.9g) m is %.6g m behind the wall", x[i], y[i], -d);
+      throw InputError(wall_records[w].where(), "flat_walls",
+                       "particle " + std::to_string(i - g->first + 1) + " of generator '" + g->slot->label + "' (" +
+                           g->slot->loc.str() + ") lies behind flat wall '" + fw.name + "': " + at +
+                           " (a wall's normal points into the domain)");
+    }
+  }
+}
+
 }  // namespace
 
 const std::vector<ComponentSpec>& builtin_components() {
@@ -453,6 +480,7 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     made.push_back({before, scene.particles.size() - before, &g});
   }
   refuse_coincident_centres(scene, made);
+  refuse_particles_behind_walls(scene, made, dom.records("flat_walls"));
   scene.assign_uids();
 
   // Engines: built, order-checked, then set up.

@@ -2,10 +2,11 @@
 where stated, accepted), with the exit code and a fragment of the message
 it must produce. run_corpus.py runs them; see its docstring for the checks.
 
-Every sandbox starts with BASE_FILES and two earlier runs of base.yaml: a
-finished one (prior.h5, prior.ckpt.h5) and one stopped at 0.02 s
-(mid.h5, mid.ckpt.h5, resumable with base.yaml). Exit codes: 0 done, 1 run
-failed, 2 bad input.
+Every sandbox starts with BASE_FILES and three earlier runs
+(TEMPLATE_RUNS): base.yaml finished (prior.h5, prior.ckpt.h5), base.yaml
+stopped at 0.02 s (mid.h5, mid.ckpt.h5, resumable with base.yaml), and
+csv.yaml stopped at 0.02 s (midcsv.h5, .ckpt.h5, .csv). Exit codes: 0 done,
+1 run failed, 2 bad input.
 """
 from dataclasses import dataclass, field
 import os
@@ -57,11 +58,20 @@ PACKED = BASE.replace("plugins: [integrator, body_force, basic_measurements]",
     density: 2650 kg/m^3""")
 PACKING = "# x y r [m] group\n0 0 0.001 gouge\n0.003 0 0.0005 gouge\n0.006 0 0.002 gouge\n"
 
-BASE_FILES = {"base.yaml": BASE, "packed.yaml": PACKED, "pack.txt": PACKING}
-# The template's runs (run_corpus.prepare_prior): base.yaml -> prior.*, and
-# base.yaml to 0.02 s -> mid.*.
+# The base scene with a CSV copy of the series (a writer with its own file).
+WITH_CSV = BASE.replace("plugins: [integrator, body_force, basic_measurements]",
+                        "plugins: [integrator, body_force, basic_measurements, csv_writer]") + \
+    "  writers:\n    - type: csv_series\n"
+
+BASE_FILES = {"base.yaml": BASE, "packed.yaml": PACKED, "pack.txt": PACKING, "csv.yaml": WITH_CSV}
+# The template's runs (run_corpus.prepare_prior), each with the file it must
+# leave: base.yaml -> prior.*; base.yaml to 0.02 s -> mid.*; csv.yaml to
+# 0.02 s -> midcsv.* (with midcsv.csv).
 MID_RUN = ["run", "base.yaml", "-q", "--set", "run.time=0.02 s", "--set", "output.checkpoint=mid.ckpt.h5",
            "-o", "mid.h5"]
+TEMPLATE_RUNS = [(["run", "base.yaml", "-q"], "prior.ckpt.h5"), (MID_RUN, "mid.ckpt.h5"),
+                 (["run", "csv.yaml", "-q", "--set", "run.time=0.02 s", "--set", "output.checkpoint=midcsv.ckpt.h5",
+                   "-o", "midcsv.h5"], "midcsv.csv")]
 
 
 @dataclass
@@ -196,6 +206,9 @@ CASES = [
         "particles"),
     run("particle_source_unknown", scene("type: inline", "type: hexagonal"), "hexagonal"),
     run("coincident_centres", scene("[3, 0, 0.5]", "[0, 0, 0.5]"), "particle 2 has the same centre (0, 0) m as its particle 1"),
+    run("particle_behind_flat_wall", scene("time:\n  dt: 1 ms", "domain:\n  flat_walls: [{name: floor, point: [0 m, 0 m], "
+        "normal: [0, 1]}]\ntime:\n  dt: 1 ms").replace("[3, 0, 0.5]", "[3, -1, 0.5]"),
+        "particle 2 of generator 'inline'"),
     run("group_name_empty", scene("group: gouge", "group: ''"), "a group name must not be empty"),
     run("group_name_with_space", scene("group: gouge", "group: fault gouge"), "contains a space"),
     # --- includes ---------------------------------------------------------
@@ -274,6 +287,10 @@ CASES = [
     resume("resume_missing_column", delete("particles/vx"), "vx"),
     resume("resume_version_from_the_future", set_attr("checkpoint_version", 999), "version"),
     resume("resume_wrong_format", set_attr("format", "lammps-restart"), "format"),
+    # A writer that refuses to resume (its CSV is gone) must leave the HDF5
+    # output as it was: not truncated, not marked aborted.
+    Case("resume_writer_file_missing", ["run", "csv.yaml", "-q", "--resume", "midcsv.ckpt.h5", "-o", "midcsv.h5"], 2,
+         "midcsv.csv", setup=lambda box: os.remove(os.path.join(box, "midcsv.csv"))),
     Case("from_missing", ["run", "base.yaml", "--from", "nowhere.ckpt.h5", "-o", "new.h5"], 2, "nowhere.ckpt.h5"),
     Case("from_changed_particles", ["run", "s.yaml", "--from", "mid.ckpt.h5", "-o", "new.h5"], 2, "particles",
          files={"s.yaml": scene("[6, 0, 2]", "[6, 0, 1.5]")}),

@@ -67,10 +67,10 @@ def write_files(root, files):
 
 
 def prepare_prior(gouge, root):
-    """The sandbox template: the base inputs, a finished run of base.yaml
-    (prior.*) and one stopped early (mid.*)."""
+    """The sandbox template: the base inputs and the runs of
+    corpus.TEMPLATE_RUNS (a finished run, runs stopped early)."""
     write_files(root, corpus.BASE_FILES)
-    for args, made in ((["run", "base.yaml", "-q"], "prior.ckpt.h5"), (corpus.MID_RUN, "mid.ckpt.h5")):
+    for args, made in corpus.TEMPLATE_RUNS:
         r = subprocess.run([gouge] + args, cwd=root, capture_output=True, text=True, timeout=60)
         if r.returncode != 0 or not os.path.exists(os.path.join(root, made)):
             sys.exit(f"run_corpus: the template run {args} failed (exit {r.returncode}):\n{r.stdout}{r.stderr}")

@@ -33,7 +33,9 @@ class Id {
 // Silences HDF5's own error stack printing; gouge reports errors itself.
 void quiet();
 
-Id create_file(const std::string& path);           // truncates
+Id create_file(const std::string& path);           // truncates (after refuse_if_in_use)
+// Throws Error if another process holds HDF5's lock on an existing file.
+void refuse_if_in_use(const std::string& path);
 Id open_file(const std::string& path, bool write);  // throws Error naming the file
 Id open_group(hid_t loc, const std::string& name);
 Id create_group(hid_t loc, const std::string& name);

@@ -28,6 +28,10 @@ class H5Output {
   H5Output(const std::string& path, const Simulation& sim, std::int64_t keep_samples = -1,
            std::int64_t keep_snapshots = -1);
   ~H5Output();
+  // What the resuming constructor requires of the file, checked read-only:
+  // not held by another process, this scene's series, at least
+  // `keep_samples` rows each. Throws Error and changes nothing.
+  static void check_resumable(const std::string& path, const Simulation& sim, std::int64_t keep_samples);
   H5Output(const H5Output&) = delete;
   H5Output& operator=(const H5Output&) = delete;
 
