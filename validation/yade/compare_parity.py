@@ -32,7 +32,12 @@ if "radius" not in G:  # two YADE runs: take the radii from the gouge export nam
     with h5py.File(sys.argv[sys.argv.index("--radii") + 1], "r") as f:
         G["radius"] = np.array([f["snapshots/0/particles/radius"][:]])
 Y, yw = load(ypath)
-steps = min(len(G["x"]), len(Y["x"]))
+# Same length or no comparison: comparing up to the shorter record would
+# pass a run that stopped early.
+if len(G["x"]) != len(Y["x"]):
+    sys.exit(f"compare_parity: {gpath} holds {len(G['x'])} states and {ypath} {len(Y['x'])}: "
+             "the two records must cover the same steps")
+steps = len(G["x"])
 r = G["radius"][0]
 worst = np.zeros(steps)
 for k in ["x", "y", "vx", "vy", "omega"]:

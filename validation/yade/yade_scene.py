@@ -64,6 +64,56 @@ with h5py.File(export, "r") as f:
     every_default = int(par["scene/output"].attrs["every"])
     groups = [text(g) for g in f["groups"][:]]
     P = {k: f["snapshots/0/particles"][k][:] for k in f["snapshots/0/particles"]}
+
+def untranslatable(by_type, P, groups, bench):
+    """What this translation cannot reproduce in YADE, one line each: the run
+    refuses rather than compare unlike scenes. (--bench only times the
+    stepping: a servo is run as a fixed-height wall there, said so.)"""
+    known = {"force_resetter", "verlet_collider", "cundall_strack", "newton", "wall_controller", "body_force"}
+    out = ["engine '%s' has no counterpart here" % t for t in sorted(by_type) if t not in known]
+    law, newton, wallc = by_type.get("cundall_strack"), by_type.get("newton", {}), by_type.get("wall_controller")
+    if law is None:
+        out.append("no cundall_strack contact law")
+    else:
+        if "kn" not in law:
+            out.append("cundall_strack.young: only a constant kn is translated")
+        if "restitution" in law:
+            out.append("cundall_strack.restitution (viscous damping): not translated")
+    rolling = float(newton.get("rolling", 1))
+    if rolling not in (0.0, 1.0):
+        out.append("newton.rolling = %g: YADE has free (1) or fixed (0) rotations only" % rolling)
+    if "rotational_damping" in newton and float(newton["rotational_damping"]) != float(newton.get("damping", 0)):
+        out.append("newton.rotational_damping differs from newton.damping: YADE damps every DOF alike")
+    if text(newton.get("damping_frame", "absolute")) != "absolute":
+        out.append("newton.damping_frame = %s: YADE's local damping is absolute" % text(newton["damping_frame"]))
+    bf = by_type.get("body_force")
+    if bf is not None:
+        if any(float(c) != 0 for c in bf.get("force", [0, 0])):
+            out.append("body_force.force: only an acceleration (gravity) is translated")
+        g = text(bf.get("group", ""))
+        if g:
+            # YADE's gravity acts on every body: equivalent only if all the
+            # others are blocked in x and y.
+            others = [i for i in range(len(P["x"])) if groups[P["group"][i]] != g and (int(P["blocked_dofs"][i]) & 3) != 3]
+            if others:
+                out.append("body_force.group = %s: YADE's gravity would also act on %d free particles outside it" % (g, len(others)))
+    if wallc is not None:
+        if text(wallc.get("normal_control", "servo")) != "force" and not bench:
+            out.append("wall_controller.normal_control = servo: only a free wall under a force (normal_control: force) is translated")
+        if float(wallc.get("wall_damping", 0)) != float(newton.get("damping", 0)):
+            out.append("wall_controller.wall_damping = %g: YADE damps the wall clump with newton.damping (%g)"
+                       % (float(wallc["wall_damping"]), float(newton.get("damping", 0))))
+        prog = wallc.get("program", [])
+        if len(prog) != 1 or float(prog[0].get("ramp", 0) or 0) > 0:
+            out.append("wall_controller.program: only one constant-velocity segment is translated (%d given)" % len(prog))
+    return out
+
+
+problems = untranslatable(by_type, P, groups, bench is not None)
+if problems:
+    sys.exit("yade_scene.py: %s cannot be run identically in YADE:\n  " % export + "\n  ".join(problems))
+if by_type.get("wall_controller") and text(by_type["wall_controller"].get("normal_control", "servo")) != "force":
+    print("yade_scene.py: note: --bench runs the servo-controlled wall at a fixed height (timing only)")
 law = by_type["cundall_strack"]
 kn = float(law["kn"])
 ks_ratio = float(law["ks_ratio"])
