@@ -190,6 +190,13 @@ struct GeneratedRows {
   const GeneratorSlot* slot = nullptr;
 };
 
+// The generator that made particle row `row`.
+const GeneratedRows& generated_by(const std::vector<GeneratedRows>& made, std::size_t row) {
+  for (const auto& g : made)
+    if (row >= g.first && row < g.first + g.count) return g;
+  return made.back();
+}
+
 void refuse_coincident_centres(const Scene& s, const std::vector<GeneratedRows>& made) {
   const auto& P = s.particles;
   const double* x = P.col(s.p.x).data();
@@ -203,18 +210,13 @@ void refuse_coincident_centres(const Scene& s, const std::vector<GeneratedRows>&
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b] || (x[a] == x[b] && a < b); });
-  auto source = [&](std::size_t row) -> const GeneratedRows& {
-    for (const auto& g : made)
-      if (row >= g.first && row < g.first + g.count) return g;
-    return made.back();
-  };
   for (std::size_t a = 0; a < n; ++a) {
     const std::size_t i = order[a];
     for (std::size_t b = a + 1; b < n && x[order[b]] - x[i] <= kTol * rmax; ++b) {
       const std::size_t j = order[b];
       if (!(std::hypot(x[j] - x[i], y[j] - y[i]) <= kTol * std::min(r[i], r[j]))) continue;
       const std::size_t lo = std::min(i, j), hi = std::max(i, j);
-      const GeneratedRows &g_lo = source(lo), &g_hi = source(hi);
+      const GeneratedRows &g_lo = generated_by(made, lo), &g_hi = generated_by(made, hi);
       const std::string first = g_lo.slot == g_hi.slot ? "its particle " + std::to_string(lo - g_lo.first + 1)
                                                         : "particle " + std::to_string(lo - g_lo.first + 1) + " of generator '" +
                                                               g_lo.slot->label + "' (" + g_lo.slot->loc.str() + ")";
@@ -241,9 +243,7 @@ void refuse_particles_behind_walls(const Scene& s, const std::vector<GeneratedRo
     for (std::size_t i = 0; i < P.size(); ++i) {
       const double d = (x[i] - fw.point[0]) * fw.normal[0] + (y[i] - fw.point[1]) * fw.normal[1];
       if (d >= 0) continue;
-      const GeneratedRows* g = &made.back();
-      for (const auto& m : made)
-        if (i >= m.first && i < m.first + m.count) g = &m;
+      const GeneratedRows* g = &generated_by(made, i);
       char at[128];
       std::snprintf(at, sizeof at, "its centre (%.9g, %.9g) m is %.6g m behind the wall", x[i], y[i], -d);
       throw InputError(wall_records[w].where(), "flat_walls",

@@ -184,11 +184,12 @@ def main():
                 # smaller must differ somewhere.
                 args, out = runner.args(case, "control", 2 * n, 1, ["time.dt_safety=0.4999999995"])
                 runner.run(args)
-                if not compare(ref, out):
+                differ = compare(ref, out)
+                if not differ:
                     failures.append(f"{case}: the control run (dt changed by 1e-9) compared equal")
                     print(f"FAIL {case}: the control run with dt changed by 1e-9 compared equal: the comparison is blind")
                 else:
-                    print(f"ok   {case}: a control run with dt changed by 1e-9 differs ({len(compare(ref, out))} datasets)")
+                    print(f"ok   {case}: a control run with dt changed by 1e-9 differs ({len(differ)} datasets)")
             for label, out in variants:
                 checks += 1
                 bad = compare(ref, out)
