@@ -3,9 +3,10 @@
 
 Each case branches from a 138 % state of a 0.1 um/s slide
 (out/morgan2002/slide/seed<k>_v0.1_b<B>.ckpt.h5): the wall ramps to rest
-over 830 s (~300 contact times; a sudden stop unloads the layer through the
-shear wave it radiates, validation/accuracy/hold_ramp.json), holds for T, ramps back
-to 0.1 um/s and slides 5 % strain. Segments: 0 ramp down, 1 hold (T > 0),
+over --ramp seconds (830 s ~ 300 contact times in fig5_holds.yaml, 2755 s ~
+1000 in fig5_holds_static.yaml; a sudden stop unloads the layer through the
+shear wave it radiates, validation/accuracy/hold_ramp.json), holds for T,
+ramps back to 0.1 um/s and slides 5 % strain. Segments: 0 ramp down, 1 hold (T > 0),
 then the reload.
 
 Families (validation/morgan2002/fig5_holds.yaml): healing0.01, healing0.03
@@ -16,9 +17,11 @@ stopped at the branch: the paired control).
 Measured per case:
   mu_stop   µf at the end of the ramp down (the stop)
   relax     µf at the end of the hold minus mu_stop
-  peak      the highest µf within the first 0.5 % strain of the reload (the
-            ramp up covers ~0.46 %), minus mu_stop: the strength at which the
-            layer first yields; peak2 the same within 2 %
+  peak      the highest µf within the first --peak-window of strain of the
+            reload (0.5 %: the 830 s ramp up covers ~0.46 %; 1.6 % for the
+            2755 s ramp, which covers ~1.5 %), minus mu_stop: the strength at
+            which the layer first yields; peak2 the same within
+            --peak-window-wide (2 %; 3.1 % for the 2755 s ramp)
 beta = d peak / d log10 T over T >= 1 s, per packing, then mean and SE over
 packings (and a pooled regression over all points); healing against the
 control and, paired per packing and hold, healing0.01 - frozen0.01.
@@ -27,7 +30,7 @@ Writes fig5_holds.png, fig6_healing.png, fig5_table.md and the fig6_* keys
 of summary.json.
 
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py [--holds DIR] [--summary PATH]
-      [--seeds 1,2,3] [--hold-times 0,1,3,...]
+      [--seeds 1,2,3] [--hold-times 0,1,3,...] [--ramp 830] [--peak-window 0.005 --peak-window-wide 0.02]
 
 Figures and tables go beside the summary (the quick set: run.sh --quick).
 """
@@ -49,7 +52,7 @@ PEAK_WINDOW = 0.005
 PEAK_WINDOW_WIDE = 0.02
 FAMILIES = ("healing0.01", "healing0.03", "control", "frozen0.01")
 DEST = HERE
-RAMP_S = 830  # the ramps of fig5_holds.yaml (make_branch_sweeps.py), s
+RAMP_S = 830  # the ramps of fig5_holds.yaml (make_branch_sweeps.py), s; --ramp
 T_C = 2.76  # contact response time pi sqrt(m/kn) of the layer at density scale 3.6e15, s
 
 
@@ -105,18 +108,23 @@ def fit_beta(points):
 
 
 def main():
-    global SEEDS, HOLDS, DEST
+    global SEEDS, HOLDS, DEST, RAMP_S, PEAK_WINDOW, PEAK_WINDOW_WIDE
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--holds", default=os.path.join(ROOT, "out", "morgan2002", "holds"))
     ap.add_argument("--summary", default=os.path.join(HERE, "summary.json"))
     ap.add_argument("--seeds", default="1,2,3")
     ap.add_argument("--hold-times", default=",".join(str(h) for h in HOLDS))
+    ap.add_argument("--ramp", type=float, default=RAMP_S, help="the ramps down and up of the sweep, s")
+    ap.add_argument("--peak-window", type=float, default=PEAK_WINDOW,
+                    help="strain after the reload starts within which the peak is taken (cover the ramp)")
+    ap.add_argument("--peak-window-wide", type=float, default=PEAK_WINDOW_WIDE)
     ap.add_argument("--label", default="Slide-hold-slide at 138 % strain, 0.1 µm/s",
                     help="what the holds are, for the table's first line")
     a = ap.parse_args()
     SEEDS = tuple(int(x) for x in a.seeds.split(","))
     HOLDS = tuple(int(x) for x in a.hold_times.split(","))
     DEST = os.path.dirname(os.path.abspath(a.summary))
+    RAMP_S, PEAK_WINDOW, PEAK_WINDOW_WIDE = a.ramp, a.peak_window, a.peak_window_wide
     cases = {}
     for fam in FAMILIES:
         for seed in SEEDS:
@@ -183,9 +191,10 @@ def main():
         json.dump(summary, f, indent=1, sort_keys=True)
 
     with open(os.path.join(DEST, "fig5_table.md"), "w") as f:
-        f.write(f"{a.label}; ramps of 830 s (~300 t_c) down and up. Means ± SE over packings.\n\n")
+        w, ww = f"{100 * PEAK_WINDOW:g} %", f"{100 * PEAK_WINDOW_WIDE:g} %"
+        f.write(f"{a.label}; ramps of {RAMP_S:g} s (~{round(RAMP_S / T_C, -2):.0f} t_c) down and up. Means ± SE over packings.\n\n")
         f.write("| family | hold (s) | packings | µf at stop | max change in 10 t_c | relaxation in hold | "
-                "peak (0.5 %) − µf at stop | peak (2 %) − µf at stop | lowest µf in 2 % − µf at stop |\n"
+                f"peak ({w}) − µf at stop | peak ({ww}) − µf at stop | lowest µf in {ww} − µf at stop |\n"
                 "|---|---|---|---|---|---|---|---|---|\n")
         for fam in FAMILIES:
             for hold in HOLDS:
@@ -200,7 +209,7 @@ def main():
                         f"{col['min_reload'][0]:+.3f} ± {col['min_reload'][1]:.3f} |\n")
         f.write("\nβ = d(quantity)/d log10(hold time), holds ≥ 1 s; per packing, then mean ± SE over packings; "
                 "pooled: one fit to all points ± its regression SE.\n\n"
-                "| family | β peak (0.5 %) | pooled | β peak (2 %) | β relaxation |\n|---|---|---|---|---|\n")
+                f"| family | β peak ({w}) | pooled | β peak ({ww}) | β relaxation |\n|---|---|---|---|---|\n")
         for fam in FAMILIES:
             r = results[fam]
             f.write(f"| {fam} | {r['peak']['beta']:+.4f} ± {r['peak']['beta_se']:.4f} ({r['peak']['packings']}) | "
@@ -248,7 +257,7 @@ def plots(cases, results):
     for ax, yl in zip(axes[1], ("(d) µf", "(e) sliding contacts (%)", "(f) volume strain (%)")):
         ax.set_xlabel("time since the stop (s)")
         ax.set_ylabel(yl)
-        ax.set_xlim(-900, 4000)
+        ax.set_xlim(-RAMP_S - 70, 4000)
     axes[0, 0].legend(fontsize=6, ncol=2, title="hold (healing b 0.01, packing 1)", title_fontsize=6)
     axes[1, 0].legend(fontsize=6)
     fig.tight_layout()
@@ -258,7 +267,7 @@ def plots(cases, results):
     fig, axes = plt.subplots(1, 2, figsize=(13, 4.6))
     styles = {"healing0.01": ("k", "healing b 0.01"), "healing0.03": ("C3", "healing b 0.03"),
               "control": ("0.6", "control b 0"), "frozen0.01": ("C0", "b 0.01, clock stopped at the branch")}
-    for ax, key, title in zip(axes, ("peak", "relax"), ("peak µf on reloading (first 0.5 %) − µf at the stop",
+    for ax, key, title in zip(axes, ("peak", "relax"), (f"peak µf on reloading (first {100 * PEAK_WINDOW:g} %) − µf at the stop",
                                                         "µf at the end of the hold − µf at the stop")):
         for fam, (color, label) in styles.items():
             p = [(h, cases[(fam, s_, h)][key]) for s_ in SEEDS for h in HOLDS if h > 0 and (fam, s_, h) in cases]

@@ -1,7 +1,7 @@
 # Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s slides (fig3_slide.yaml)
 #
 # Ramp down over 830 s (~300 t_c), hold 0-10000 s, ramp up over 830 s, slide 0.05
-# strain. Families (each from its own slide, three packings, ten holds):
+# strain. Families (each from its own slide, 3 packing(s), 10 holds):
 #   healing0.01   the b 0.01 slide held with b 0.01
 #   healing0.03   the b 0.03 slide held with b 0.03
 #   control       the b 0 slide held with b 0: no healing anywhere

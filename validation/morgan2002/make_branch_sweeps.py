@@ -7,11 +7,12 @@ branch, so one explicit case per branch: this script writes them, and the
 files it writes are committed (run it again only to change the design).
 
   fig3_continue.yaml   each slide continued to 150 % strain (158 % at 0.1 um/s; Figures 2-4, 7)
-  fig5_holds.yaml      slide-hold-slide (Figures 5-6)
+  fig5_holds.yaml      slide-hold-slide (Figures 5-6), ramps of 300 t_c
+  fig5_holds_static.yaml  the same with ramps of 1000 t_c, static on all three packings
   fig7_down.yaml       x1/100 velocity steps from 0.1 um/s (Figure 7)
   fig7_up.yaml         x100 steps back up, from the end of fig7_down
   fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
-  variant_reset_never_{slide,holds}.yaml   the healing age from contact formation
+  variant_reset_never_{slide,holds}.yaml   the healing age from contact formation (three packings)
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -40,6 +41,9 @@ VELOCITIES = (("0.1", "3.6e15"), ("0.01", "3.6e17"), ("0.001", "3.6e19"))
 # mu_f by ~0.65 (validation/accuracy/hold_ramp.json). The hold time is the
 # time at rest between the two ramps; 0 is the paired baseline.
 RAMP = 830
+# 1000 t_c: the ramp that passes the static-hold test on all three packings
+# (300 t_c misses it on packing 3 by 0.008; docs/accuracy.md section 4.2).
+RAMP_STATIC = 2755
 HOLDS = (0, 1, 3, 10, 30, 100, 300, 1000, 3000, 10000)
 RELOAD_STRAIN = 0.05
 STEP_STRAIN = 0.10
@@ -92,11 +96,12 @@ def continue_sweep():
     write("fig3_continue.yaml", out)
 
 
-def hold_program(hold, velocity="0.1", reload_strain=None):
-    segs = [f"{{velocity: 0 m/s, duration: {RAMP} s, ramp: {RAMP} s}}"]
+def hold_program(hold, velocity="0.1", reload_strain=None, ramp=None):
+    ramp = ramp or RAMP
+    segs = [f"{{velocity: 0 m/s, duration: {ramp} s, ramp: {ramp} s}}"]
     if hold > 0:
         segs.append(f"{{velocity: 0 m/s, duration: {hold} s}}")
-    segs.append(f"{{velocity: {velocity} um/s, strain: {reload_strain or RELOAD_STRAIN}, ramp: {RAMP} s}}")
+    segs.append(f"{{velocity: {velocity} um/s, strain: {reload_strain or RELOAD_STRAIN}, ramp: {ramp} s}}")
     return "[" + ", ".join(segs) + "]"
 
 
@@ -124,29 +129,51 @@ def slow_holds():
     write("fig5_holds_slow.yaml", out)
 
 
-def holds_sweep(filename="fig5_holds.yaml", title="Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s "
-                "slides (fig3_slide.yaml)"):
-    out = header(title,
-                 [f"Ramp down over {RAMP} s (~300 t_c), hold 0-10000 s, ramp up over {RAMP} s, slide {RELOAD_STRAIN:g}",
-                  "strain. Families (each from its own slide, three packings, ten holds):",
-                  "  healing0.01   the b 0.01 slide held with b 0.01",
-                  "  healing0.03   the b 0.03 slide held with b 0.03",
-                  "  control       the b 0 slide held with b 0: no healing anywhere",
-                  "  frozen0.01    the b 0.01 slide held with b 0.01 but its healing clock stopped at the branch",
-                  "                (clock_factor 1e-12): the paired control, identical up to the branch, so",
+HOLD_FAMILIES_DOC = {
+    "healing0.01": "the b 0.01 slide held with b 0.01",
+    "healing0.03": "the b 0.03 slide held with b 0.03",
+    "control": "the b 0 slide held with b 0: no healing anywhere",
+    "frozen0.01": "the b 0.01 slide held with b 0.01 but its healing clock stopped at the branch\n"
+                  "                (clock_factor 1e-12): the paired control, identical up to the branch, so\n"
                   "                healing0.01 - frozen0.01 is what aging during the hold and the reload adds",
-                  "~20-60 s per case, 120 cases. Written by make_branch_sweeps.py.",
-                  "",
-                  "  build/bin/gouge sweep validation/morgan2002/fig5_holds.yaml -j 2"])
-    out += sweep_head("holds") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
-    for family, slide_b, b, extra in FAMILIES:
+}
+
+
+def holds_sweep(filename="fig5_holds.yaml", title="Figures 5-6: slide-hold-slide from the 138 % states of the 0.1 um/s "
+                "slides (fig3_slide.yaml)", ramp=RAMP, output="holds", families=None, note=(), cost="~20-60 s"):
+    families = families or FAMILIES
+    t_c = round(ramp / 2.755, -2)  # in contact response times t_c = 2.755 s
+    lines = [f"Ramp down over {ramp} s (~{t_c:.0f} t_c), hold 0-10000 s, ramp up over {ramp} s, slide {RELOAD_STRAIN:g}",
+             f"strain. Families (each from its own slide, {len(SEEDS)} packing(s), {len(HOLDS)} holds):"]
+    for family, *_ in families:
+        lines += [f"  {family:<14}{line}" if i == 0 else line
+                  for i, line in enumerate(HOLD_FAMILIES_DOC[family].split("\n"))]
+    lines += list(note)
+    lines += [f"{cost} per case, {len(families) * len(SEEDS) * len(HOLDS)} cases. "
+              "Written by make_branch_sweeps.py.", "",
+              f"  build/bin/gouge sweep validation/morgan2002/{filename} -j 2"]
+    out = header(title, lines)
+    out += sweep_head(output) + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
+    for family, slide_b, b, extra in families:
         for seed in SEEDS:
             for hold in HOLDS:
                 name = f"{family}_seed{seed}_hold{hold}"
                 out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
-                        f"engines.wall.program: {hold_program(hold)}}}, "
+                        f"engines.wall.program: {hold_program(hold, ramp=ramp)}}}, "
                         f"args: [--from, {SLIDE}/seed{seed}_v0.1_b{slide_b}.ckpt.h5]}}\n")
     write(filename, out)
+
+
+def static_holds_sweep():
+    """The holds of fig5_holds.yaml with 1000 t_c ramps; the control first,
+    since the reset: never variant's holds share it."""
+    order = ("control", "healing0.01", "frozen0.01", "healing0.03")
+    holds_sweep("fig5_holds_static.yaml",
+                "Figures 5-6 with static holds: the ramps of fig5_holds.yaml lengthened to 1000 t_c",
+                ramp=RAMP_STATIC, output="holds_static", cost="~40-80 s",
+                families=sorted(FAMILIES, key=lambda f: order.index(f[0])),
+                note=["The 1000 t_c ramp is the one that passes the static-hold test (mu_f within 0.02 of the",
+                      "stop over 10 t_c) on all three packings; 300 t_c passes on two (docs/accuracy.md 4.2)."])
 
 
 def steps_sweeps():
@@ -196,28 +223,36 @@ def steps_sweeps():
 def reset_never():
     """The healing age counted from when the contact formed (reset: never)
     instead of from its last slip (the default, reset: sliding): Morgan
-    tracks "contact duration". One packing: slides at the three velocities
-    with b 0.01, then the healing and stopped-clock holds from the 0.1 um/s
-    state. The b 0 controls are the main sweeps' (b 0 ignores the rule)."""
-    global OUT, SLIDE, SEEDS, FAMILIES
+    tracks "contact duration". Three packings: slides at the three
+    velocities with b 0.01 and at 0.1 um/s with b 0.03, then the static
+    holds (1000 t_c ramps) from the 0.1 um/s states. The b 0 controls are
+    fig3_slide.yaml's and fig5_holds_static.yaml's: with b 0 the rule does
+    nothing."""
+    global OUT, SLIDE, FAMILIES
     OUT = "out/morgan2002/reset_never"
     SLIDE = OUT + "/slide"
-    SEEDS = (1,)
-    FAMILIES = tuple((f + "", sb, b, extra + ", engines.contact_healing.reset: never") for f, sb, b, extra in FAMILIES
-                     if f in ("healing0.01", "frozen0.01"))
+    FAMILIES = tuple((f, sb, b, extra + ", engines.contact_healing.reset: never") for f, sb, b, extra in FAMILIES
+                     if f != "control")
     slide = header("Variant: the healing age counts from when the contact formed (contact_healing.reset: never)",
-                   ["Slides of packing 1 at 0.1, 0.01 and 0.001 um/s (fixed inertia) to 138 % with b 0.01.",
+                   ["Slides of packings 1-3 at 0.1, 0.01 and 0.001 um/s (fixed inertia) to 138 % with b 0.01, and at",
+                    "0.1 um/s with b 0.03. Packing 1's b 0.01 slides ran first (session 5).",
                     "Written by make_branch_sweeps.py; the holds from them: variant_reset_never_holds.yaml.",
                     "",
                     "  build/bin/gouge sweep validation/morgan2002/variant_reset_never_slide.yaml -j 2"])
     slide += sweep_head("slide") + "cases:\n"
-    for v, dens in VELOCITIES:
-        slide += (f"  - {{name: seed1_v{v}_b0.01, set: {{{packing(1, dens)}, engines.contact_healing.b: 0.01, "
+    # The 0.1 um/s slides (the holds' branch points, cases 3-7) before the slower ones.
+    cases = [(1, v, dens, "0.01") for v, dens in VELOCITIES]
+    cases += [(seed, "0.1", "3.6e15", "0.01") for seed in SEEDS[1:]]
+    cases += [(seed, "0.1", "3.6e15", "0.03") for seed in SEEDS]
+    cases += [(seed, v, dens, "0.01") for seed in SEEDS[1:] for v, dens in VELOCITIES[1:]]
+    for seed, v, dens, b in cases:
+        slide += (f"  - {{name: seed{seed}_v{v}_b{b}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}, "
                   f"engines.contact_healing.reset: never, engines.wall.program: [{{velocity: {v} um/s, strain: 1.38}}]}}}}\n")
     write("variant_reset_never_slide.yaml", slide)
     holds_sweep("variant_reset_never_holds.yaml",
-                "Variant reset: never - the holds of fig5_holds.yaml (families healing0.01 and frozen0.01, packing 1) "
-                "from variant_reset_never_slide.yaml")
+                "Variant reset: never - the static holds of fig5_holds_static.yaml from variant_reset_never_slide.yaml",
+                ramp=RAMP_STATIC, output="holds_static", cost="~40-80 s",
+                note=["The b 0 control is fig5_holds_static.yaml's (the rule does nothing without healing)."])
 
 
 def quick(dest):
@@ -254,6 +289,7 @@ if __name__ == "__main__":
     else:
         continue_sweep()
         holds_sweep()
+        static_holds_sweep()
         steps_sweeps()
         slow_holds()
         reset_never()

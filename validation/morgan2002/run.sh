@@ -9,10 +9,11 @@
 #   fig1.yaml                    Figure 1
 #   fig3_slide.yaml              slides to 138 % (Figures 2-4; the branch points of 5-7)
 #   fig3_continue.yaml           their continuations to 150 % (158 % at 0.1 um/s)
-#   fig5_holds.yaml              slide-hold-slide (Figures 5-6)
+#   fig5_holds.yaml              slide-hold-slide (Figures 5-6), ramps of 300 t_c
+#   fig5_holds_static.yaml       the same with ramps of 1000 t_c (static on every packing)
 #   fig7_down.yaml, fig7_up.yaml velocity steps (Figure 7)
 #   fig5_holds_slow.yaml         holds at I ~ 1e-5 from the fixed-density steps down
-#   variant_reset_never_*.yaml   the healing age from contact formation (packing 1)
+#   variant_reset_never_*.yaml   the healing age from contact formation (three packings)
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,7 +23,7 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig7_down fig7_up fig5_holds_slow \
+  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig5_holds_static fig7_down fig7_up fig5_holds_slow \
                variant_reset_never_slide variant_reset_never_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
@@ -34,18 +35,26 @@ if [ $quick = 0 ]; then
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1,2,3 \
     --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json \
     --label "Holds at I ~ 1e-5 from the fixed-density steps down (144 % strain), reloaded at 0.001 µm/s"
-  # The reset: never variant (packing 1) against the same b 0 controls,
-  # which do not depend on the rule: linked from the main sweeps.
+  # Static holds: ramps of 2755 s (1000 t_c) cover 1.5 % strain on reloading,
+  # so the peak is taken within 1.6 % (and 3.1 %).
+  static="--ramp 2755 --peak-window 0.016 --peak-window-wide 0.031"
+  mkdir -p validation/morgan2002/holds_static
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_static $static \
+    --summary validation/morgan2002/holds_static/summary.json \
+    --label "Static holds (1000 t_c ramps) at 138 % strain, 0.1 µm/s"
+  # The reset: never variant against the same b 0 controls, which do not
+  # depend on the rule: linked from the main sweeps.
   v=out/morgan2002/reset_never
-  for f in out/morgan2002/slide/seed1_v*_b0.{h5,status}; do  # slides only: the variant has no continuation
+  for f in out/morgan2002/slide/seed*_v*_b0.{h5,status}; do  # slides only: the variant has no continuation
     d=$v/$(basename "$(dirname "$f")"); mkdir -p "$d"; ln -sf "$root/$f" "$d/"
   done
-  for f in out/morgan2002/holds/control_seed1_*.{h5,status}; do ln -sf "$root/$f" "$v/holds/"; done
+  for f in out/morgan2002/holds_static/control_*.{h5,status}; do ln -sf "$root/$f" "$v/holds_static/"; done
   mkdir -p validation/morgan2002/reset_never
-  /usr/bin/python3 validation/morgan2002/analyze_fig3.py --out $v --seeds 1 --window 0.3:1.38 \
+  /usr/bin/python3 validation/morgan2002/analyze_fig3.py --out $v --seeds 1,2,3 --window 0.3:1.38 \
     --summary validation/morgan2002/reset_never/summary.json
-  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds --seeds 1 \
-    --summary validation/morgan2002/reset_never/summary.json --label "Holds with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds_static --seeds 1,2,3 $static \
+    --summary validation/morgan2002/reset_never/summary.json \
+    --label "Static holds (1000 t_c ramps) with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
   /usr/bin/python3 validation/morgan2002/write_report.py
   exit 0
 fi
