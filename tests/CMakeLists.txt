@@ -91,6 +91,13 @@ add_test(NAME restart_matrix
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/restart/restart_matrix.py" "$<TARGET_FILE:gouge>")
 set_tests_properties(restart_matrix PROPERTIES TIMEOUT 900)
 
+# A full disk (a file-size limit, and a small tmpfs where mount is allowed)
+# ends a run with the path and the reason, keeps what was flushed and the
+# last good checkpoint, which resumes to the same bits (tests/faults/disk_full.py).
+add_test(NAME disk_full
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/faults/disk_full.py" "$<TARGET_FILE:gouge>")
+set_tests_properties(disk_full PROPERTIES TIMEOUT 300)
+
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
 add_test(NAME study_selftest
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/study_selftest.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")

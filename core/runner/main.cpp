@@ -1,6 +1,7 @@
 // gouge: run, check and describe 2D DEM scenes. See `gouge --help`.
 #include <malloc.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include "cli.hpp"
 #include "sweep.hpp"
 #include "gouge/error.hpp"
+#include "gouge/h5.hpp"
 #include "gouge/version.hpp"
 
 namespace {
@@ -39,6 +41,12 @@ int main(int argc, char** argv) {
   // freed. glibc would otherwise raise this threshold after the first large
   // free and keep every rebuild's freed scratch resident.
   mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+  // A full disk or a file-size limit must end a run with a message, not a
+  // crash: HDF5's exit-time close crashes on a file whose close failed
+  // (h5.hpp), and a file-size limit (ulimit -f) would kill the process with
+  // SIGXFSZ instead of failing the write with EFBIG.
+  gouge::h5::no_close_at_exit();
+  std::signal(SIGXFSZ, SIG_IGN);
 
   using namespace gouge::cli;
   Args a;

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -187,19 +189,21 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-void fsync_path(const std::string& path) {
+// fsync a file (must succeed: a full disk can surface here) or a directory
+// (best effort: not every filesystem can sync one).
+void fsync_path(const std::string& path, bool must = false) {
   int fd = ::open(path.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
+  if (fd < 0) {
+    if (must) throw Error("cannot open '" + path + "' to sync it: " + std::strerror(errno));
+    return;
   }
+  const int rc = ::fsync(fd);
+  const int err = errno;
+  ::close(fd);
+  if (rc != 0 && must) throw Error("cannot sync '" + path + "' to disk: " + std::strerror(err));
 }
 
-}  // namespace
-
-void write_checkpoint(const std::string& path, const Simulation& sim, const CheckpointInfo& info) {
-  h5::quiet();
-  std::string tmp = path + ".tmp";
+void write_checkpoint_file(const std::string& tmp, const Simulation& sim, const CheckpointInfo& info) {
   {
     h5::Id f = h5::create_file(tmp);
     h5::attr(f, "format", std::string("gouge-checkpoint"));
@@ -243,10 +247,26 @@ void write_checkpoint(const std::string& path, const Simulation& sim, const Chec
       for (const auto& [k, v] : st.reals()) h5::write_array(g, k, v);
       for (const auto& [k, v] : st.integers()) h5::write_array(g, k, v);
     }
-    if (H5Fflush(f, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush checkpoint '" + tmp + "'");
+    h5::flush_file(f, tmp);
   }
-  fsync_path(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw Error("cannot rename '" + tmp + "' to '" + path + "'");
+}
+}  // namespace
+
+void write_checkpoint(const std::string& path, const Simulation& sim, const CheckpointInfo& info) {
+  h5::quiet();
+  std::string tmp = path + ".tmp";
+  // Written under a temporary name, synced, then renamed over the previous
+  // checkpoint: a failure at any point (a full disk) removes the temporary
+  // and leaves the previous checkpoint as it was.
+  try {
+    write_checkpoint_file(tmp, sim, info);
+    fsync_path(tmp, true);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw Error("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno));
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
   auto dir = std::filesystem::path(path).parent_path();
   fsync_path(dir.empty() ? std::string(".") : dir.string());
 }

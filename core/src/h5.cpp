@@ -2,6 +2,8 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,6 +29,75 @@ void Id::reset() {
 
 void quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
+void no_close_at_exit() { H5dont_atexit(); }
+
+namespace {
+// The sec2 driver's entry reads "... errno = 28, error message = 'No space
+// left on device', ...": keep the message.
+herr_t find_system_message(unsigned, const H5E_error2_t* e, void* out) {
+  auto* reason = static_cast<std::string*>(out);
+  if (!e->desc || !reason->empty()) return 0;
+  const std::string d = e->desc;
+  const std::string key = "error message = '";
+  auto b = d.find(key);
+  if (b == std::string::npos) return 0;
+  b += key.size();
+  auto end = d.find('\'', b);
+  if (end != std::string::npos) *reason = d.substr(b, end - b);
+  return 0;
+}
+}  // namespace
+
+std::string system_reason() {
+  const int saved = errno;
+  std::string reason;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, find_system_message, &reason);
+  if (reason.empty() && saved != 0) reason = std::strerror(saved);
+  return reason.empty() ? std::string() : ": " + reason;
+}
+
+std::uint64_t reserve_space(hid_t file, const std::string& path, std::uint64_t bytes) {
+  haddr_t eoa = 0;
+  void* handle = nullptr;
+  // The sec2 driver (HDF5's default) gives its file descriptor.
+  if (H5Fget_eoa(file, &eoa) < 0 || H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || !handle) return 0;
+  const int fd = *static_cast<int*>(handle);
+  const std::uint64_t want = eoa + bytes;
+  const std::string keeps = " bytes for the next flush; the file keeps what was flushed before)";
+  // A file-size limit (ulimit -f) is not seen by a reservation that keeps
+  // the size: compare with it directly.
+  struct rlimit rl {};
+  if (::getrlimit(RLIMIT_FSIZE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY && want > rl.rlim_cur)
+    throw Error("HDF5: cannot write '" + path + "': " + std::strerror(EFBIG) + " (the file-size limit, ulimit -f, is " +
+                std::to_string(rl.rlim_cur) + " bytes; reserving " + std::to_string(bytes) + keeps);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || static_cast<std::uint64_t>(st.st_size) >= want) return 0;
+  // Blocks beyond the end, the file's size unchanged: HDF5 sees the same
+  // file, and its writes there cannot run out of space.
+  if (::fallocate(fd, FALLOC_FL_KEEP_SIZE, st.st_size, static_cast<off_t>(want) - st.st_size) == 0) return want;
+  if (errno == EOPNOTSUPP || errno == ENOSYS || errno == EINVAL) return 0;  // this filesystem cannot reserve
+  throw Error("HDF5: cannot write '" + path + "': " + std::strerror(errno) + " (reserving " + std::to_string(bytes) + keeps);
+}
+
+void release_reserve(const std::string& path, std::uint64_t end) {
+  if (end == 0) return;
+  int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && static_cast<std::uint64_t>(st.st_size) < end) {
+    // A truncate to the same size frees the blocks past the end (ext4);
+    // punching them out does on filesystems that do not (tmpfs).
+    (void)::ftruncate(fd, st.st_size);
+    (void)::fallocate(fd, FALLOC_FL_PUNCH_HOLE | FALLOC_FL_KEEP_SIZE, st.st_size, static_cast<off_t>(end) - st.st_size);
+  }
+  ::close(fd);
+}
+
+void flush_file(hid_t file, const std::string& what) {
+  errno = 0;
+  if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush '" + what + "'" + system_reason());
+}
+
 namespace {
 std::string name_of(hid_t obj) {
   char buf[512];
@@ -37,7 +108,10 @@ std::string name_of(hid_t obj) {
   if (fnl > 0) s = std::string(fb, static_cast<std::size_t>(fnl)) + ":" + s;
   return s;
 }
-[[noreturn]] void fail(hid_t obj, const std::string& what) { throw Error("HDF5: " + what + " in " + name_of(obj)); }
+[[noreturn]] void fail(hid_t obj, const std::string& what) {
+  const std::string reason = system_reason();  // before name_of's calls clear the stack
+  throw Error("HDF5: " + what + " in " + name_of(obj) + reason);
+}
 template <class T>
 hid_t mem_type();
 template <>
@@ -77,8 +151,9 @@ Id create_file(const std::string& path) {
   Id fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // Keep files readable by older HDF5 (h5py in Debian, h5dump).
   H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
+  errno = 0;
   hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  if (f < 0) throw Error("cannot create HDF5 file '" + path + "'");
+  if (f < 0) throw Error("cannot create HDF5 file '" + path + "'" + system_reason());
   return Id(f, H5Fclose);
 }
 

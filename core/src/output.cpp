@@ -1,6 +1,9 @@
 #include "gouge/output.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <variant>
 #include <type_traits>
 #include <ctime>
 #include <filesystem>
@@ -66,17 +69,26 @@ H5Output::H5Output(const std::string& path, const Simulation& sim, std::int64_t 
     auto parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
     file_ = h5::create_file(path);
-    write_header();
-    h5::Id g = h5::create_group(file_, "series");
-    for (const auto& s : specs_) {
-      h5::Id d = h5::create_series(g, s.name, 1024);
-      h5::attr(d, "unit", s.unit);
-      h5::attr(d, "doc", s.doc);
-      series_.push_back(std::move(d));
+    try {
+      write_header();
+      h5::Id g = h5::create_group(file_, "series");
+      for (const auto& s : specs_) {
+        h5::Id d = h5::create_series(g, s.name, kSeriesChunk);
+        h5::attr(d, "unit", s.unit);
+        h5::attr(d, "doc", s.doc);
+        series_.push_back(std::move(d));
+      }
+      h5::create_group(file_, "snapshots");
+      h5::attr(file_, "status", std::string("running"));
+      flush(0.0);
+    } catch (...) {
+      // A file that never got past its first flush (a full disk) holds
+      // nothing: do not leave a broken one behind.
+      series_.clear();
+      file_.reset();
+      std::remove(path.c_str());
+      throw;
     }
-    h5::create_group(file_, "snapshots");
-    h5::attr(file_, "status", std::string("running"));
-    flush(0.0);
     return;
   }
   // Resume: the file must be this run's, with at least the checkpointed
@@ -236,8 +248,20 @@ void H5Output::write_snapshot(const PendingSnapshot& s) {
   ++snapshots_;
 }
 
+// What a flush may add to the file, generously: the rows (and a new chunk
+// of every series), the pending snapshots, and room for HDF5's metadata.
+std::uint64_t H5Output::flush_bytes() const {
+  std::uint64_t b = 2 * buffer_.size() * sizeof(double) + width_ * kSeriesChunk * sizeof(double) + (256u << 10);
+  for (const auto& s : pending_)
+    for (const auto* cols : {&s.particles, &s.contacts})
+      for (const auto& [name, data] : *cols)
+        b += 2 * std::visit([](const auto& v) { return v.size() * sizeof(v[0]); }, data) + 4096;
+  return b;
+}
+
 void H5Output::flush(double wall_seconds) {
   if (closed_) return;
+  reserved_end_ = std::max(reserved_end_, h5::reserve_space(file_, path_, flush_bytes()));
   std::size_t rows = buffer_.size() / width_;
   if (rows) {
     std::vector<double> colbuf(rows);
@@ -252,12 +276,21 @@ void H5Output::flush(double wall_seconds) {
   pending_.clear();
   h5::attr(file_, "wall_seconds", wall_seconds);
   h5::attr(file_, "samples", written_);
-  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) throw Error("HDF5: cannot flush '" + path_ + "'");
+  h5::flush_file(file_, path_);
 }
 
 void H5Output::close(double wall_seconds, const std::string& status) {
   if (closed_) return;
-  flush(wall_seconds);
+  try {
+    flush(wall_seconds);
+  } catch (...) {
+    // A full disk: release the file once, here; what was flushed stays.
+    series_.clear();
+    file_.reset();
+    closed_ = true;
+    h5::release_reserve(path_, reserved_end_);
+    throw;
+  }
   h5::Id t = h5::ensure_group(file_, "timing");
   for (const auto& e : sim_.engines) {
     h5::attr(t, e.label + ".seconds", e.seconds);
@@ -283,6 +316,7 @@ void H5Output::close(double wall_seconds, const std::string& status) {
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   file_.reset();
   closed_ = true;
+  h5::release_reserve(path_, reserved_end_);
 }
 
 }  // namespace gouge

@@ -243,8 +243,29 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
                            ? (sim.scene.stop_request.empty() ? "finished" : "finished: " + sim.scene.stop_request)
                        : out.status == RunOutcome::Status::Interrupted ? "interrupted by signal " + std::to_string(out.signal)
                                                                        : "failed: " + out.message;
-  h5out.close(out.wall_seconds, status);
-  for (auto& w : sim.writers) w.object->close();
+  // Closing writes the last rows and the status, so it can fail too (a full
+  // disk): the run has then failed, whatever it was before, and the message
+  // keeps the first cause. The samples flushed before stay readable.
+  auto closing_failed = [&](const std::exception& e) {
+    if (out.status == RunOutcome::Status::Failed) {
+      if (out.message != e.what()) out.message += std::string(" (and closing the output failed: ") + e.what() + ")";
+    } else {
+      out.status = RunOutcome::Status::Failed;
+      out.message = e.what();
+    }
+  };
+  try {
+    h5out.close(out.wall_seconds, status);
+  } catch (const std::exception& e) {
+    closing_failed(e);
+  }
+  for (auto& w : sim.writers) {
+    try {
+      w.object->close();
+    } catch (const std::exception& e) {
+      closing_failed(e);
+    }
+  }
   return out;
 }
 

@@ -2,7 +2,9 @@
 // looks with a spreadsheet or gnuplot. The HDF5 file stays the reference
 // output; this one follows it, including on resume (rows past the checkpoint
 // are dropped, exactly as in the HDF5 series).
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -48,12 +50,26 @@ class CsvSeries final : public Writer {
       if (static_cast<std::int64_t>(lines.size()) - 1 < info.resumed_samples)
         throw Error("csv_series: cannot resume: '" + path_ + "' has fewer rows than the checkpoint");
       lines.resize(static_cast<std::size_t>(info.resumed_samples) + 1);
-      f_ = std::fopen(path_.c_str(), "w");
-      if (!f_) throw Error("csv_series: cannot write '" + path_ + "'");
+      // The rows the checkpoint covers go to a new file that replaces the
+      // old one only once complete: a full disk leaves the old one as it was.
+      const std::string tmp = path_ + ".tmp";
+      f_ = std::fopen(tmp.c_str(), "w");
+      if (!f_) throw failure("cannot write '" + tmp + "'");
       for (const auto& l : lines) std::fprintf(f_, "%s\n", l.c_str());
+      const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
+      const int err = errno;
+      std::fclose(f_);
+      f_ = nullptr;
+      if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) {
+        if (ok) errno = err;
+        std::remove(tmp.c_str());
+        throw failure("cannot rewrite '" + path_ + "' for the resume");
+      }
+      f_ = std::fopen(path_.c_str(), "a");
+      if (!f_) throw failure("cannot write '" + path_ + "'");
     } else {
       f_ = std::fopen(path_.c_str(), "w");
-      if (!f_) throw Error("csv_series: cannot write '" + path_ + "'");
+      if (!f_) throw failure("cannot write '" + path_ + "'");
       std::fprintf(f_, "%s\n", header.c_str());
     }
   }
@@ -61,15 +77,28 @@ class CsvSeries final : public Writer {
     for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(f_, "%s%.17g", i ? sep_.c_str() : "", row[i]);
     std::fputc('\n', f_);
   }
+  // Rows are buffered by stdio: a write error (a full disk) shows at the
+  // latest here, with the reason, and ends the run.
   void flush() override {
-    if (f_) std::fflush(f_);
+    if (f_ && (std::fflush(f_) != 0 || std::ferror(f_))) throw failure("cannot write '" + path_ + "'");
   }
   void close() override {
-    if (f_) std::fclose(f_);
+    if (!f_) return;
+    const bool ok = std::fflush(f_) == 0 && !std::ferror(f_);
+    const int err = errno;
+    const bool closed = std::fclose(f_) == 0;
     f_ = nullptr;
+    if (!ok || !closed) {
+      if (!ok) errno = err;
+      throw failure("cannot write '" + path_ + "'");
+    }
   }
 
  private:
+  static Error failure(const std::string& what) {
+    return Error("csv_series: " + what + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+  }
+
   std::string file_, sep_, path_;
   std::FILE* f_ = nullptr;
 };

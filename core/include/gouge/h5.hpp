@@ -33,6 +33,36 @@ class Id {
 // Silences HDF5's own error stack printing; gouge reports errors itself.
 void quiet();
 
+// HDF5 closes every file still open when the process exits (H5_term_library).
+// A file whose close already failed (a full disk) stays in its table, and the
+// exit-time close then crashes inside HDF5 1.10. Call this first in main():
+// gouge closes its files itself (h5::Id), so nothing is lost.
+void no_close_at_exit();
+
+// The operating system's reason for the HDF5 failure just reported ("No
+// space left on device", from the file driver's entry on HDF5's error
+// stack, else errno), as ": reason", or "" when there is none. Call it
+// before any other HDF5 call, which clears the stack.
+std::string system_reason();
+
+// H5Fflush, throwing Error("HDF5: cannot flush 'what': reason") on failure.
+void flush_file(hid_t file, const std::string& what);
+
+// Makes sure the disk has `bytes` beyond the file's current end of
+// allocation before HDF5 writes into it, and throws Error naming `path` and
+// the reason if it has not. HDF5 1.10 raises the end of allocation it
+// records before its data writes succeed, so a write that fails on a full
+// disk leaves a file that no longer opens ("truncated file"); a write that
+// cannot fail keeps the file as it was at its last flush. The blocks are
+// reserved beyond the end without changing the file's size
+// (FALLOC_FL_KEEP_SIZE), and a file-size limit (ulimit -f) is compared
+// directly. Returns the end of the reservation (0: none was needed, or the
+// filesystem cannot reserve, in which case nothing is checked); give the
+// largest to release_reserve() once the file is closed.
+std::uint64_t reserve_space(hid_t file, const std::string& path, std::uint64_t bytes);
+// Frees reserved blocks beyond the end of a closed file.
+void release_reserve(const std::string& path, std::uint64_t end);
+
 Id create_file(const std::string& path);           // truncates (after refuse_if_in_use)
 // Throws Error if another process holds HDF5's lock on an existing file.
 void refuse_if_in_use(const std::string& path);

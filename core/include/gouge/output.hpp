@@ -54,8 +54,10 @@ class H5Output {
     std::vector<std::pair<std::string, Table::Storage>> particles, contacts;
     std::vector<std::string> pspec_units, cspec_units;
   };
+  static constexpr std::size_t kSeriesChunk = 1024;  // rows per HDF5 chunk of a series
   void write_header();
   void write_snapshot(const PendingSnapshot& s);
+  std::uint64_t flush_bytes() const;
   std::string path_;
   const Simulation& sim_;
   h5::Id file_;
@@ -67,6 +69,7 @@ class H5Output {
   std::int64_t snapshots_ = 0;
   std::vector<PendingSnapshot> pending_;
   bool closed_ = false;
+  std::uint64_t reserved_end_ = 0;  // blocks reserved beyond the end (h5::reserve_space)
 };
 
 // Writes `params` as attributes of `group` (values in SI, plus "<name>.unit").
