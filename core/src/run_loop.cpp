@@ -21,12 +21,12 @@ std::string failed_checkpoint_path(const std::string& checkpoint) {
 }
 
 // Outputs must not overwrite an input or each other: `-o` given the scene
-// file, an included base, the packing or the checkpoint being resumed, or an
-// output.checkpoint equal to output.file, would replace one file with
-// another. Checked before any file is opened for writing. (The writers'
-// files, CSV and packing text, are named at their open: not checked here.)
+// file, an included base, the packing or the checkpoint being resumed, an
+// output.checkpoint equal to output.file, or a writer's file (CSV, packing
+// text) equal to any of these or to another writer's, would replace one
+// file with another. Checked before any file is opened for writing.
 namespace {
-void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt) {
+void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt, const RunInfo& info) {
   namespace fs = std::filesystem;
   auto key = [](const std::string& p) {
     std::error_code ec;
@@ -40,17 +40,22 @@ void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt) {
       inputs.emplace_back("the " + g.type + " particle source's " + name, path);
   if (!opt.resume.empty()) inputs.emplace_back("the checkpoint being resumed", opt.resume);
   if (!opt.from.empty()) inputs.emplace_back("the checkpoint branched from", opt.from);
-  const std::pair<std::string, std::string> outputs[] = {{"output.file", sim.output.file},
-                                                         {"output.checkpoint", sim.output.checkpoint}};
+  std::vector<std::pair<std::string, std::string>> outputs = {{"output.file", sim.output.file},
+                                                              {"output.checkpoint", sim.output.checkpoint}};
+  for (std::size_t i = 0; i < sim.writers.size(); ++i)
+    for (const auto& f : sim.writers[i].object->files(info))
+      outputs.emplace_back("output.writers." + std::to_string(i) + " (" + sim.writers[i].type + ")", f);
   for (const auto& [okey, opath] : outputs) {
     for (const auto& [what, ipath] : inputs)
       // A resumed run rewrites its own checkpoint (atomically): that one is fine.
       if (key(opath) == key(ipath) && !(okey == "output.checkpoint" && ipath == opt.resume))
         throw Error(okey + " '" + opath + "' is " + what + " ('" + ipath + "'): refusing to overwrite an input");
   }
-  if (key(sim.output.file) == key(sim.output.checkpoint))
-    throw Error("output.file and output.checkpoint are the same file '" + sim.output.file +
-                "': one would replace the other");
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (key(outputs[i].second) == key(outputs[j].second))
+        throw Error(outputs[i].first + " and " + outputs[j].first + " are the same file '" + outputs[i].second +
+                    "': one would replace the other");
 }
 
 // The checkpoint's directory is made (or found unmakeable) now, not at the
@@ -68,7 +73,11 @@ void make_checkpoint_directory(const Simulation& sim) {
 }  // namespace
 
 RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
-  refuse_clashing_outputs(sim, opt);
+  RunInfo info;
+  info.scene_path = sim.source.path;
+  info.output_path = sim.output.file;
+  info.series = sim.series();
+  refuse_clashing_outputs(sim, opt, info);
   if (opt.no_clobber && opt.resume.empty() && std::filesystem::exists(sim.output.file))
     throw Error("output '" + sim.output.file + "' exists and --no-clobber was given: not replacing it");
   make_checkpoint_directory(sim);
@@ -96,10 +105,6 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   }
   if (!opt.from.empty()) read_checkpoint(opt.from, sim, LoadMode::Branch);  // a fresh output from that state
   const std::int64_t first_step = sim.scene.step;
-  RunInfo info;
-  info.scene_path = sim.source.path;
-  info.output_path = sim.output.file;
-  info.series = sim.series();
   info.resumed_samples = keep_samples;
   // A refused resume must change nothing. Reopening the output truncates
   // it to the checkpoint and marks it resumed, so when resuming, check it
@@ -109,6 +114,8 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   const bool resuming = keep_samples >= 0;
   if (resuming) {
     H5Output::check_resumable(sim.output.file, sim, keep_samples);
+    // Every writer may refuse before any rewrites its file.
+    for (auto& w : sim.writers) w.object->check_resume(info);
     for (auto& w : sim.writers) w.object->open(sim.scene, info);
   }
   H5Output h5out(sim.output.file, sim, keep_samples, keep_snapshots);

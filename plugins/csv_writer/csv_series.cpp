@@ -31,25 +31,12 @@ class CsvSeries final : public Writer {
   ~CsvSeries() override {
     if (f_) std::fclose(f_);
   }
+  std::vector<std::string> files(const RunInfo& info) const override { return {path_for(info)}; }
+  void check_resume(const RunInfo& info) const override { (void)kept_lines(path_for(info), info); }
   void open(const Scene&, const RunInfo& info) override {
-    namespace fs = std::filesystem;
-    fs::path out(info.output_path);
-    fs::path path = file_.empty() ? fs::path(out).replace_extension(".csv") : fs::path(file_);
-    if (path.is_relative() && !file_.empty()) path = out.parent_path() / path;
-    path_ = path.string();
-    std::string header;
-    for (std::size_t i = 0; i < info.series.size(); ++i)
-      header += (i ? sep_ : "") + info.series[i].name + (info.series[i].unit.empty() ? "" : " [" + info.series[i].unit + "]");
+    path_ = path_for(info);
     if (info.resumed_samples >= 0) {
-      // Keep the header and the rows the checkpoint covers.
-      std::ifstream in(path_);
-      if (!in) throw Error("csv_series: cannot resume: '" + path_ + "' is missing");
-      std::vector<std::string> lines;
-      for (std::string l; std::getline(in, l);) lines.push_back(l);
-      if (lines.empty() || lines[0] != header) throw Error("csv_series: cannot resume: '" + path_ + "' has other columns");
-      if (static_cast<std::int64_t>(lines.size()) - 1 < info.resumed_samples)
-        throw Error("csv_series: cannot resume: '" + path_ + "' has fewer rows than the checkpoint");
-      lines.resize(static_cast<std::size_t>(info.resumed_samples) + 1);
+      const std::vector<std::string> lines = kept_lines(path_, info);
       // The rows the checkpoint covers go to a new file that replaces the
       // old one only once complete: a full disk leaves the old one as it was.
       const std::string tmp = path_ + ".tmp";
@@ -61,7 +48,7 @@ class CsvSeries final : public Writer {
       std::fclose(f_);
       f_ = nullptr;
       if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) {
-        if (ok) errno = err;
+        if (!ok) errno = err;
         std::remove(tmp.c_str());
         throw failure("cannot rewrite '" + path_ + "' for the resume");
       }
@@ -70,7 +57,7 @@ class CsvSeries final : public Writer {
     } else {
       f_ = std::fopen(path_.c_str(), "w");
       if (!f_) throw failure("cannot write '" + path_ + "'");
-      std::fprintf(f_, "%s\n", header.c_str());
+      std::fprintf(f_, "%s\n", header(info).c_str());
     }
   }
   void write_sample(const Scene&, const std::vector<double>& row) override {
@@ -95,6 +82,33 @@ class CsvSeries final : public Writer {
   }
 
  private:
+  // The file: `file` relative to the output's directory, or the output with .csv.
+  std::string path_for(const RunInfo& info) const {
+    namespace fs = std::filesystem;
+    fs::path out(info.output_path);
+    fs::path path = file_.empty() ? fs::path(out).replace_extension(".csv") : fs::path(file_);
+    if (path.is_relative() && !file_.empty()) path = out.parent_path() / path;
+    return path.string();
+  }
+  std::string header(const RunInfo& info) const {
+    std::string h;
+    for (std::size_t i = 0; i < info.series.size(); ++i)
+      h += (i ? sep_ : "") + info.series[i].name + (info.series[i].unit.empty() ? "" : " [" + info.series[i].unit + "]");
+    return h;
+  }
+  // On a resume: the header and the rows the checkpoint covers, read from
+  // `path` (which must hold at least those, under the same columns).
+  std::vector<std::string> kept_lines(const std::string& path, const RunInfo& info) const {
+    std::ifstream in(path);
+    if (!in) throw Error("csv_series: cannot resume: '" + path + "' is missing");
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    if (lines.empty() || lines[0] != header(info)) throw Error("csv_series: cannot resume: '" + path + "' has other columns");
+    if (static_cast<std::int64_t>(lines.size()) - 1 < info.resumed_samples)
+      throw Error("csv_series: cannot resume: '" + path + "' has fewer rows than the checkpoint");
+    lines.resize(static_cast<std::size_t>(info.resumed_samples) + 1);
+    return lines;
+  }
   static Error failure(const std::string& what) {
     return Error("csv_series: " + what + (errno ? std::string(": ") + std::strerror(errno) : std::string()));
   }

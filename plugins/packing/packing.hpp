@@ -87,12 +87,14 @@ class PackingText final : public Writer {
  public:
   static const ParamList& params();
   PackingText(const Params& p, const Scene& s);
+  std::vector<std::string> files(const RunInfo& info) const override { return {path_for(info)}; }
   void open(const Scene&, const RunInfo& info) override;
   void write_sample(const Scene&, const std::vector<double>&) override {}
   void write_snapshot(const Scene& s, std::int64_t index) override;
   void close() override {}
 
  private:
+  std::string path_for(const RunInfo& info) const;
   void write(const Scene& s) const;
   std::string file_, format_, path_;
 };

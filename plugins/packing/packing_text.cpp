@@ -1,3 +1,5 @@
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 
@@ -16,13 +18,16 @@ const ParamList& PackingText::params() {
 
 PackingText::PackingText(const Params& p, const Scene&) : file_(p.str("file")), format_(p.str("format")) {}
 
-void PackingText::open(const Scene&, const RunInfo& info) {
+// The file: `file` relative to the output's directory, or <output stem>.packing.txt.
+std::string PackingText::path_for(const RunInfo& info) const {
   namespace fs = std::filesystem;
   fs::path out(info.output_path);
   fs::path path = file_.empty() ? fs::path(out).replace_extension(".packing.txt") : fs::path(file_);
   if (path.is_relative() && !file_.empty()) path = out.parent_path() / path;
-  path_ = path.string();
+  return path.string();
 }
+
+void PackingText::open(const Scene&, const RunInfo& info) { path_ = path_for(info); }
 
 // Called for every snapshot; the last one (at the end of the run) wins.
 void PackingText::write_snapshot(const Scene& s, std::int64_t) { write(s); }
@@ -43,8 +48,16 @@ void PackingText::write(const Scene& s) const {
     else
       std::fprintf(f, "%.17g %.17g %.17g %s\n", x, y, r, s.group_names[static_cast<std::size_t>(P.col(s.p.group)[i])].c_str());
   }
-  std::fclose(f);
-  std::filesystem::rename(tmp, path_);
+  // Replace the previous packing only with a complete one (a full disk
+  // must not leave a truncated packing under the real name).
+  const bool ok = std::fflush(f) == 0 && !std::ferror(f);
+  const int err = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!ok || !closed || std::rename(tmp.c_str(), path_.c_str()) != 0) {
+    const int why = !ok ? err : errno;
+    std::remove(tmp.c_str());
+    throw Error("packing_text: cannot write '" + path_ + "': " + std::strerror(why));
+  }
 }
 
 }  // namespace gouge::packing

@@ -266,6 +266,22 @@ CASES = [
     Case("output_in_missing_unmakeable_dir", ["run", "base.yaml", "-o", "afile/out.h5"], 2, "afile",
          files={"afile": "not a directory\n"}),
     Case("output_no_clobber", ["run", "base.yaml", "--no-clobber"], 2, "prior.h5"),
+    # A writer's file (CSV, packing text) is an output like the others.
+    Case("writer_file_is_the_scene", ["run", "csv.yaml", "-o", "new.h5", "--set",
+                                      "output.writers=[{type: csv_series, file: csv.yaml}]"], 2,
+         "output.writers.0 (csv_series) 'csv.yaml' is a scene file"),
+    Case("writer_file_is_the_output", ["run", "csv.yaml", "-o", "new.h5", "--set",
+                                       "output.writers=[{type: csv_series, file: new.h5}]"], 2,
+         "output.file and output.writers.0 (csv_series) are the same file"),
+    Case("writer_file_is_the_packing", ["run", "packed.yaml", "-o", "new.h5", "--set",
+                                        "output.writers=[{type: packing_text, file: pack.txt}]"], 2,
+         "output.writers.0 (packing_text) 'pack.txt' is the text_file particle source's file"),
+    Case("writer_file_is_the_checkpoint", ["run", "csv.yaml", "-o", "new.h5", "--set",
+                                           "output.writers=[{type: csv_series, file: prior.ckpt.h5}]"], 2,
+         "output.checkpoint and output.writers.0 (csv_series) are the same file"),
+    Case("two_writers_one_file", ["run", "csv.yaml", "-o", "new.h5", "--set",
+                                  "output.writers=[{type: csv_series, file: a.csv}, {type: csv_series, file: a.csv}]"], 2,
+         "output.writers.0 (csv_series) and output.writers.1 (csv_series) are the same file"),
     Case("output_resume_is_the_output", ["run", "base.yaml", "--resume", "mid.ckpt.h5", "-o", "mid.ckpt.h5"], 2,
          "mid.ckpt.h5"),
     # --- checkpoints ------------------------------------------------------
@@ -291,6 +307,12 @@ CASES = [
     # output as it was: not truncated, not marked aborted.
     Case("resume_writer_file_missing", ["run", "csv.yaml", "-q", "--resume", "midcsv.ckpt.h5", "-o", "midcsv.h5"], 2,
          "midcsv.csv", setup=lambda box: os.remove(os.path.join(box, "midcsv.csv"))),
+    # The second writer refuses the resume: the first one's CSV (with a row
+    # past the checkpoint, as a kill leaves it) must not have been rewritten.
+    Case("resume_second_writer_file_missing",
+         ["run", "csv.yaml", "-q", "--resume", "midcsv.ckpt.h5", "-o", "midcsv.h5", "--set",
+          "output.writers=[{type: csv_series}, {type: csv_series, file: more.csv}]"], 2, "more.csv",
+         setup=lambda box: open(os.path.join(box, "midcsv.csv"), "a").write("0.03,30,0\n")),
     Case("from_missing", ["run", "base.yaml", "--from", "nowhere.ckpt.h5", "-o", "new.h5"], 2, "nowhere.ckpt.h5"),
     Case("from_changed_particles", ["run", "s.yaml", "--from", "mid.ckpt.h5", "-o", "new.h5"], 2, "particles",
          files={"s.yaml": scene("[6, 0, 2]", "[6, 0, 1.5]")}),

@@ -17,8 +17,9 @@ namespace gouge {
 // Scene, Table, Params, the component interfaces.
 // 2: ColumnSpec gained `initial`. 3: Generator gained report().
 // 4: Scene gained particles_generation and the `uid` column; rows may be
-//    re-sorted (Table::permute).
-inline constexpr std::uint32_t kPluginAbiVersion = 5;
+//    re-sorted (Table::permute). 5: Engine gained stored_energy().
+// 6: Writer gained files() and check_resume().
+inline constexpr std::uint32_t kPluginAbiVersion = 6;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x
