@@ -139,6 +139,21 @@ def resume(name, edit, message):
                 setup=corrupt_checkpoint(edit))
 
 
+# A writer's file (CSV, packing text) is an output like the others: name,
+# scene, the writers, the message.
+WRITER_CLASHES = [
+    ("writer_file_is_the_scene", "csv.yaml", "[{type: csv_series, file: csv.yaml}]",
+     "output.writers.0 (csv_series) 'csv.yaml' is a scene file"),
+    ("writer_file_is_the_output", "csv.yaml", "[{type: csv_series, file: new.h5}]",
+     "output.file and output.writers.0 (csv_series) are the same file"),
+    ("writer_file_is_the_packing", "packed.yaml", "[{type: packing_text, file: pack.txt}]",
+     "output.writers.0 (packing_text) 'pack.txt' is the text_file particle source's file"),
+    ("writer_file_is_the_checkpoint", "csv.yaml", "[{type: csv_series, file: prior.ckpt.h5}]",
+     "output.checkpoint and output.writers.0 (csv_series) are the same file"),
+    ("two_writers_one_file", "csv.yaml", "[{type: csv_series, file: a.csv}, {type: csv_series, file: a.csv}]",
+     "output.writers.0 (csv_series) and output.writers.1 (csv_series) are the same file"),
+]
+
 CASES = [
     # --- the scene file: YAML itself -------------------------------------
     run("scene_empty", "", "the scene file is empty"),
@@ -266,22 +281,6 @@ CASES = [
     Case("output_in_missing_unmakeable_dir", ["run", "base.yaml", "-o", "afile/out.h5"], 2, "afile",
          files={"afile": "not a directory\n"}),
     Case("output_no_clobber", ["run", "base.yaml", "--no-clobber"], 2, "prior.h5"),
-    # A writer's file (CSV, packing text) is an output like the others.
-    Case("writer_file_is_the_scene", ["run", "csv.yaml", "-o", "new.h5", "--set",
-                                      "output.writers=[{type: csv_series, file: csv.yaml}]"], 2,
-         "output.writers.0 (csv_series) 'csv.yaml' is a scene file"),
-    Case("writer_file_is_the_output", ["run", "csv.yaml", "-o", "new.h5", "--set",
-                                       "output.writers=[{type: csv_series, file: new.h5}]"], 2,
-         "output.file and output.writers.0 (csv_series) are the same file"),
-    Case("writer_file_is_the_packing", ["run", "packed.yaml", "-o", "new.h5", "--set",
-                                        "output.writers=[{type: packing_text, file: pack.txt}]"], 2,
-         "output.writers.0 (packing_text) 'pack.txt' is the text_file particle source's file"),
-    Case("writer_file_is_the_checkpoint", ["run", "csv.yaml", "-o", "new.h5", "--set",
-                                           "output.writers=[{type: csv_series, file: prior.ckpt.h5}]"], 2,
-         "output.checkpoint and output.writers.0 (csv_series) are the same file"),
-    Case("two_writers_one_file", ["run", "csv.yaml", "-o", "new.h5", "--set",
-                                  "output.writers=[{type: csv_series, file: a.csv}, {type: csv_series, file: a.csv}]"], 2,
-         "output.writers.0 (csv_series) and output.writers.1 (csv_series) are the same file"),
     Case("output_resume_is_the_output", ["run", "base.yaml", "--resume", "mid.ckpt.h5", "-o", "mid.ckpt.h5"], 2,
          "mid.ckpt.h5"),
     # --- checkpoints ------------------------------------------------------
@@ -327,4 +326,5 @@ CASES = [
          files={"sw.yaml": "sweep: 1\nscene: base.yaml\noutput_dir: sw\ncases:\n  - {name: ../../escape}\n"}),
     Case("sweep_bad_set_key", ["sweep", "sw.yaml"], 2, "dtt",
          files={"sw.yaml": "sweep: 1\nscene: base.yaml\noutput_dir: sw\ncases:\n  - {name: a, set: {time.dtt: 1 ms}}\n"}),
-]
+] + [Case(name, ["run", scene, "-o", "new.h5", "--set", f"output.writers={writers}"], 2, message)
+     for name, scene, writers, message in WRITER_CLASHES]
