@@ -58,16 +58,24 @@ void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt, c
                     "': one would replace the other");
 }
 
-// The checkpoint's directory is made (or found unmakeable) now, not at the
-// first checkpoint of a long run. (H5Output makes the output file's.)
-void make_checkpoint_directory(const Simulation& sim) {
+// The directories of the checkpoint and of the writers' files are made (or
+// found unmakeable) now, before anything is written, not at the first
+// checkpoint of a long run or after the output was created. (H5Output makes
+// the output file's.)
+void make_output_directories(const Simulation& sim, const RunInfo& info) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::absolute(sim.output.checkpoint).parent_path();
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw Error("cannot create the directory of output.checkpoint '" + sim.output.checkpoint + "': " +
-                (ec ? ec.message() : std::string("not a directory")));
+  std::vector<std::pair<std::string, std::string>> files = {{"output.checkpoint", sim.output.checkpoint}};
+  for (std::size_t i = 0; i < sim.writers.size(); ++i)
+    for (const auto& f : sim.writers[i].object->files(info))
+      files.emplace_back("output.writers." + std::to_string(i) + " (" + sim.writers[i].type + ")", f);
+  for (const auto& [what, path] : files) {
+    const fs::path dir = fs::absolute(path).parent_path();
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+      throw Error("cannot create the directory of " + what + " '" + path + "': " +
+                  (ec ? ec.message() : std::string("not a directory")));
+  }
 }
 
 }  // namespace
@@ -80,7 +88,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
   refuse_clashing_outputs(sim, opt, info);
   if (opt.no_clobber && opt.resume.empty() && std::filesystem::exists(sim.output.file))
     throw Error("output '" + sim.output.file + "' exists and --no-clobber was given: not replacing it");
-  make_checkpoint_directory(sim);
+  make_output_directories(sim, info);
   RunOutcome out;
   const double t_start = omp_get_wtime();
   auto wall = [&] { return omp_get_wtime() - t_start; };

@@ -150,6 +150,8 @@ WRITER_CLASHES = [
      "output.writers.0 (packing_text) 'pack.txt' is the text_file particle source's file"),
     ("writer_file_is_the_checkpoint", "csv.yaml", "[{type: csv_series, file: prior.ckpt.h5}]",
      "output.checkpoint and output.writers.0 (csv_series) are the same file"),
+    ("writer_dir_unmakeable", "csv.yaml", "[{type: csv_series, file: afile/x.csv}]",
+     "cannot create the directory of output.writers.0 (csv_series) 'afile/x.csv'"),
     ("two_writers_one_file", "csv.yaml", "[{type: csv_series, file: a.csv}, {type: csv_series, file: a.csv}]",
      "output.writers.0 (csv_series) and output.writers.1 (csv_series) are the same file"),
 ]
@@ -326,5 +328,6 @@ CASES = [
          files={"sw.yaml": "sweep: 1\nscene: base.yaml\noutput_dir: sw\ncases:\n  - {name: ../../escape}\n"}),
     Case("sweep_bad_set_key", ["sweep", "sw.yaml"], 2, "dtt",
          files={"sw.yaml": "sweep: 1\nscene: base.yaml\noutput_dir: sw\ncases:\n  - {name: a, set: {time.dtt: 1 ms}}\n"}),
-] + [Case(name, ["run", scene, "-o", "new.h5", "--set", f"output.writers={writers}"], 2, message)
+] + [Case(name, ["run", scene, "-o", "new.h5", "--set", f"output.writers={writers}"], 2, message,
+          files={"afile": "not a directory\n"})
      for name, scene, writers, message in WRITER_CLASHES]
