@@ -68,3 +68,6 @@ cases:
   - {name: I_3.6e16_r2, set: {particles.0.density_scale: 3.6e16, time.dt_safety: 0.4999999995}}
   - {name: I_3.6e17_r1, set: {particles.0.density_scale: 3.6e17, time.dt_safety: 0.5000000005}}
   - {name: I_3.6e17_r2, set: {particles.0.density_scale: 3.6e17, time.dt_safety: 0.4999999995}}
+  # Session 7: the round-off realizations of the I ~ 1e-5 reference (~30 min each on one core).
+  - {name: I_3.6e11_r1, set: {particles.0.density_scale: 3.6e11, time.dt_safety: 0.5000000005}}
+  - {name: I_3.6e11_r2, set: {particles.0.density_scale: 3.6e11, time.dt_safety: 0.4999999995}}

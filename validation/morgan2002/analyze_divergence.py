@@ -15,8 +15,8 @@ and family, as a function of the strain e since the reload began:
   e_d       the decorrelation strain, the first e at which D reaches half
             of D_unc (NaN if it never does within the reload).
 
-Writes divergence.json, divergence_table.md and divergence.png beside
---dest (default validation/morgan2002/holds_static/).
+Writes divergence.json, divergence_table.md and divergence.png into --dest
+(default validation/morgan2002/).
 
   /usr/bin/python3 validation/morgan2002/analyze_divergence.py [--holds DIR] [--dest DIR] [--ramp 2755]
 """
@@ -67,7 +67,7 @@ def windowed_rms(e1, m1, e2, m2, grid):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--holds", default=os.path.join(ROOT, "out", "morgan2002", "holds_static"))
-    ap.add_argument("--dest", default=os.path.join(HERE, "holds_static"))
+    ap.add_argument("--dest", default=HERE)
     ap.add_argument("--ramp", type=float, default=2755.0, help="the reload ramp, s (for the label only)")
     a = ap.parse_args()
     curves = {}

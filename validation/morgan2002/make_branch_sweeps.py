@@ -13,6 +13,7 @@ files it writes are committed (run it again only to change the design).
   fig7_up.yaml         x100 steps back up, from the end of fig7_down
   fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
   variant_reset_never_{slide,holds}.yaml   the healing age from contact formation (three packings)
+  variant_static_dynamic_{slide,holds}.yaml  static/dynamic friction, the paper's option 1 (three packings)
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -255,6 +256,42 @@ def reset_never():
                 note=["The b 0 control is fig5_holds_static.yaml's (the rule does nothing without healing)."])
 
 
+def static_dynamic():
+    """The paper's option 1: static friction while stuck, dynamic while
+    sliding (scenes/morgan2002/shear_static_dynamic.yaml, µs 0.4, µd 0.3),
+    no time dependence. Slides at 0.1 and 0.001 um/s (fixed inertia) to
+    138 % on three packings, then static holds (1000 t_c ramps) from the
+    0.1 um/s states. The no-healing controls are fig3_slide.yaml's b 0
+    slides and fig5_holds_static.yaml's control holds."""
+    out = OUT + "/static_dynamic"
+    scene = SCENE.replace("shear.yaml", "shear_static_dynamic.yaml")
+    head = lambda sub: f"sweep: 1\nscene: {scene}\noutput_dir: {out}/{sub}\nthreads: 1\n"  # noqa: E731
+    slide = header("Variant: static/dynamic friction (the paper's option 1), slides to 138 %",
+                   ["Packings 1-3 at 0.1 and 0.001 um/s (fixed inertia), mu_s 0.4 / mu_d 0.3. ~300 s per case.",
+                    "Written by make_branch_sweeps.py; the holds from them: variant_static_dynamic_holds.yaml.",
+                    "",
+                    "  build/bin/gouge sweep validation/morgan2002/variant_static_dynamic_slide.yaml -j 2"])
+    slide += head("slide") + "cases:\n"
+    for v, dens in (VELOCITIES[0], VELOCITIES[2]):
+        for seed in SEEDS:
+            slide += (f"  - {{name: seed{seed}_v{v}, set: {{{packing(seed, dens)}, "
+                      f"engines.wall.program: [{{velocity: {v} um/s, strain: 1.38}}]}}}}\n")
+    write("variant_static_dynamic_slide.yaml", slide)
+    holds = header("Variant: static/dynamic friction, static holds from the 138 % states at 0.1 um/s",
+                   [f"Ramp down over {RAMP_STATIC} s (~1000 t_c), hold 0-10000 s, ramp up over {RAMP_STATIC} s, "
+                    f"slide {RELOAD_STRAIN:g} strain; three packings.",
+                    "The no-healing control is fig5_holds_static.yaml's. ~40-80 s per case. Written by "
+                    "make_branch_sweeps.py.", "",
+                    "  build/bin/gouge sweep validation/morgan2002/variant_static_dynamic_holds.yaml -j 2"])
+    holds += head("holds_static") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
+    for seed in SEEDS:
+        for hold in (0, 10, 100, 1000, 10000):
+            holds += (f"  - {{name: static_dynamic_seed{seed}_hold{hold}, set: {{{packing(seed)}, "
+                      f"engines.wall.program: {hold_program(hold, ramp=RAMP_STATIC)}}}, "
+                      f"args: [--from, {out}/slide/seed{seed}_v0.1.ckpt.h5]}}\n")
+    write("variant_static_dynamic_holds.yaml", holds)
+
+
 def quick(dest):
     """The quick set: one 450-disk packing, two velocities, three holds, the
     fixed-inertia steps, all short."""
@@ -292,4 +329,5 @@ if __name__ == "__main__":
         static_holds_sweep()
         steps_sweeps()
         slow_holds()
+        static_dynamic()
         reset_never()

@@ -14,6 +14,7 @@
 #   fig7_down.yaml, fig7_up.yaml velocity steps (Figure 7)
 #   fig5_holds_slow.yaml         holds at I ~ 1e-5 from the fixed-density steps down
 #   variant_reset_never_*.yaml   the healing age from contact formation (three packings)
+#   variant_static_dynamic_*.yaml static/dynamic friction, the paper's option 1 (three packings)
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,25 +24,31 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  for sweep in fig1 fig3_slide fig3_continue fig5_holds fig5_holds_static fig7_down fig7_up fig5_holds_slow \
-               variant_reset_never_slide variant_reset_never_holds; do
+  for sweep in fig1 fig3_slide fig3_continue fig5_holds_static fig5_holds fig7_down fig7_up fig5_holds_slow \
+               variant_reset_never_slide variant_reset_never_holds variant_static_dynamic_slide \
+               variant_static_dynamic_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
-  for analysis in analyze_fig1 analyze_fig3 analyze_fig5 analyze_fig7; do
+  for analysis in analyze_fig1 analyze_fig3 analyze_fig7; do
     /usr/bin/python3 "validation/morgan2002/$analysis.py"
   done
+  # Figures 5-6 from the static holds: ramps of 2755 s (1000 t_c) cover 1.5 %
+  # strain on reloading, so the peak is taken within 1.6 % (and 3.1 %).
+  static="--ramp 2755 --peak-window 0.016 --peak-window-wide 0.031"
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_static $static \
+    --label "Static holds (1000 t_c ramps) at 138 % strain, 0.1 µm/s"
+  /usr/bin/python3 validation/morgan2002/analyze_divergence.py --holds out/morgan2002/holds_static --ramp 2755
+  # The same holds with the shorter 830 s (300 t_c) ramps, static on two packings of three.
+  mkdir -p validation/morgan2002/holds_300tc
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds \
+    --summary validation/morgan2002/holds_300tc/summary.json --label "Holds with 300 t_c ramps at 138 % strain, 0.1 µm/s"
+  /usr/bin/python3 validation/morgan2002/analyze_divergence.py --holds out/morgan2002/holds --ramp 830 \
+    --dest validation/morgan2002/holds_300tc
   # Holds at I ~ 1e-5 (three packings), reloaded at 0.001 um/s.
   mkdir -p validation/morgan2002/holds_slow
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_slow --seeds 1,2,3 \
     --hold-times 0,10,100,300,1000,3000,10000 --summary validation/morgan2002/holds_slow/summary.json \
     --label "Holds at I ~ 1e-5 from the fixed-density steps down (144 % strain), reloaded at 0.001 µm/s"
-  # Static holds: ramps of 2755 s (1000 t_c) cover 1.5 % strain on reloading,
-  # so the peak is taken within 1.6 % (and 3.1 %).
-  static="--ramp 2755 --peak-window 0.016 --peak-window-wide 0.031"
-  mkdir -p validation/morgan2002/holds_static
-  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds out/morgan2002/holds_static $static \
-    --summary validation/morgan2002/holds_static/summary.json \
-    --label "Static holds (1000 t_c ramps) at 138 % strain, 0.1 µm/s"
   # The reset: never variant against the same b 0 controls, which do not
   # depend on the rule: linked from the main sweeps.
   v=out/morgan2002/reset_never
@@ -55,6 +62,7 @@ if [ $quick = 0 ]; then
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds_static --seeds 1,2,3 $static \
     --summary validation/morgan2002/reset_never/summary.json \
     --label "Static holds (1000 t_c ramps) with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
+  /usr/bin/python3 validation/morgan2002/analyze_static_dynamic.py
   /usr/bin/python3 validation/morgan2002/write_report.py
   exit 0
 fi
