@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "gouge/component.hpp"
 #include "gouge/config.hpp"
 #include "gouge/error.hpp"
 #include "gouge/params.hpp"
@@ -740,6 +741,37 @@ TEST(Params, FormatWritesValuesInTheDeclaredUnit) {
   Params s = parse_params(yaml("contact: {stiffness: 1 N/m}\nwalls: [{name: a}, {name: b}]\n"), sim(), "the scene");
   EXPECT_EQ(Params::format(s.values()[0].second), "{...}");
   EXPECT_EQ(Params::format(s.values()[2].second), "[2 items]");
+}
+
+// A component declaring a unit gouge cannot read is refused at registration,
+// naming the component and the parameter; a Hertzian N/m^1.5 is readable.
+struct HertzLikeLaw : Component {
+  static const ParamList& params() {
+    static const ParamList p = {Param::real("kn_h", "N/m^1.5", "Hertzian stiffness").def("1e10 N/m^1.5")};
+    return p;
+  }
+  HertzLikeLaw(const Params&, Scene&) {}
+};
+struct BadUnitLaw : Component {
+  static const ParamList& params() {
+    static const ParamList p = {Param::real("kn_h", "N/furlong^1.5", "a unit gouge does not know")};
+    return p;
+  }
+  BadUnitLaw(const Params&, Scene&) {}
+};
+
+TEST(Params, ADeclaredUnitGougeCannotReadNamesTheComponentAndTheParameter) {
+  ComponentRegistry r;
+  EXPECT_NO_THROW(r.add_engine<HertzLikeLaw>("hertz_like", "a law with a half-integer power"));
+  try {
+    r.add_engine<BadUnitLaw>("bad_law", "a law with a unit nobody knows");
+    FAIL() << "a declared unit gouge cannot read was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("component 'bad_law'"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameter 'kn_h'"), std::string::npos) << m;
+    EXPECT_NE(m.find("furlong"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

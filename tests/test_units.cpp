@@ -12,18 +12,18 @@
 namespace {
 using namespace gouge;
 
-constexpr Dimension kLength{{1, 0, 0}};
-constexpr Dimension kMass{{0, 1, 0}};
-constexpr Dimension kTime{{0, 0, 1}};
-constexpr Dimension kNone{{0, 0, 0}};
-constexpr Dimension kVelocity{{1, 0, -1}};
-constexpr Dimension kAccel{{1, 0, -2}};
-constexpr Dimension kDensity{{-3, 1, 0}};
-constexpr Dimension kForce{{1, 1, -2}};
-constexpr Dimension kStiffness{{0, 1, -2}};  // N/m
-constexpr Dimension kPressure{{-1, 1, -2}};
-constexpr Dimension kEnergy{{2, 1, -2}};
-constexpr Dimension kFrequency{{0, 0, -1}};
+constexpr Dimension kLength = Dimension::of(1, 0, 0);
+constexpr Dimension kMass = Dimension::of(0, 1, 0);
+constexpr Dimension kTime = Dimension::of(0, 0, 1);
+constexpr Dimension kNone = Dimension::of(0, 0, 0);
+constexpr Dimension kVelocity = Dimension::of(1, 0, -1);
+constexpr Dimension kAccel = Dimension::of(1, 0, -2);
+constexpr Dimension kDensity = Dimension::of(-3, 1, 0);
+constexpr Dimension kForce = Dimension::of(1, 1, -2);
+constexpr Dimension kStiffness = Dimension::of(0, 1, -2);  // N/m
+constexpr Dimension kPressure = Dimension::of(-1, 1, -2);
+constexpr Dimension kEnergy = Dimension::of(2, 1, -2);
+constexpr Dimension kFrequency = Dimension::of(0, 0, -1);
 
 // The message of the gouge::Error thrown by f, or "" if it did not throw.
 template <class F>
@@ -55,7 +55,7 @@ TEST(Dimension, EqualityAndDimensionless) {
   EXPECT_TRUE(kNone.dimensionless());
   EXPECT_TRUE(Dimension{}.dimensionless());
   EXPECT_FALSE(kLength.dimensionless());
-  EXPECT_EQ(kForce, (Dimension{{1, 1, -2}}));
+  EXPECT_EQ(kForce, Dimension::of(1, 1, -2));
   EXPECT_NE(kForce, kEnergy);
 }
 
@@ -130,7 +130,7 @@ TEST(ParseUnit, DerivedUnits) {
   EXPECT_EQ(parse_unit("bar").dim, kPressure);
   EXPECT_DOUBLE_EQ(parse_unit("mbar").factor, 1e2);
   EXPECT_EQ(parse_unit("J").dim, kEnergy);
-  EXPECT_EQ(parse_unit("W").dim, (Dimension{{2, 1, -3}}));
+  EXPECT_EQ(parse_unit("W").dim, Dimension::of(2, 1, -3));
 }
 
 TEST(ParseUnit, QuotientsPowersAndProducts) {
@@ -140,7 +140,7 @@ TEST(ParseUnit, QuotientsPowersAndProducts) {
   // g/cm^3 = 1e-3 / 1e-6 = 1000 kg/m^3: the prefix is raised to the power too.
   EXPECT_DOUBLE_EQ(parse_unit("g/cm^3").factor, 1e3);
   EXPECT_DOUBLE_EQ(parse_unit("mm^2").factor, 1e-6);
-  EXPECT_EQ(parse_unit("mm^2").dim, (Dimension{{2, 0, 0}}));
+  EXPECT_EQ(parse_unit("mm^2").dim, Dimension::of(2, 0, 0));
 
   EXPECT_EQ(parse_unit("m/s^2").dim, kAccel);
   EXPECT_EQ(parse_unit("m s^-2").dim, kAccel);  // negative power instead of '/'
@@ -160,6 +160,24 @@ TEST(ParseUnit, QuotientsPowersAndProducts) {
   }
   // Spaces around '/' are trimmed.
   EXPECT_EQ(parse_unit(" kg / m^3 ").dim, kDensity);
+}
+
+TEST(ParseUnit, HalfIntegerPowersForHertzianStiffness) {
+  // A Hertzian normal stiffness: fn = kn_h delta^1.5, so kn_h is in N/m^1.5
+  // = kg m^-0.5 s^-2. The '.' of a power is a decimal point, not a product.
+  Unit h = parse_unit("N/m^1.5");
+  EXPECT_DOUBLE_EQ(h.factor, 1.0);
+  EXPECT_EQ(h.dim, (Dimension{{-1, 2, -4}}));
+  EXPECT_EQ(h.dim.str(), "m^-0.5 kg s^-2");
+  EXPECT_DOUBLE_EQ(parse_unit("N/mm^1.5").factor, std::pow(1e-3, -1.5));
+  EXPECT_EQ(parse_unit("kg.m^0.5").dim, (Dimension{{1, 2, 0}}));  // a product with a half power
+  EXPECT_EQ(parse_unit("m^-1.5 kg").dim, (Dimension{{-3, 2, 0}}));
+  EXPECT_EQ(parse_unit("Pa m^0.5").dim, (Dimension{{-1, 2, -4}}));  // the same as N/m^1.5
+  EXPECT_DOUBLE_EQ(parse_quantity_as("2e10 N/m^1.5", "Pa m^0.5"), 2e10);
+  std::string m = error_of([] { parse_unit("m^0.3"); });
+  EXPECT_TRUE(contains(m, "not a multiple of 1/2")) << m;
+  m = error_of([] { parse_unit("m^1.5.5"); });
+  EXPECT_TRUE(contains(m, "bad power")) << m;
 }
 
 TEST(ParseUnit, DimensionlessSpellings) {

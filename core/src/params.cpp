@@ -34,8 +34,13 @@ ParamDecl make(std::string name, ParamType t, std::string unit, std::string doc)
   d.type = t;
   d.unit = std::move(unit);
   d.doc = std::move(doc);
-  if (d.type == ParamType::Real || d.type == ParamType::Vec2 || d.type == ParamType::RealList)
-    (void)parse_unit(d.unit);  // a bad declared unit is a programming error: fail at registration
+  if (d.type == ParamType::Real || d.type == ParamType::Vec2 || d.type == ParamType::RealList) {
+    try {
+      (void)parse_unit(d.unit);  // a bad declared unit is a programming error: fail at registration
+    } catch (const Error& e) {
+      throw Error("parameter '" + d.name + "' declares a unit gouge cannot read: " + e.what());
+    }
+  }
   return d;
 }
 }  // namespace

@@ -14,15 +14,15 @@
 namespace gouge {
 namespace {
 
-constexpr Dimension kNone{{0, 0, 0}};
-constexpr Dimension kLength{{1, 0, 0}};
-constexpr Dimension kMass{{0, 1, 0}};
-constexpr Dimension kTime{{0, 0, 1}};
-constexpr Dimension kForce{{1, 1, -2}};
-constexpr Dimension kPressure{{-1, 1, -2}};
-constexpr Dimension kEnergy{{2, 1, -2}};
-constexpr Dimension kPower{{2, 1, -3}};
-constexpr Dimension kFrequency{{0, 0, -1}};
+constexpr Dimension kNone = Dimension::of(0, 0, 0);
+constexpr Dimension kLength = Dimension::of(1, 0, 0);
+constexpr Dimension kMass = Dimension::of(0, 1, 0);
+constexpr Dimension kTime = Dimension::of(0, 0, 1);
+constexpr Dimension kForce = Dimension::of(1, 1, -2);
+constexpr Dimension kPressure = Dimension::of(-1, 1, -2);
+constexpr Dimension kEnergy = Dimension::of(2, 1, -2);
+constexpr Dimension kPower = Dimension::of(2, 1, -3);
+constexpr Dimension kFrequency = Dimension::of(0, 0, -1);
 
 struct Symbol {
   const char* name;
@@ -52,30 +52,42 @@ const Prefix kPrefixes[] = {{"p", 1e-12}, {"n", 1e-9}, {"u", 1e-6}, {"\xC2\xB5",
                             {"\xCE\xBC", 1e-6}, {"m", 1e-3}, {"c", 1e-2}, {"k", 1e3},
                             {"M", 1e6}, {"G", 1e9}, {"T", 1e12}};
 
-Dimension scaled(Dimension d, int p) {
-  for (int& e : d.exp) e *= p;
+// A dimension raised to the power half2 / 2 (half2: twice the power).
+Dimension scaled(Dimension d, int half2, std::string_view whole) {
+  for (int& e : d.half) {
+    if ((e * half2) % 2 != 0)
+      throw Error("unit '" + std::string(whole) + "' has a power that is not a multiple of 1/2");
+    e = e * half2 / 2;
+  }
   return d;
 }
 Dimension added(Dimension a, const Dimension& b) {
-  for (int i = 0; i < 3; ++i) a.exp[i] += b.exp[i];
+  for (int i = 0; i < 3; ++i) a.half[i] += b.half[i];
   return a;
 }
 
-// One factor such as "mm", "s^2", "m^-3".
+// One factor such as "mm", "s^2", "m^-3", "m^1.5".
 Unit parse_factor(std::string_view tok, std::string_view whole) {
-  int power = 1;
+  int half2 = 2;  // twice the power
   if (auto caret = tok.find('^'); caret != std::string_view::npos) {
     std::string_view p = tok.substr(caret + 1);
     tok = tok.substr(0, caret);
-    auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power);
-    if (ec != std::errc() || ptr != p.data() + p.size() || p.empty())
+    double power = 0;
+    auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), power, std::chars_format::fixed);
+    if (ec != std::errc() || ptr != p.data() + p.size() || p.empty() || p.front() == '+' ||
+        std::abs(power) > 64)
       throw Error("bad power '^" + std::string(p) + "' in unit '" + std::string(whole) + "'");
+    if (std::abs(2 * power - std::round(2 * power)) > 1e-12)
+      throw Error("power '^" + std::string(p) + "' in unit '" + std::string(whole) +
+                  "' is not a multiple of 1/2 (write e.g. 'N/m^1.5')");
+    half2 = static_cast<int>(std::lround(2 * power));
   }
+  const double power = half2 / 2.0;
   if (tok.empty()) throw Error("empty factor in unit '" + std::string(whole) + "'");
   if (tok == "1") return Unit{1.0, kNone};
   // Exact symbol first ("min", "Pa", "m"), then prefix + symbol ("mm", "MPa").
   for (const Symbol& s : kSymbols) {
-    if (tok == s.name) return Unit{std::pow(s.factor, power), scaled(s.dim, power)};
+    if (tok == s.name) return Unit{std::pow(s.factor, power), scaled(s.dim, half2, whole)};
   }
   for (const Prefix& pre : kPrefixes) {
     std::string_view pn(pre.name);
@@ -83,7 +95,7 @@ Unit parse_factor(std::string_view tok, std::string_view whole) {
     std::string_view rest = tok.substr(pn.size());
     for (const Symbol& s : kSymbols) {
       if (s.prefixable && rest == s.name)
-        return Unit{std::pow(pre.factor * s.factor, power), scaled(s.dim, power)};
+        return Unit{std::pow(pre.factor * s.factor, power), scaled(s.dim, half2, whole)};
     }
   }
   throw Error("unknown unit '" + std::string(tok) + "' in '" + std::string(whole) +
@@ -107,8 +119,13 @@ Unit parse_product(std::string_view s, std::string_view whole) {
     u.dim = added(u.dim, f.dim);
     cur.clear();
   };
-  for (char c : s) {
-    if (std::isspace(static_cast<unsigned char>(c)) || c == '*' || c == '.')
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    // A '.' between digits of a power ("m^1.5") is a decimal point, not a product.
+    const bool decimal_point = c == '.' && cur.find('^') != std::string::npos && !cur.empty() &&
+                               std::isdigit(static_cast<unsigned char>(cur.back())) && i + 1 < s.size() &&
+                               std::isdigit(static_cast<unsigned char>(s[i + 1]));
+    if (!decimal_point && (std::isspace(static_cast<unsigned char>(c)) || c == '*' || c == '.'))
       flush();
     else
       cur += c;
@@ -123,10 +140,13 @@ std::string Dimension::str() const {
   static const char* names[] = {"m", "kg", "s"};
   std::string out;
   for (int i = 0; i < 3; ++i) {
-    if (exp[i] == 0) continue;
+    if (half[i] == 0) continue;
     if (!out.empty()) out += ' ';
     out += names[i];
-    if (exp[i] != 1) out += "^" + std::to_string(exp[i]);
+    if (half[i] % 2 != 0)
+      out += "^" + std::string(half[i] < 0 ? "-" : "") + std::to_string(std::abs(half[i]) / 2) + ".5";
+    else if (half[i] != 2)
+      out += "^" + std::to_string(half[i] / 2);
   }
   return out.empty() ? "1" : out;
 }
@@ -143,7 +163,7 @@ Unit parse_unit(std::string_view text) {
   Unit num = parse_product(trim(t.substr(0, slash)), text);
   Unit den = parse_product(trim(t.substr(slash + 1)), text);
   if (trim(t.substr(slash + 1)).empty()) throw Error("unit '" + std::string(text) + "' has nothing after '/'");
-  return Unit{num.factor / den.factor, added(num.dim, scaled(den.dim, -1))};
+  return Unit{num.factor / den.factor, added(num.dim, scaled(den.dim, -2, text))};
 }
 
 Quantity parse_quantity(std::string_view text) {

@@ -59,7 +59,7 @@ class ComponentRegistry {
     s.kind = kind;
     s.name = std::move(name);
     s.summary = std::move(summary);
-    s.params = &T::params();
+    s.params = &params_of<T>(s.name);
     s.create = [](const Params& p, Scene& sc) -> std::unique_ptr<Component> { return std::make_unique<T>(p, sc); };
     specs_.push_back(std::move(s));
   }
@@ -80,7 +80,7 @@ class ComponentRegistry {
     s.kind = kind;
     s.name = std::move(name);
     s.summary = std::move(summary);
-    s.params = &T::params();
+    s.params = &params_of<T>(s.name);
     s.create = [](const Params& p, Scene& sc) -> std::unique_ptr<Component> {
       return std::make_unique<T>(p, static_cast<const Scene&>(sc));
     };
@@ -89,6 +89,20 @@ class ComponentRegistry {
 
   std::vector<ComponentSpec>& specs() { return specs_; }
   const std::vector<ComponentSpec>& specs() const { return specs_; }
+
+ private:
+  // T's parameter declarations; a bad one (an unknown declared unit) is
+  // reported with the component's name.
+  template <class T>
+  static const ParamList& params_of(const std::string& name) {
+    try {
+      return T::params();
+    } catch (const Error& e) {
+      throw Error("component '" + name + "': " + e.what());
+    }
+  }
+
+ public:
 
  private:
   std::vector<ComponentSpec> specs_;

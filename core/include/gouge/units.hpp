@@ -12,10 +12,13 @@
 namespace gouge {
 
 struct Dimension {
-  std::array<int, 3> exp{0, 0, 0};  // m, kg, s
+  // Twice the exponents of (m, kg, s): powers are multiples of 1/2, as in
+  // a Hertzian stiffness, N/m^1.5 = kg m^-0.5 s^-2.
+  std::array<int, 3> half{0, 0, 0};
+  static constexpr Dimension of(int m, int kg, int s) { return Dimension{{2 * m, 2 * kg, 2 * s}}; }
   bool operator==(const Dimension&) const = default;
-  bool dimensionless() const { return exp == std::array<int, 3>{0, 0, 0}; }
-  std::string str() const;  // e.g. "m s^-1", or "1" when dimensionless
+  bool dimensionless() const { return half == std::array<int, 3>{0, 0, 0}; }
+  std::string str() const;  // e.g. "m s^-1", "m^-0.5 kg s^-2", or "1" when dimensionless
 };
 
 // A unit expression resolved to SI: value_SI = number * factor.
@@ -25,9 +28,9 @@ struct Unit {
 };
 
 // Parses a unit expression: products of symbols with optional SI prefixes and
-// integer powers, one optional '/': "mm", "um/s", "kg/m^3", "N/m", "m/s^2",
-// "1/s", "MPa", "µm/s". "" and "1" mean dimensionless. Throws Error with a
-// message naming the bad symbol.
+// powers that are multiples of 1/2, one optional '/': "mm", "um/s", "kg/m^3",
+// "N/m", "N/m^1.5", "m/s^2", "1/s", "MPa", "µm/s". "" and "1" mean
+// dimensionless. Throws Error with a message naming the bad symbol.
 Unit parse_unit(std::string_view text);
 
 // A number followed by an optional unit: "9 mm", "-9.81 m/s^2", "1e-3", "30 %".
