@@ -65,8 +65,8 @@
 //   energy_residual = ΔW - (ΔE_el + ΔE_k + ΔD), Δ: change since setup (the
 //       initial state; published quantities at their initial values)
 //   energy_residual_relative = energy_residual/|ΔW| (NaN if ΔW = 0)
-//   Work of flat walls moved kinematically is not published by anything and
-//   shows up in the residual.
+//   The work of flat walls is published by the contact law
+//   (`<wall name>.work`, cundall_strack) and counted in work_in.
 //
 // Nothing here keeps state that changes during a run: reference values are
 // computed in setup() from the scene as loaded, which is the same for a fresh
