@@ -70,11 +70,17 @@ endif()
 # ---- install and CMake package config (find_package(gouge)) ----
 include(CMakePackageConfigHelpers)
 install(EXPORT gougeTargets NAMESPACE gouge:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
+# The config is written for the install tree only, into a staging directory:
+# a build tree is not a package (find_package(gouge) pointed at it finds no
+# config, rather than one without its targets). Install first, then build
+# plugins against the prefix (tests/out_of_tree_plugin.sh).
+set(GOUGE_PACKAGE_STAGING "${CMAKE_BINARY_DIR}/package-config")
+file(REMOVE "${CMAKE_BINARY_DIR}/gougeConfig.cmake" "${CMAKE_BINARY_DIR}/gougeConfigVersion.cmake")  # older build trees
 configure_package_config_file(cmake/gougeConfig.cmake.in
-  "${CMAKE_BINARY_DIR}/gougeConfig.cmake"
+  "${GOUGE_PACKAGE_STAGING}/gougeConfig.cmake"
   INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
-write_basic_package_version_file("${CMAKE_BINARY_DIR}/gougeConfigVersion.cmake"
+write_basic_package_version_file("${GOUGE_PACKAGE_STAGING}/gougeConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
-install(FILES "${CMAKE_BINARY_DIR}/gougeConfig.cmake" "${CMAKE_BINARY_DIR}/gougeConfigVersion.cmake"
+install(FILES "${GOUGE_PACKAGE_STAGING}/gougeConfig.cmake" "${GOUGE_PACKAGE_STAGING}/gougeConfigVersion.cmake"
               cmake/GougePlugin.cmake
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")

@@ -15,6 +15,9 @@ function(gouge_add_plugin name)
   else()
     target_link_libraries(${target} PRIVATE gouge::gouge_core ${ARG_LIBRARIES})
   endif()
+  # gouge's own compile options (CMakeLists.txt), also out of tree: sqrt()
+  # without the errno check in every contact.
+  target_compile_options(${target} PRIVATE -fno-math-errno)
   set_target_properties(${target} PROPERTIES
     PREFIX ""
     OUTPUT_NAME "gouge_${name}"

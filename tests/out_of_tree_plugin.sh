@@ -14,6 +14,11 @@ cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/plugin" -DCMAKE_PRE
       ${cxx:+-DCMAKE_CXX_COMPILER="$cxx"} >/dev/null
 cmake --build "$work/plugin" >/dev/null
 test -f "$work/plugin/gouge_anchor_spring.so"
+# Configured without a build type, the plugin is built as Release, like gouge's own.
+grep -q '^CMAKE_BUILD_TYPE:STRING=Release$' "$work/plugin/CMakeCache.txt" ||
+  { echo "the out-of-tree plugin was not configured as Release"; exit 1; }
+# The build tree is not a package: no config without its targets.
+test ! -e "$build/gougeConfig.cmake" || { echo "$build/gougeConfig.cmake: a config without gougeTargets.cmake"; exit 1; }
 cd "$work"
 # Capture first: `gouge plugins | grep -q` would fail under pipefail when grep
 # exits at the first match and gouge gets SIGPIPE.
