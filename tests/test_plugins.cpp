@@ -68,6 +68,44 @@ TEST(Plugins, RefusesAForeignCompilerAbi) {
   EXPECT_NE(e.find("incompatible compiler ABI"), std::string::npos) << e;
 }
 
+TEST(Plugins, APluginOfAnotherStdStringAbiGetsTheCompilerAbiMessage) {
+  // dlopen alone fails with "undefined symbol" (the core's std::string
+  // symbols are mangled differently); the loader reads the plugin's
+  // description lazily and names the compiler ABI instead.
+  std::string e = load_error(bad("old_string_abi"));
+  EXPECT_NE(e.find("incompatible compiler ABI"), std::string::npos) << e;
+  EXPECT_NE(e.find("cxx11-abi-0"), std::string::npos) << e;
+}
+
+TEST(Plugins, ARenamedLibraryIsRefusedWhenListed) {
+  // `gouge plugins` (inspect) applies loading's check: gouge_<name>.so must
+  // call itself <name>, or a scene listing <name> would refuse it.
+  test::TempDir dir;
+  std::filesystem::copy_file(bad("good_test"), dir.path() + "/gouge_renamed.so");
+  try {
+    PluginManager::inspect(dir.path() + "/gouge_renamed.so");
+    FAIL() << "a renamed plugin was listed as fine";
+  } catch (const Error& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("calls itself 'good_test'"), std::string::npos) << m;
+    EXPECT_NE(m.find("gouge_good_test.so"), std::string::npos) << m;
+  }
+}
+
+TEST(Plugins, ASecondCopyOnTheSearchPathIsReportedAsShadowed) {
+  test::TempDir a, b;
+  std::filesystem::copy_file(bad("good_test"), a.path() + "/gouge_good_test.so");
+  std::filesystem::copy_file(bad("good_test"), b.path() + "/gouge_good_test.so");
+  ::setenv("GOUGE_PLUGIN_PATH", (a.path() + ":" + b.path() + ":" + a.path()).c_str(), 1);
+  PluginManager pm;
+  ::unsetenv("GOUGE_PLUGIN_PATH");
+  const auto sh = pm.shadowed();
+  ASSERT_EQ(sh.size(), 1u) << "the same directory twice is not a second copy";
+  EXPECT_EQ(sh[0].first, b.path() + "/gouge_good_test.so");
+  EXPECT_EQ(sh[0].second, a.path() + "/gouge_good_test.so");
+  EXPECT_EQ(pm.locate("good_test"), a.path() + "/gouge_good_test.so");
+}
+
 TEST(Plugins, RefusesAFileThatIsNotALibrary) {
   test::TempDir dir;
   std::string p = dir.write("gouge_junk.so", "this is not an ELF file");

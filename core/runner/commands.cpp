@@ -202,6 +202,11 @@ int cmd_plugins(const Args& a) {
     for (std::size_t i = 0; i < refused.size(); ++i)
       std::cout << (i ? ", " : "") << "{\"path\": \"" << json_escape(refused[i].first) << "\", \"reason\": \""
                 << json_escape(refused[i].second) << "\"}";
+    std::cout << "], \"shadowed\": [";
+    const auto shadowed = pm.shadowed();
+    for (std::size_t i = 0; i < shadowed.size(); ++i)
+      std::cout << (i ? ", " : "") << "{\"path\": \"" << json_escape(shadowed[i].first) << "\", \"loaded_instead\": \""
+                << json_escape(shadowed[i].second) << "\"}";
     std::cout << "]}\n";
     return kOk;
   }
@@ -215,6 +220,9 @@ int cmd_plugins(const Args& a) {
   std::cout << "built in:\n";
   for (const auto& c : builtin_components()) std::cout << "    " << to_string(c.kind) << " " << c.name << ": " << c.summary << "\n";
   for (const auto& [path, why] : refused) std::cout << "\nrefused " << path << ":\n  " << why << "\n";
+  for (const auto& [path, used] : pm.shadowed())
+    std::cout << "\nshadowed " << path << ":\n  another copy comes first on the search path and is the one loaded: "
+              << used << "\n";
   return kOk;
 }
 
@@ -273,11 +281,13 @@ int cmd_describe(const Args& a) {
     all_names.push_back(c.name);
     if (c.name == name) show(c);
   }
+  std::string refused_why;  // a plugin of that name that was refused, and why
   for (const auto& path : pm.discover()) {
     LoadedPlugin lp;
     try {
       lp = PluginManager::inspect(path);
-    } catch (const Error&) {
+    } catch (const Error& e) {
+      if (std::filesystem::path(path).filename() == "gouge_" + name + ".so") refused_why = e.what();
       continue;
     }
     all_names.push_back(lp.name);
@@ -293,6 +303,7 @@ int cmd_describe(const Args& a) {
       if (c.name == name) show(c);
     }
   }
+  if (!any && !refused_why.empty()) throw Error("plugin '" + name + "' was found but refused: " + refused_why);
   if (!any) {
     std::string near = nearest(name, all_names);
     throw Error("nothing called '" + name + "' in the plugins found" + (near.empty() ? "" : "; did you mean '" + near + "'?") +

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "gouge/error.hpp"
@@ -25,11 +26,57 @@ std::string exe_dir() {
 
 std::string file_for(const std::string& name) { return "gouge_" + name + ".so"; }
 
+// The gouge_*.so files of one search-path directory, sorted (none if it is not one).
+std::vector<fs::path> plugin_files(const std::string& dir) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return files;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::string fn = e.path().filename().string();
+    if (fn.rfind("gouge_", 0) == 0 && e.path().extension() == ".so") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string abi_refusal(const std::string& path, const PluginInfo& info) {
+  if (info.abi_version != kPluginAbiVersion)
+    return "plugin '" + path + "' was built for gouge plugin ABI " + std::to_string(info.abi_version) +
+           ", but this gouge speaks ABI " + std::to_string(kPluginAbiVersion) +
+           "; refusing to load it. Rebuild the plugin against this gouge.";
+  if (info.info_size != sizeof(PluginInfo) || !info.build_id || std::strcmp(info.build_id, kPluginBuildId) != 0)
+    return "plugin '" + path + "' was built with an incompatible compiler ABI (" +
+           std::string(info.build_id ? info.build_id : "(none)") + ", this gouge: " + kPluginBuildId +
+           "); rebuild it with the same compiler";
+  return "";
+}
+
+// A plugin of another gouge ABI or another C++ ABI (libstdc++'s old
+// std::string, say) usually fails to bind: the core's symbols are mangled
+// differently, and dlopen's "undefined symbol" hides the reason. Bound
+// lazily, its description can still be read (the entry point returns
+// constant data only), and the reason given.
+void refuse_foreign_abi(const std::string& path, const std::string& dlopen_error) {
+  if (dlopen_error.find("undefined symbol") == std::string::npos) return;
+  void* lazy = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
+  if (!lazy) return;
+  std::string why;
+  if (void* sym = dlsym(lazy, kPluginEntryPoint))
+    if (const PluginInfo* info = reinterpret_cast<const PluginInfo* (*)()>(sym)())
+      why = abi_refusal(path, *info);
+  dlclose(lazy);
+  if (!why.empty()) throw Error(why + " (dlopen: " + dlopen_error + ")");
+}
+
 // dlopen + entry point + version checks. Returns the info and the handle.
 const PluginInfo* open_checked(const std::string& path, void** handle_out) {
   // RTLD_LOCAL: plugins do not see each other's symbols; only the core is shared.
   void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!h) throw Error("cannot load plugin '" + path + "': " + dlerror());
+  if (!h) {
+    const std::string err = dlerror();
+    refuse_foreign_abi(path, err);
+    throw Error("cannot load plugin '" + path + "': " + err);
+  }
   void* sym = dlsym(h, kPluginEntryPoint);
   if (!sym) {
     dlclose(h);
@@ -42,18 +89,9 @@ const PluginInfo* open_checked(const std::string& path, void** handle_out) {
     dlclose(h);
     throw Error("plugin '" + path + "': its entry point returned no description");
   }
-  if (info->abi_version != kPluginAbiVersion) {
-    std::uint32_t v = info->abi_version;
+  if (std::string why = abi_refusal(path, *info); !why.empty()) {
     dlclose(h);
-    throw Error("plugin '" + path + "' was built for gouge plugin ABI " + std::to_string(v) +
-                ", but this gouge speaks ABI " + std::to_string(kPluginAbiVersion) +
-                "; refusing to load it. Rebuild the plugin against this gouge.");
-  }
-  if (info->info_size != sizeof(PluginInfo) || !info->build_id || std::strcmp(info->build_id, kPluginBuildId) != 0) {
-    std::string got = info->build_id ? info->build_id : "(none)";
-    dlclose(h);
-    throw Error("plugin '" + path + "' was built with an incompatible compiler ABI (" + got + ", this gouge: " +
-                kPluginBuildId + "); rebuild it with the same compiler");
+    throw Error(why);
   }
   if (!info->name || !*info->name || !info->register_components) {
     dlclose(h);
@@ -110,17 +148,23 @@ std::string PluginManager::locate(const std::string& name) const {
 std::vector<std::string> PluginManager::discover() const {
   std::vector<std::string> out;
   std::set<std::string> seen;
-  for (const auto& dir : path_) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-      std::string fn = e.path().filename().string();
-      if (fn.rfind("gouge_", 0) == 0 && e.path().extension() == ".so") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files)
+  for (const auto& dir : path_)
+    for (const auto& f : plugin_files(dir))
       if (seen.insert(f.filename().string()).second) out.push_back(f.string());
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> PluginManager::shadowed() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::map<std::string, std::string> first;
+  for (const auto& dir : path_) {
+    for (const auto& f : plugin_files(dir)) {
+      auto [it, fresh] = first.emplace(f.filename().string(), f.string());
+      // The same directory twice on the path is not a second copy.
+      std::error_code ec;
+      if (!fresh && fs::weakly_canonical(f, ec) != fs::weakly_canonical(it->second, ec))
+        out.emplace_back(f.string(), it->second);
+    }
   }
   return out;
 }
@@ -128,6 +172,11 @@ std::vector<std::string> PluginManager::discover() const {
 LoadedPlugin PluginManager::inspect(const std::string& path) {
   void* h = nullptr;
   const PluginInfo* info = open_checked(path, &h);
+  // A scene loads plugins by file name: a renamed file would never load.
+  const std::string stem = fs::path(path).stem().string();
+  if (stem.rfind("gouge_", 0) == 0 && stem.substr(6) != info->name)
+    throw Error("plugin file '" + path + "' calls itself '" + info->name + "': a scene listing '" + stem.substr(6) +
+                "' would refuse it; name the file " + file_for(info->name));
   return describe(info, path);  // handle stays open: the specs point into it
 }
 

@@ -39,13 +39,17 @@ class PluginManager {
   const LoadedPlugin& load(const std::string& name_or_path);
   // Every gouge_*.so on the search path (first occurrence of each name).
   std::vector<std::string> discover() const;
+  // Later copies of a file name on the search path, which discover() and
+  // loading by name never see: (the copy, the file used instead).
+  std::vector<std::pair<std::string, std::string>> shadowed() const;
 
   const std::vector<std::unique_ptr<LoadedPlugin>>& loaded() const { return loaded_; }
   const ComponentSpec* find(ComponentKind kind, const std::string& name) const;
   std::vector<std::string> names(ComponentKind kind) const;
 
   // Reads a library's description without keeping its components indexed
-  // (used by `gouge plugins` and for "provided by plugin X" hints).
+  // (used by `gouge plugins` and for "provided by plugin X" hints), with the
+  // checks of loading: a gouge_<name>.so must call itself <name>.
   static LoadedPlugin inspect(const std::string& path);
 
  private:
