@@ -88,6 +88,9 @@ def measure(path, hold):
         # Mean contact age gained over the hold (the healing clock at work;
         # 0 with the clock stopped).
         "age_gain_hold": float(s["mean_age"][max(i_reload - 1, i_stop)] - s["mean_age"][i_stop]) if "mean_age" in s else 0.0,
+        # The mean contact friction gained over the hold: what healing does
+        # at the contacts, to compare with what the layer's peak does.
+        "mu_gain_hold": float(s["mean_mu"][max(i_reload - 1, i_stop)] - s["mean_mu"][i_stop]) if "mean_mu" in s else 0.0,
         "wall_seconds": float(gouge_h5.attrs(path).get("wall_seconds", 0)),
         "_series": s, "_i_stop": i_stop, "_i_reload": i_reload,
     }
@@ -152,6 +155,7 @@ def main():
                                             if k[0] == fam and k[2] >= 10 * T_C] or [np.nan]))
         longest = [c for k, c in cases.items() if k[0] == fam and k[2] == max(HOLDS)]
         r["age_gain_longest_hold"] = float(np.mean([c["age_gain_hold"] for c in longest])) if longest else float("nan")
+        r["mu_gain_longest_hold"] = float(np.mean([c["mu_gain_hold"] for c in longest])) if longest else float("nan")
         results[fam] = r
     # Healing against its controls.
     for fam in ("healing0.01", "healing0.03"):

@@ -14,6 +14,7 @@ files it writes are committed (run it again only to change the design).
   fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
   variant_reset_never_{slide,holds}.yaml   the healing age from contact formation (three packings)
   variant_static_dynamic_{slide,holds}.yaml  static/dynamic friction, the paper's option 1 (three packings)
+  more_packings_{slide,holds}.yaml   packings 4-6 for the hold test (b 0 control, reset: never b 0.03)
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -292,6 +293,41 @@ def static_dynamic():
     write("variant_static_dynamic_holds.yaml", holds)
 
 
+def more_packings():
+    """Three more packings (seeds 4-6, consolidated as seeds 1-3 were) for
+    the hold test of the variant that gives a positive beta: reset: never
+    with b 0.03 against the b 0 control, static holds (1000 t_c ramps),
+    six holds each. Over three packings that beta was 2.4 SE above the
+    control's; the issue's test asks for 3."""
+    out = OUT + "/more_packings"
+    head = lambda sub: f"sweep: 1\nscene: {SCENE}\noutput_dir: {out}/{sub}\nthreads: 1\n"  # noqa: E731
+    seeds, holds = (4, 5, 6), (0, 1, 10, 100, 1000, 10000)
+    families = (("control", "0", ""), ("healing0.03", "0.03", ", engines.contact_healing.reset: never"))
+    slide = header("Packings 4-6 for the hold test: slides to 138 % at 0.1 um/s, b 0 and reset: never b 0.03",
+                   ["Consolidate first: for s in 4 5 6: gouge run scenes/morgan2002/consolidate.yaml --set",
+                    "particles.0.seed=$s -o out/morgan2002/consolidate_seed$s.h5, then copy its packing.txt to",
+                    "scenes/morgan2002/packings/seed$s.txt. ~300 s per case. Written by make_branch_sweeps.py.",
+                    "", "  build/bin/gouge sweep validation/morgan2002/more_packings_slide.yaml -j 2"])
+    slide += head("slide") + "cases:\n"
+    for seed in seeds:
+        for family, b, extra in families:
+            slide += (f"  - {{name: seed{seed}_v0.1_b{b}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
+                      f"engines.wall.program: [{{velocity: 0.1 um/s, strain: 1.38}}]}}}}\n")
+    write("more_packings_slide.yaml", slide)
+    hold = header("Packings 4-6: static holds (1000 t_c ramps) from more_packings_slide.yaml",
+                  ["control (b 0) and healing0.03 (reset: never, b 0.03), holds 0-10000 s. ~30 s per case.",
+                   "Written by make_branch_sweeps.py.", "",
+                   "  build/bin/gouge sweep validation/morgan2002/more_packings_holds.yaml -j 2"])
+    hold += head("holds_static") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"
+    for family, b, extra in families:
+        for seed in seeds:
+            for h in holds:
+                hold += (f"  - {{name: {family}_seed{seed}_hold{h}, set: {{{packing(seed)}, "
+                         f"engines.contact_healing.b: {b}{extra}, engines.wall.program: {hold_program(h, ramp=RAMP_STATIC)}}}, "
+                         f"args: [--from, {out}/slide/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
+    write("more_packings_holds.yaml", hold)
+
+
 def quick(dest):
     """The quick set: one 450-disk packing, two velocities, three holds, the
     fixed-inertia steps, all short."""
@@ -330,4 +366,5 @@ if __name__ == "__main__":
         steps_sweeps()
         slow_holds()
         static_dynamic()
+        more_packings()
         reset_never()

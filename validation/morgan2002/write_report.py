@@ -112,26 +112,32 @@ holds; branched runs decorrelate within ~5 % strain.
 
 **Ours** ([fig5_table.md](../validation/morgan2002/fig5_table.md),
 [fig5_holds.png](../validation/morgan2002/fig5_holds.png),
-[fig6_healing.png](../validation/morgan2002/fig6_healing.png)): from the
-138 % states of the 0.1 µm/s slides, the wall ramps to rest over 830 s
-(300 t_c), holds 0–10⁴ s (ten holds), ramps back up over 830 s and slides
-5 %. Four families on three packings: healing b = 0.01 and 0.03 (each from
-its own slide), the b = 0 control, and the b = 0.01 state with its healing
-clock stopped at the branch (the paired control: identical up to the
-branch, so the difference is what aging during the hold adds).
+[fig6_healing.png](../validation/morgan2002/fig6_healing.png);
+`fig5_holds_static.yaml`): from the 138 % states of the 0.1 µm/s slides,
+the wall ramps to rest over 2755 s (1000 t_c, the ramp that passes the
+static test on all three packings, [accuracy.md](accuracy.md) §4.2),
+holds 0–10⁴ s (ten holds), ramps back up over 2755 s and slides 5 %. Four
+families on three packings: healing b = 0.01 and 0.03 (each from its own
+slide), the b = 0 control, and the b = 0.01 state with its healing clock
+stopped at the branch (the paired control: identical up to the branch, so
+the difference is what aging during the hold adds). The peak is the
+highest µf within the first 1.6 % of the reload (the ramp up covers 1.5 %)
+minus µf at the stop.
 
-- **Is the hold static?** Without healing, µf stays within 0.02 over the
-  first 10 t_c on two of the three packings with this ramp (0.028 on the
-  third; a 1000 t_c ramp passes on all three, [accuracy.md](accuracy.md)
-  §4.2). Over the long holds µf then relaxes, with
-  and without healing: by {REL_H10000} over 10⁴ s with b = 0.01 and by
-  {REL_C10000} in the control (mean ± SE over packings).
-- **β, the peak on reloading per decade of hold time** (first 0.5 % of the
-  reload, holds ≥ 1 s, mean ± SE over packings): {BETA_TABLE}
-  **Healing does not raise the reload peak at I ≈ 1e-3**: β with healing
-  is not above its controls (healing minus b = 0: {SEP_C} SE; paired against
-  the stopped clock: {PAIRED} ± {PAIRED_SE}). The issue's test (healing β
-  above its control by ≥ 3 SE) fails.
+- **The holds are static**: the b = 0 pilot of this ramp
+  ([accuracy.md](accuracy.md) §4.2, sampled every 2 steps) changes µf by
+  at most {PILOT_1000} in the first 10 t_c after the stop on the three
+  packings (the issue's test: ≤ 0.02); the control holds themselves,
+  sampled every 50 steps (five samples per 10 t_c), give {STATIC_CHANGE}. Over the long holds µf then relaxes by {REL_H10000} over 10⁴ s
+  with b = 0.01 and by {REL_C10000} in the control (mean ± SE over
+  packings).
+- **β, the peak on reloading per decade of hold time** (holds ≥ 1 s, per
+  packing, then mean ± SE over packings): {BETA_TABLE}
+  {BETA_VERDICT}
+- **With the shorter ramps of 300 t_c** (830 s, `fig5_holds.yaml`, static on
+  two packings of three in the pilot: {PILOT_300} on the third;
+  [holds_300tc/fig5_table.md](../validation/morgan2002/holds_300tc/fig5_table.md),
+  peak within 0.5 %): {HOLDS_300}
 - **At I ≈ 1e-5 the holds are static, and healing still does not raise the
   reload peak beyond its controls.** Holds from the ends of the fixed-mass
   steps down ({SLOW_PACKINGS} packings, seven holds 0–10⁴ s, reloaded at
@@ -147,6 +153,13 @@ branch, so the difference is what aging during the hold adds).
   with healing is large at every hold, zero included ({SLOW_PEAK0} at hold 0):
   the locked, healed contacts must break on reloading whatever the hold.
   **The issue's test fails at I ≈ 1e-5 too.**
+- **Branched runs decorrelate within a few per cent strain**, as in the
+  paper (~5 %). Against the zero hold of the same packing and family, the
+  RMS difference of µf (0.25 % windows) reaches half of that between
+  different packings after {DIVERGENCE}
+  ([divergence_table.md](../validation/morgan2002/{DIV_DIR}divergence_table.md),
+  [divergence.png](../validation/morgan2002/{DIV_DIR}divergence.png),
+  `analyze_divergence.py`).
 
 ## Figure 7: velocity steps
 
@@ -191,13 +204,27 @@ and without; constant-velocity control: the continuation at 0.1 µm/s.
 
 ## Static/dynamic friction
 
-Not run yet (the paper's option 1, `static_dynamic_friction`).
+**Paper.** Option 1: a static friction that drops at once to a dynamic
+one on slip and recovers at once when slip stops; "rapid strength loss
+during dynamic slip, and instantaneous strength recovery", with no
+strength evolution.
+
+**Ours** (`scenes/morgan2002/shear_static_dynamic.yaml`: µs = 0.4, about
+what a b = 0.01 contact reaches after 10⁴ s, and µd = 0.3, the healing
+law's µ0; `variant_static_dynamic_*.yaml`, `analyze_static_dynamic.py`,
+[static_dynamic/table.md](../validation/morgan2002/static_dynamic/table.md),
+[static_dynamic/friction.png](../validation/morgan2002/static_dynamic/friction.png)):
+{STATIC_DYNAMIC}
 
 ## The variant with the healing age counted from contact formation
 
 Morgan tracks "contact duration". `contact_healing.reset: never` counts
 the age from when the contact formed, so sliding contacts heal too
-(`variant_reset_never_*.yaml`, packing 1). {VARIANT}
+(`variant_reset_never_*.yaml`;
+[reset_never/fig3_table.md](../validation/morgan2002/reset_never/fig3_table.md),
+[reset_never/fig5_table.md](../validation/morgan2002/reset_never/fig5_table.md),
+[reset_never/fig6_healing.png](../validation/morgan2002/reset_never/fig6_healing.png)).
+{VARIANT}
 
 ## Run time and the summary
 
@@ -225,6 +252,49 @@ def f4(x, sign=True):
     if x is None or not np.isfinite(x):
         return "n/a"
     return f"{x:+.4f}" if sign else f"{x:.4f}"
+
+
+def holds_sentence(summary, control_from=None, verdict_only=False):
+    """β of every family (mean ± SE over packings), the static test, and
+    the issue's verdict (healing above its control by >= 3 SE); or the
+    comparison with the controls and the verdict alone."""
+    d = summary.get("fig6_detail", {})
+    if not d:
+        return "not run yet."
+    parts = []
+    for fam, label in (("healing0.01", "b = 0.01"), ("healing0.03", "b = 0.03"), ("control", "control b = 0"),
+                       ("frozen0.01", "b = 0.01 with the clock stopped")):
+        r = d.get(fam, {}).get("peak", {})
+        if r and r.get("packings"):
+            parts.append(f"{label} {f4(r.get('beta'))} ± {f4(r.get('beta_se'), False)}")
+    static = d.get("control", {}).get("max_change_10_t_c", float("nan"))  # the issue's b = 0 pilot
+    seps = {f: d.get(f"{f}_vs_control", {}).get("separation_in_se", float("nan")) for f in ("healing0.01", "healing0.03")}
+    pf = d.get("healing0.01_vs_frozen0.01", {})
+    passed = [f for f, v in seps.items() if np.isfinite(v) and v >= 3]
+    gain = d.get("healing0.01", {}).get("mu_gain_longest_hold", float("nan"))
+    head = (f"β per decade (reload peak, mean ± SE over packings): {'; '.join(parts)}. The largest change of µf "
+            f"in the first 10 t_c after the stop, without healing, is {static:.3f} (static: ≤ 0.02). " +
+            (f"Over the longest hold the mean contact friction rises by {gain:+.3f} with b = 0.01. "
+             if np.isfinite(gain) else ""))
+    text = (("" if verdict_only else head) +
+            f"Healing against the control{control_from or ''}: {seps['healing0.01']:+.1f} SE (b = 0.01), "
+            f"{seps['healing0.03']:+.1f} SE (b = 0.03); paired against the stopped clock "
+            f"{f4(pf.get('paired_beta'))} ± {f4(pf.get('paired_beta_se'), False)} "
+            f"({pf.get('paired_separation_in_se', float('nan')):+.1f} SE). ")
+    if passed:
+        text += ("**The issue's test (healing β above its control by ≥ 3 SE) passes for " +
+                 " and ".join("b = " + f.replace("healing", "") for f in passed) + ".**")
+    else:
+        text += "**The issue's test (healing β above its control by ≥ 3 SE) fails.**"
+        below = [f for f, v in seps.items() if np.isfinite(v) and v <= -3]
+        if below:
+            text += (" With " + " and ".join("b = " + f.replace("healing", "") for f in below) +
+                     " β is even below the control's by 3 SE or more (three packings: a t-test with two degrees "
+                     "of freedom, so weak evidence either way).")
+    if verdict_only and np.isfinite(gain):
+        text += (f" The contacts do heal: over the longest hold the mean contact friction rises by {gain:+.3f} with "
+                 "b = 0.01, but the layer's reload peak does not follow.")
+    return text
 
 
 def main():
@@ -301,6 +371,13 @@ def main():
             beta_rows.append(f"{label} {f4(r.get('beta'))} ± {f4(r.get('beta_se'), False)} ({r.get('packings')} packings; "
                              f"relaxation {f4(rr.get('beta'))} ± {f4(rr.get('beta_se'), False)})")
     v["BETA_TABLE"] = "; ".join(beta_rows) + "."
+    v["BETA_VERDICT"] = holds_sentence(s, verdict_only=True)
+    v["STATIC_CHANGE"] = (f"{max(d.get(f, {}).get('max_change_10_t_c', float('nan')) for f in ('control', 'frozen0.01')):.3f}"
+                          if d else "n/a")
+    v["HOLDS_300"] = holds_sentence(load(os.path.join(HERE, "holds_300tc", "summary.json")))
+    pilot = load(os.path.join(ROOT, "validation", "accuracy", "hold_ramp.json")).get("rows", [])
+    worst = lambda tc: max((r["max_change_10_t_c"] for r in pilot if r["ramp_t_c"] == tc), default=nan)  # noqa: E731
+    v["PILOT_1000"], v["PILOT_300"] = f"{worst(1000):.3f}", f"{worst(300):.3f}"
     v["SEP_C"] = f"{d.get('healing0.01_vs_control', {}).get('separation_in_se', float('nan')):+.1f}"
     pf = d.get("healing0.01_vs_frozen0.01", {})
     v["PAIRED"], v["PAIRED_SE"] = f4(pf.get("paired_beta")), f4(pf.get("paired_beta_se"), False)
@@ -346,29 +423,76 @@ def main():
         v[f"FI_SLD_{tag}"] = f"{q(k, 'slip_diameters'):.1f}"
         v[f"FIC_EV_{tag}"] = f"{f3(q(f'fixed_inertia_b0_{dirn}', 'evolution'), True)} ± {f3(q(f'fixed_inertia_b0_{dirn}', 'evolution_se'))}"
         v[f"FIC_DIR_{tag}"] = f"{f3(q(f'fixed_inertia_b0_{dirn}', 'direct'), True)} ± {f3(q(f'fixed_inertia_b0_{dirn}', 'direct_se'))}"
+    # The divergence of branches (the static holds).
+    div_dir = ""
+    div = load(os.path.join(HERE, "divergence.json"))
+    dparts = []
+    for fam, label in (("control", "the control"), ("healing0.01", "b = 0.01"), ("healing0.03", "b = 0.03"),
+                       ("frozen0.01", "the stopped clock")):
+        r = div.get("families", {}).get(fam, {})
+        sh, lo = r.get("short (1-30 s)", {}), r.get("long (100-10000 s)", {})
+        if sh and lo:
+            dparts.append(f"{100 * sh['median']:.1f} % (holds of 1-30 s) and {100 * lo['median']:.1f} % "
+                          f"(100-10⁴ s) for {label}")
+    v["DIVERGENCE"] = ("; ".join(dparts) + " (medians over packings and holds; the ranges are in the table)."
+                       if dparts else "n/a.")
+    v["DIV_DIR"] = div_dir
+    # Static/dynamic friction.
+    sdy = load(os.path.join(HERE, "static_dynamic", "summary.json"))
+    if sdy.get("slides", {}).get("static_dynamic_v0.1"):
+        sl = sdy["slides"]
+        row = lambda law, v, k: sl.get(f"{law}_v{v}", {}).get(k, float("nan"))  # noqa: E731
+        hs, hc = sdy["holds"]["static_dynamic"], sdy["holds"]["control"]
+        v["STATIC_DYNAMIC"] = (
+            f"over 30–138 % at 0.1 / 0.001 µm/s ({sl['static_dynamic_v0.1']['packings']} packings, fixed inertia), "
+            f"µf {f3(row('static_dynamic', '0.1', 'friction'))} ± {f3(row('static_dynamic', '0.1', 'friction_se'))} / "
+            f"{f3(row('static_dynamic', '0.001', 'friction'))} ± {f3(row('static_dynamic', '0.001', 'friction_se'))}, "
+            f"against {f3(row('control', '0.1', 'friction'))} / {f3(row('control', '0.001', 'friction'))} for µ = 0.3 "
+            f"everywhere (the b = 0 control) and {f3(row('healing0.01', '0.1', 'friction'))} / "
+            f"{f3(row('healing0.01', '0.001', 'friction'))} with healing; sliding "
+            f"{100 * row('static_dynamic', '0.1', 'sliding_fraction'):.1f} / "
+            f"{100 * row('static_dynamic', '0.001', 'sliding_fraction'):.1f} % (control "
+            f"{100 * row('control', '0.1', 'sliding_fraction'):.1f} / {100 * row('control', '0.001', 'sliding_fraction'):.1f} %); "
+            f"stress drops > 0.05: {row('static_dynamic', '0.1', 'drops'):.0f} / {row('static_dynamic', '0.001', 'drops'):.0f} "
+            f"(control {row('control', '0.1', 'drops'):.0f} / {row('control', '0.001', 'drops'):.0f}); "
+            f"dµf/d ln V {f4(sdy['dmu_dlnv']['static_dynamic'])} ± {f4(sdy['dmu_dlnv']['static_dynamic_se'], False)}. "
+            f"Static holds ({hs['packings']} packings, 0–10⁴ s): β = {f4(hs['beta'])} ± {f4(hs['beta_se'], False)} per "
+            f"decade against {f4(hc['beta'])} ± {f4(hc['beta_se'], False)} for the control "
+            f"({sdy['beta_separation_se']:+.1f} SE)" +
+            (": with no time dependence at the contacts, the reload peak grows with the hold no more than the "
+             "control's" if abs(sdy["beta_separation_se"]) < 2 else
+             ": the reload peak's growth with the hold differs from the control's") +
+            f" (peak at hold 0: {f3(hs['peak_hold0'], True)}, control {f3(hc['peak_hold0'], True)}).")
+    else:
+        v["STATIC_DYNAMIC"] = "Not run yet."
     # The variant.
     vt = var.get("fig4_table", {})
-    vd = var.get("fig6_detail", {})
     if vt:
         fr = lambda key, f="friction": vt.get(key, {}).get(f, float("nan"))  # noqa: E731
-        parts = [("µf " + "/".join(f3(fr(f"v{x}_b0.01")) for x in ("0.1", "0.01", "0.001")) +
-                  " at 0.1/0.01/0.001 µm/s against " + "/".join(f3(fr(f"v{x}_b0")) for x in ("0.1", "0.01", "0.001")) +
-                  " for the b = 0 control (30-138 %)"),
-                 ("mean peak µf before a drop " + "/".join(f3(fr(f"v{x}_b0.01", "peak_mu_f")) for x in ("0.1", "0.01", "0.001")) +
-                  " against " + "/".join(f3(fr(f"v{x}_b0", "peak_mu_f")) for x in ("0.1", "0.01", "0.001"))),
-                 f"dµf/d ln V {f4(var.get('fig4_dmu_dlnv_fixed_inertia'))} (velocity weakening)",
-                 "sliding " + "/".join(f"{100 * fr(f'v{x}_b0.01', 'sliding_fraction'):.1f}" for x in ("0.1", "0.01", "0.001")) + " %"]
-        if vd:
-            hp, cp, fp = (vd.get(k, {}).get("peak", {}) for k in ("healing0.01", "control", "frozen0.01"))
-            parts.append(f"reload-peak β {f4(hp.get('beta_pooled'))} ± {f4(hp.get('beta_pooled_se'), False)} per decade "
-                         f"with healing, {f4(fp.get('beta_pooled'))} ± {f4(fp.get('beta_pooled_se'), False)} with the "
-                         f"clock stopped, {f4(cp.get('beta_pooled'))} ± {f4(cp.get('beta_pooled_se'), False)} for the "
-                         "control (pooled fits over the holds of one packing)")
-        v["VARIANT"] = ("One packing, the same I ≈ 1e-3: " + "; ".join(parts) + ". **With the age counted from "
-                        "contact formation, healing raises µf by 0.14-0.16 at I ≈ 1e-3**, the order of the paper's "
-                        "rise (peak µf 0.60-0.62 in the control, ≈ 0.7 with healing), where the reset-on-slip default "
-                        "raises it by less than 0.01; our levels are higher than the paper's. One packing: the main "
-                        "experiments should be rerun with this rule.")
+        fse = lambda key, f="friction": vt.get(key, {}).get(f + "_se", float("nan"))  # noqa: E731
+        vels = ("0.1", "0.01", "0.001")
+        n_var = vt.get("v0.1_b0.01", {}).get("packings", "?")
+        npk = lambda key: vt.get(key, {}).get("packings", 0)  # noqa: E731
+        slope, slope_se = var.get("fig4_dmu_dlnv_fixed_inertia", nan), var.get("fig4_dmu_dlnv_fixed_inertia_se", nan)
+        trend = (" (velocity weakening)" if slope + 2 * slope_se < 0 else
+                 " (velocity strengthening)" if slope - 2 * slope_se > 0 else " (no resolved trend)")
+        parts = [("µf " + "/".join(f"{f3(fr(f'v{x}_b0.01'))} ± {f3(fse(f'v{x}_b0.01'))} ({npk(f'v{x}_b0.01')})"
+                                   for x in vels) +
+                  " at 0.1/0.01/0.001 µm/s (packings in brackets) against " +
+                  "/".join(f3(fr(f"v{x}_b0")) for x in vels) +
+                  " for the b = 0 control (30-138 %, mean ± SE over packings)"),
+                 f"with b = 0.03 at 0.1 µm/s {f3(fr('v0.1_b0.03'))} ± {f3(fse('v0.1_b0.03'))}",
+                 ("mean peak µf before a drop " + "/".join(f3(fr(f"v{x}_b0.01", "peak_mu_f")) for x in vels) +
+                  " against " + "/".join(f3(fr(f"v{x}_b0", "peak_mu_f")) for x in vels)),
+                 f"dµf/d ln V {f4(slope)} ± {f4(slope_se, False)}{trend}",
+                 "sliding " + "/".join(f"{100 * fr(f'v{x}_b0.01', 'sliding_fraction'):.1f}" for x in vels) + " %"]
+        rise = fr("v0.1_b0.01") - fr("v0.1_b0")
+        v["VARIANT"] = (f"Slides (up to {n_var} packings, I ≈ 1e-3, fixed inertia): " + "; ".join(parts) + ". "
+                        f"**With the age counted from contact formation, healing raises µf by {rise:.2f} at "
+                        "0.1 µm/s** (b = 0.01), the order of the paper's rise (peak µf 0.60-0.62 in the control, "
+                        "≈ 0.7 with healing), where the reset-on-slip default raises it by less than 0.01; our "
+                        "levels are higher than the paper's.\n\nStatic holds (1000 t_c ramps, against the b = 0 "
+                        "control of `fig5_holds_static.yaml`): " + holds_sentence(var))
     else:
         v["VARIANT"] = "Not finished when this was written."
     rt = s.get("runtime_s", {})
