@@ -55,14 +55,21 @@ const Prefix kPrefixes[] = {{"p", 1e-12}, {"n", 1e-9}, {"u", 1e-6}, {"\xC2\xB5",
 // A dimension raised to the power half2 / 2 (half2: twice the power).
 Dimension scaled(Dimension d, int half2, std::string_view whole) {
   for (int& e : d.half) {
-    if ((e * half2) % 2 != 0)
+    if ((static_cast<long long>(e) * half2) % 2 != 0)
       throw Error("unit '" + std::string(whole) + "' has a power that is not a multiple of 1/2");
-    e = e * half2 / 2;
+    const long long p = static_cast<long long>(e) * half2 / 2;
+    if (p > 1000000 || p < -1000000)
+      throw Error("unit '" + std::string(whole) + "' has a power beyond 500000");
+    e = static_cast<int>(p);
   }
   return d;
 }
 Dimension added(Dimension a, const Dimension& b) {
-  for (int i = 0; i < 3; ++i) a.half[i] += b.half[i];
+  for (int i = 0; i < 3; ++i) {
+    const long long sum = static_cast<long long>(a.half[i]) + b.half[i];
+    if (sum > 1000000 || sum < -1000000) throw Error("unit with a power beyond 500000");
+    a.half[i] = static_cast<int>(sum);
+  }
   return a;
 }
 
