@@ -16,6 +16,10 @@ analytic solution of the continuous problem:
               without slip at (2/3) g sin t; with rotation blocked it sticks
               for tan t < mu and slides above (the onset, checked at
               tan t = mu -+ 0.02).
+  healing    a block resting on a flat floor under gravity, its contact
+              healing (contact_healing, mu0 0.3, b 0.01, t0 1 ms, form log):
+              mu(t) = mu0 + b ln(t / t0) for t >= t0, the age counted from the
+              contact's formation at t = 0. Measured: mu after 100 t0.
 
 Writes out/accuracy_analytic/analytic.json (errors, run times, fitted orders)
 and validation/accuracy/analytic_work_precision.png (error against cost,
@@ -195,6 +199,43 @@ def incline(gouge, workdir, n_per_tc):
     return out, onset
 
 
+def healing(gouge, workdir, n_per_tc):
+    """A stuck contact's friction against the healing law's mu0 + b ln(t/t0)."""
+    g, mu0, b, t0 = 9.81, 0.3, 0.01, 1e-3
+    tc = math.pi * math.sqrt(MASS / KN)
+    t_end = 100 * t0
+    d0 = MASS * g / KN  # equilibrium overlap on the floor
+    rows = []
+    for n in n_per_tc:
+        dt = tc / n
+        steps = int(round(t_end / dt))
+        text = f"""plugins: [collider, cundall_strack, contact_memory, integrator, body_force, layer_measurements]
+domain:
+  flat_walls: [{{name: floor, point: [0 m, 0 m], normal: [0, 1]}}]
+time: {{dt: {dt!r} s}}
+particles:
+  - {{type: inline, density: {RHO} kg/m^3, xyr: [[0 m, {R - d0!r} m, {R} m]], blocked_dofs: "Z"}}
+engines:
+  - type: force_resetter
+  - type: verlet_collider
+  - {{type: cundall_strack, kn: {KN} N/m, friction: {mu0}}}
+  - {{type: contact_healing, mu0: {mu0}, b: {b}, t0: {t0!r} s}}
+  - {{type: body_force, acceleration: [0 m/s^2, -{g} m/s^2]}}
+  - type: newton
+run: {{steps: {steps}}}
+output:
+  every: {max(1, steps // 200)}
+  measure: [{{type: contact_average, columns: [age, mu]}}]
+"""
+        s, wall, _ = run(gouge, workdir, f"healing_{n}", text)
+        t = s["time"][-1]
+        exact = mu0 + b * math.log(max(t / t0, 1.0))
+        rows.append({"steps_per_t_c": n, "dt": dt, "wall_s": wall, "steps": steps,
+                     "mu_error_at_100_t0": abs(s["mean_mu"][-1] - exact),
+                     "age_error_at_100_t0": abs(s["mean_age"][-1] - t) / t})
+    return {"case": "healing_contact", "mu_at_100_t0": mu0 + b * math.log(100.0), "rows": rows}
+
+
 def order(rows, xkey, ykey):
     """Least-squares slope of log(error) on log(dt) over the finer half."""
     x = np.array([r[xkey] for r in rows])
@@ -219,7 +260,9 @@ def main():
              collision(a.gouge, a.out, ladder, 0.5)]
     inc, onset = incline(a.gouge, a.out, [16, 32, 64, 128, 256])
     cases += inc
-    metrics = {"oscillator": ["period_rel_error", "position_error_after_5T"],
+    cases.append(healing(a.gouge, a.out, [16, 32, 64, 128, 256]))
+    metrics = {"healing_contact": ["mu_error_at_100_t0", "age_error_at_100_t0"],
+               "oscillator": ["period_rel_error", "position_error_after_5T"],
                "collision_e1.0": ["duration_rel_error", "restitution_error"],
                "collision_e0.5": ["duration_rel_error", "restitution_error"],
                "incline_block_mu0.2": ["acceleration_rel_error"],
@@ -236,7 +279,6 @@ def main():
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
     axes = axes.ravel()
-    axes[-1].axis("off")
     for ax, c in zip(axes, cases):
         for m in metrics[c["case"]]:
             cost = [r["steps"] for r in c["rows"]]
