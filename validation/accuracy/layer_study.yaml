@@ -5,10 +5,12 @@
 # Two round-off realizations of the baseline (dt_safety x (1 +- 1e-9)) give
 # the chaotic scatter a systematic error must exceed; every other point has
 # two of its own (<case>_r1, <case>_r2, added in session 6 with the point
-# I ~ 1e-5, I_3.6e11), so each point carries its own scatter.
+# I ~ 1e-5, I_3.6e11), so each point carries its own scatter; the I ~ 1e-5
+# reference gained its own in session 7 (I_3.6e11_r1, _r2).
 #
 #   build/bin/gouge sweep validation/accuracy/layer_study.yaml -j 2   # ~35 min on 2 cores, resumable;
-#                                                                     # the session-6 cases ~50 min more
+#                                                                     # the session-6 cases ~50 min more,
+#                                                                     # the session-7 ones ~30 min more
 #   /usr/bin/python3 validation/accuracy/analyze_layer.py out/accuracy_layer
 sweep: 1
 scene: ../../scenes/shear_basic.yaml

@@ -15,6 +15,7 @@
 #   fig5_holds_slow.yaml         holds at I ~ 1e-5 from the fixed-density steps down
 #   variant_reset_never_*.yaml   the healing age from contact formation (three packings)
 #   variant_static_dynamic_*.yaml static/dynamic friction, the paper's option 1 (three packings)
+#   more_packings_*.yaml          packings 4-6 for the hold test of reset: never (b 0.03) and the control
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -24,9 +25,14 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
+  for s in 4 5 6; do  # packings 4-6, for the hold test of reset: never
+    [ -s scenes/morgan2002/packings/seed$s.txt ] && continue
+    "$gouge" run scenes/morgan2002/consolidate.yaml -q --set particles.0.seed=$s -o out/morgan2002/consolidate_seed$s.h5
+    cp out/morgan2002/consolidate_seed$s.packing.txt scenes/morgan2002/packings/seed$s.txt
+  done
   for sweep in fig1 fig3_slide fig3_continue fig5_holds_static fig5_holds fig7_down fig7_up fig5_holds_slow \
                variant_reset_never_slide variant_reset_never_holds variant_static_dynamic_slide \
-               variant_static_dynamic_holds; do
+               variant_static_dynamic_holds more_packings_slide more_packings_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
   for analysis in analyze_fig1 analyze_fig3 analyze_fig7; do
@@ -62,6 +68,16 @@ if [ $quick = 0 ]; then
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds_static --seeds 1,2,3 $static \
     --summary validation/morgan2002/reset_never/summary.json \
     --label "Static holds (1000 t_c ramps) with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
+  # The hold test of reset: never b 0.03 on six packings (1-3 above, 4-6 from
+  # more_packings_*.yaml), over the six holds all of them have.
+  b6=out/morgan2002/reset_never_6; mkdir -p $b6 validation/morgan2002/reset_never_6
+  for f in $v/holds_static/healing0.03_seed[123]_* out/morgan2002/holds_static/control_seed[123]_* \
+           out/morgan2002/more_packings/holds_static/*_seed[456]_*; do
+    case $f in *.h5|*.status) ln -sf "$root/$f" $b6/;; esac
+  done
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $b6 --seeds 1,2,3,4,5,6 $static \
+    --hold-times 0,1,10,100,1000,10000 --summary validation/morgan2002/reset_never_6/summary.json \
+    --label "Static holds, reset: never b 0.03 against the b 0 control, six packings"
   /usr/bin/python3 validation/morgan2002/analyze_static_dynamic.py
   /usr/bin/python3 validation/morgan2002/write_report.py
   exit 0

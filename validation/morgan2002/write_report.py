@@ -297,6 +297,21 @@ def holds_sentence(summary, control_from=None, verdict_only=False):
     return text
 
 
+def six_packings(summary):
+    """The b = 0.03 hold test of reset: never on packings 1-6, if run."""
+    d = summary.get("fig6_detail", {})
+    h, c = d.get("healing0.03", {}).get("peak", {}), d.get("control", {}).get("peak", {})
+    if not h.get("packings") or not c.get("packings"):
+        return ""
+    sep = d.get("healing0.03_vs_control", {}).get("separation_in_se", float("nan"))
+    return (f"\n\nOn more packings (`more_packings_*.yaml`, the six holds 0–10⁴ s that all have; "
+            f"[reset_never_6/fig5_table.md](../validation/morgan2002/reset_never_6/fig5_table.md)): β = "
+            f"{f4(h['beta'])} ± {f4(h['beta_se'], False)} per decade with b = 0.03 ({h['packings']} packings) "
+            f"against {f4(c['beta'])} ± {f4(c['beta_se'], False)} for the control ({c['packings']}): "
+            f"{sep:+.1f} SE. " + ("**The issue's test (≥ 3 SE) passes with the age counted from contact formation "
+                                  "at b = 0.03.**" if sep >= 3 else "**The issue's test (≥ 3 SE) still fails.**"))
+
+
 def main():
     s = load(os.path.join(HERE, "summary.json"))
     slow = load(os.path.join(HERE, "holds_slow", "summary.json"))
@@ -492,7 +507,8 @@ def main():
                         "0.1 µm/s** (b = 0.01), the order of the paper's rise (peak µf 0.60-0.62 in the control, "
                         "≈ 0.7 with healing), where the reset-on-slip default raises it by less than 0.01; our "
                         "levels are higher than the paper's.\n\nStatic holds (1000 t_c ramps, against the b = 0 "
-                        "control of `fig5_holds_static.yaml`): " + holds_sentence(var))
+                        "control of `fig5_holds_static.yaml`): " + holds_sentence(var) + six_packings(
+                            load(os.path.join(HERE, "reset_never_6", "summary.json"))))
     else:
         v["VARIANT"] = "Not finished when this was written."
     rt = s.get("runtime_s", {})
