@@ -1,7 +1,8 @@
 # Consolidation of one Morgan-family packing: ~2250 disks placed at random
 # between rough walls, compacted under 40 MPa by a free wall (a piston) with
 # strong damping and free rotation, then left to rest. Three seeds give the
-# three independently consolidated packings every statistic rests on:
+# three independently consolidated packings every statistic rests on (seeds
+# 4-6 three more, for the hold test: more_packings_*.yaml):
 #
 #   for s in 1 2 3; do
 #     build/bin/gouge run scenes/morgan2002/consolidate.yaml --set particles.0.seed=$s \

@@ -237,8 +237,10 @@ def plots(cases, results):
     import matplotlib.pyplot as plt
     cmap = plt.get_cmap("viridis")
     fig, axes = plt.subplots(2, 3, figsize=(15, 8))
+    # The curves of the first healing family present (b 0.01 in the main set).
+    shown = next((f for f in FAMILIES if f.startswith("healing") and any(k[0] == f for k in cases)), "healing0.01")
     for j, hold in enumerate(HOLDS):
-        c = cases.get(("healing0.01", SEEDS[0], hold))
+        c = cases.get((shown, SEEDS[0], hold))
         if not c:
             continue
         s, i0 = c["_series"], c["_i_stop"]
@@ -248,7 +250,7 @@ def plots(cases, results):
             ax.plot(e, s[key] * scale, color=color, lw=0.7, label=f"{hold} s")
         if hold in ([h for h in (100, 1000) if h in HOLDS] or list(HOLDS[-2:])):  # the paper's (d)-(f)
             t = s["time"] - s["time"][i0]
-            for fam, ls in (("healing0.01", "-"), ("frozen0.01", "--")):
+            for fam, ls in ((shown, "-"), ("frozen0.01", "--"), ("control", ":")):
                 cc = cases.get((fam, SEEDS[0], hold))
                 if not cc:
                     continue
@@ -262,7 +264,7 @@ def plots(cases, results):
         ax.set_xlabel("time since the stop (s)")
         ax.set_ylabel(yl)
         ax.set_xlim(-RAMP_S - 70, 4000)
-    axes[0, 0].legend(fontsize=6, ncol=2, title="hold (healing b 0.01, packing 1)", title_fontsize=6)
+    axes[0, 0].legend(fontsize=6, ncol=2, title=f"hold ({shown}, packing {SEEDS[0]})", title_fontsize=6)
     axes[1, 0].legend(fontsize=6)
     fig.tight_layout()
     fig.savefig(os.path.join(DEST, "fig5_holds.png"), dpi=110)
@@ -290,7 +292,7 @@ def plots(cases, results):
         ax.set_ylabel(title, fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6)
-    axes[0].set_title("Figure 6: healing on reloading, 3 packings (dots), fits (lines)", fontsize=9)
+    axes[0].set_title(f"Figure 6: healing on reloading, {len(SEEDS)} packings (dots), fits (lines)", fontsize=9)
     axes[1].set_title("relaxation during the hold", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(DEST, "fig6_healing.png"), dpi=110)

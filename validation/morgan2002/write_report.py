@@ -304,7 +304,8 @@ def six_packings(summary):
     if not h.get("packings") or not c.get("packings"):
         return ""
     sep = d.get("healing0.03_vs_control", {}).get("separation_in_se", float("nan"))
-    return (f"\n\nOn more packings (`more_packings_*.yaml`, the six holds 0–10⁴ s that all have; "
+    return (f"\n\nOn six packings (1–3 and 4–6 of `more_packings_*.yaml`, over the six holds 0–10⁴ s that all "
+            f"of them have; "
             f"[reset_never_6/fig5_table.md](../validation/morgan2002/reset_never_6/fig5_table.md)): β = "
             f"{f4(h['beta'])} ± {f4(h['beta_se'], False)} per decade with b = 0.03 ({h['packings']} packings) "
             f"against {f4(c['beta'])} ± {f4(c['beta_se'], False)} for the control ({c['packings']}): "
