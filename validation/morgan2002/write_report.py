@@ -520,7 +520,10 @@ def main():
                     "cost by up to about 3x. Uncontended, a 138 % slide takes about 300 s (288 s measured with two "
                     "cases on two cores), a hold 15-60 s, the fixed-mass 6 % leg an estimated 1400 s (2840 s measured "
                     "while shared): the full set is about 3.5-4 h on two cores, over the 3 h "
-                    "the issue asks for (Figure 1 alone is 77 min).")
+                    "the issue asks for (Figure 1 alone is 77 min). run.sh also runs what session 7 added, about "
+                    "2 h more on two cores (measured per case, core hours): the static holds (120 cases, 1.0 h), "
+                    "reset: never on three packings (12 slides, 90 holds: 2.0 h with contention), packings 4-6 "
+                    "(6 slides of ~250 s, 36 holds: 0.6 h) and static/dynamic friction (~0.5 h, not run yet).")
     text = TEMPLATE.format(**v)
     doc = open(DOC).read()
     a, b = doc.index(BEGIN), doc.index(END)
