@@ -26,6 +26,16 @@ std::string failed_checkpoint_path(const std::string& checkpoint) {
 // text) equal to any of these or to another writer's, would replace one
 // file with another. Checked before any file is opened for writing.
 namespace {
+// The files a run writes besides its output: the checkpoint and every
+// writer's, each with the scene key that names it in a message.
+std::vector<std::pair<std::string, std::string>> written_files(const Simulation& sim, const RunInfo& info) {
+  std::vector<std::pair<std::string, std::string>> files = {{"output.checkpoint", sim.output.checkpoint}};
+  for (std::size_t i = 0; i < sim.writers.size(); ++i)
+    for (const auto& f : sim.writers[i].object->files(info))
+      files.emplace_back("output.writers." + std::to_string(i) + " (" + sim.writers[i].type + ")", f);
+  return files;
+}
+
 void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt, const RunInfo& info) {
   namespace fs = std::filesystem;
   auto key = [](const std::string& p) {
@@ -40,11 +50,8 @@ void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt, c
       inputs.emplace_back("the " + g.type + " particle source's " + name, path);
   if (!opt.resume.empty()) inputs.emplace_back("the checkpoint being resumed", opt.resume);
   if (!opt.from.empty()) inputs.emplace_back("the checkpoint branched from", opt.from);
-  std::vector<std::pair<std::string, std::string>> outputs = {{"output.file", sim.output.file},
-                                                              {"output.checkpoint", sim.output.checkpoint}};
-  for (std::size_t i = 0; i < sim.writers.size(); ++i)
-    for (const auto& f : sim.writers[i].object->files(info))
-      outputs.emplace_back("output.writers." + std::to_string(i) + " (" + sim.writers[i].type + ")", f);
+  std::vector<std::pair<std::string, std::string>> outputs = {{"output.file", sim.output.file}};
+  for (auto& f : written_files(sim, info)) outputs.push_back(std::move(f));
   for (const auto& [okey, opath] : outputs) {
     for (const auto& [what, ipath] : inputs)
       // A resumed run rewrites its own checkpoint (atomically): that one is fine.
@@ -64,11 +71,7 @@ void refuse_clashing_outputs(const Simulation& sim, const RunLoopOptions& opt, c
 // the output file's.)
 void make_output_directories(const Simulation& sim, const RunInfo& info) {
   namespace fs = std::filesystem;
-  std::vector<std::pair<std::string, std::string>> files = {{"output.checkpoint", sim.output.checkpoint}};
-  for (std::size_t i = 0; i < sim.writers.size(); ++i)
-    for (const auto& f : sim.writers[i].object->files(info))
-      files.emplace_back("output.writers." + std::to_string(i) + " (" + sim.writers[i].type + ")", f);
-  for (const auto& [what, path] : files) {
+  for (const auto& [what, path] : written_files(sim, info)) {
     const fs::path dir = fs::absolute(path).parent_path();
     std::error_code ec;
     fs::create_directories(dir, ec);
