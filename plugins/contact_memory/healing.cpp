@@ -1,8 +1,9 @@
 #include <cmath>
 
 #include "contact_memory.hpp"
-#include "gouge/reduce.hpp"
 #include "gouge/error.hpp"
+#include "gouge/lanes.hpp"
+#include "gouge/reduce.hpp"
 
 namespace gouge::memory {
 
@@ -64,10 +65,49 @@ void ContactHealing::setup(Scene& s) {
   slip_ = C.require<double>("slip", "contact_healing");
 }
 
-double ContactHealing::healed(double base, double rate, double age) const {
-  const double L = form_ == Form::Log ? (age > t0_ ? std::log(age / t0_) : 0.0) : std::log1p(age / t0_);
+namespace {
+// base + rate L(age): the law, as a function of plain values so that the
+// per-contact loop keeps them in registers.
+inline double heal_law(ContactHealing::Form form, double t0, double base, double rate, double age) {
+  const double L = form == ContactHealing::Form::Log ? (age > t0 ? std::log(age / t0) : 0.0) : std::log1p(age / t0);
   return base + rate * L;
 }
+
+// The age of rows k .. k + L::width - 1 (one lane or two, gouge/lanes.hpp:
+// the same bits either way), without a branch: a touching pair's age
+// advances by the clock or resets to 0; an open pair keeps its values. A
+// rule with a constant µ (rate 0) writes it here too: base + 0 L = base
+// exactly (L is finite and >= 0), so the no-healing control needs no
+// logarithm.
+template <class L>
+inline void advance(ContactHealing::Reset reset, std::size_t k, const std::int32_t* real, const double* slip,
+                    double* acc, double* age, double dclock, double dist, double* fixed_mu, double mu0) {
+  using V = typename L::V;
+  using M = typename L::M;
+  const V zero = L::set(0.0);
+  const M live = L::not_(L::ne(L::load_i32(real + k), L::set(1.0)));
+  const V a = L::load(age + k), next = a + L::set(dclock);
+  V out = next;
+  switch (reset) {
+    // "Sliding" is slipping: plastic slip this step. A contact left at its
+    // Coulomb limit without slipping (the measurements count it as sliding)
+    // heals, and so is no longer at the limit.
+    case ContactHealing::Reset::Sliding: out = L::select(L::gt(L::load(slip + k), zero), zero, next); break;
+    case ContactHealing::Reset::SlipDistance: {
+      const V c0 = L::load(acc + k), c = L::select(live, c0 + L::load(slip + k), c0);
+      const M r = L::and_(live, L::ge(c, L::set(dist)));
+      L::store(acc + k, L::select(r, zero, c));
+      out = L::select(r, zero, next);
+      break;
+    }
+    case ContactHealing::Reset::Never: break;
+  }
+  L::store(age + k, L::select(live, out, a));
+  if (fixed_mu) L::store(fixed_mu + k, L::select(live, L::set(mu0), L::load(fixed_mu + k)));
+}
+}  // namespace
+
+double ContactHealing::healed(double base, double rate, double age) const { return heal_law(form_, t0_, base, rate, age); }
 
 void ContactHealing::step(Scene& s) {
   auto& C = s.contacts;
@@ -78,30 +118,31 @@ void ContactHealing::step(Scene& s) {
   double* acc = slip_acc_.valid() ? C.col(slip_acc_).data() : nullptr;
   const double* slip = slip_.valid() ? C.col(slip_).data() : nullptr;
   double* coh = cohesion_.valid() ? C.col(cohesion_).data() : nullptr;
-  const double dclock = s.dt * factor_;
+  const double dclock = s.dt * factor_, dist = reset_distance_, t0 = t0_;
+  const Form form = form_;
+  const Reset reset = reset_;
+  // µ (and cohesion) of the touching pairs from their new age: written in
+  // `advance` where the rate is 0, with the logarithm here otherwise.
+  double* fixed_mu = b_ == 0.0 ? mu : nullptr;
+  const bool heal_mu = !fixed_mu, heal_coh = coh != nullptr;
+  const double mu0 = mu0_, b = b_, c0 = c0_, cb = cb_;
+  auto heal = [&](std::size_t k) {
+    if (real[k] != 1) return;
+    if (heal_mu) mu[k] = heal_law(form, t0, mu0, b, age[k]);
+    if (heal_coh) coh[k] = heal_law(form, t0, c0, cb, age[k]);
+  };
+  const std::size_t pairs = m / 2;
 #pragma omp parallel for schedule(static) if (worth_threads(m))
-  for (std::size_t k = 0; k < m; ++k) {
-    if (real[k] != 1) continue;  // open pairs keep their initial values (µ0, age 0)
-    bool reset = false;
-    switch (reset_) {
-      // "Sliding" here is slipping: plastic slip this step. A contact left at
-      // its Coulomb limit without slipping (the measurements count it as
-      // sliding) heals, and so is no longer at the limit.
-      case Reset::Sliding: reset = slip[k] > 0.0; break;
-      case Reset::SlipDistance:
-        acc[k] += slip[k];
-        reset = acc[k] >= reset_distance_;
-        break;
-      case Reset::Never: break;
+  for (std::size_t j = 0; j < pairs; ++j) {
+    advance<lanes::P2>(reset, 2 * j, real, slip, acc, age, dclock, dist, fixed_mu, mu0);
+    if (heal_mu || heal_coh) {
+      heal(2 * j);
+      heal(2 * j + 1);
     }
-    if (reset) {
-      age[k] = 0.0;
-      if (acc) acc[k] = 0.0;
-    } else {
-      age[k] += dclock;
-    }
-    mu[k] = healed(mu0_, b_, age[k]);
-    if (coh) coh[k] = healed(c0_, cb_, age[k]);
+  }
+  if (m % 2) {
+    advance<lanes::S>(reset, m - 1, real, slip, acc, age, dclock, dist, fixed_mu, mu0);
+    heal(m - 1);
   }
 }
 

@@ -189,21 +189,34 @@ void Newton::step(Scene& s) {
     return e;
   };
 
-  // Two free particles without the rolling restriction (the bulk of a
-  // layer) take the two-lane path; the rest, one at a time. Each block sums
-  // its particles' energies in particle order, as one at a time would.
+  // Two free particles (no blocked DOF, the absolute damping frame) that are
+  // both inside or both outside the rolling restriction (the bulk of a
+  // layer) take the two-lane path, with the rotation rule of `one`; the
+  // rest, one at a time. Each block sums its particles' energies in particle
+  // order, as one at a time would.
   const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
     double e[kSumBlock];
     std::size_t i = lo;
     for (; i + 2 <= hi; i += 2) {
-      if ((dofs[i] | dofs[i + 1]) == 0 && !restricted(i) && !restricted(i + 1) && !flow) {
+      const bool r = restricted(i);
+      if ((dofs[i] | dofs[i + 1]) == 0 && r == restricted(i + 1) && !flow) {
         const P2::V mass = P2::load(m + i), inertia = P2::load(I + i);
-        const P2::V inv_m = P2::set(1.0) / mass, inv_I = P2::set(1.0) / inertia;
+        const P2::V inv_m = P2::set(1.0) / mass;
         P2::V vxi = P2::load(vx + i), vyi = P2::load(vy + i), wi = P2::load(w + i);
         P2::V ei = P2::set(0.0);
         ei = ei + translate<P2>(P2::load(fx + i), mass, inv_m, P2::set(lt), vxi, dt);
         ei = ei + translate<P2>(P2::load(fy + i), mass, inv_m, P2::set(lt), vyi, dt);
-        ei = ei + translate<P2>(P2::load(tq + i), inertia, inv_I, P2::set(lr), wi, dt);
+        if (r && f == 0.0) {
+          ei = ei + P2::set(0.5) * inertia * wi * wi;
+          wi = P2::set(0.0);
+        } else if (r && scaling) {
+          P2::V w_free = wi;
+          ei = ei + translate<P2>(P2::load(tq + i), inertia, P2::set(1.0) / inertia, P2::set(lr), w_free, dt);
+          wi = P2::set(f) * w_free;
+          ei = ei + P2::set(0.5) * inertia * (w_free * w_free - wi * wi);
+        } else {
+          ei = ei + translate<P2>(P2::load(tq + i), inertia, P2::set(1.0) / inertia, P2::set(r ? 1.0 - f : lr), wi, dt);
+        }
         P2::store(vx + i, vxi);
         P2::store(vy + i, vyi);
         P2::store(w + i, wi);

@@ -232,12 +232,19 @@ void WallController::step(Scene& s) {
     const std::int32_t* real = s.contacts.col(real_).data();
     const double* kn = s.contacts.col(kn_).data();
     const std::int32_t* grp = P.col(s.p.group).data();
-    for (std::size_t k = 0; k < s.contacts.size(); ++k) {
-      if (real[k] <= 0 || id2[k] < 0) continue;
-      const bool a = grp[id1[k]] == wall_group_, b = grp[id2[k]] == wall_group_;
-      if (a == b) continue;
+    // The pairs that join the wall to the layer change only when the contact
+    // list is rebuilt: found then, in row order (the sum's order).
+    if (wall_rows_generation_ != s.contacts_generation) {
+      wall_rows_.clear();
+      for (std::size_t k = 0; k < s.contacts.size(); ++k)
+        if (id2[k] >= 0 && (grp[id1[k]] == wall_group_) != (grp[id2[k]] == wall_group_))
+          wall_rows_.push_back(static_cast<std::int32_t>(k));
+      wall_rows_generation_ = s.contacts_generation;
+    }
+    for (const std::int32_t k : wall_rows_) {
+      if (real[k] <= 0) continue;
       K += kn[k];
-      if (dashpot) D += viscous_force_y(s, k, a);
+      if (dashpot) D += viscous_force_y(s, k, grp[id1[k]] == wall_group_);
     }
     // Without a dashpot: N - target as it always was (the same bits).
     const double error = dashpot ? (N - target) - direction_ * D : N - target;

@@ -49,6 +49,10 @@ class WallController final : public Engine {
   std::int32_t wall_group_, base_group_;
   mutable std::vector<std::int32_t> wall_, base_;  // member rows, in uid order
   mutable std::uint64_t members_generation_ = 0;   // scene.particles_generation they were found at
+  // Contact rows with exactly one particle in the wall group (the servo's
+  // stiffness sum), ascending, and the contacts_generation they were found at.
+  std::vector<std::int32_t> wall_rows_;
+  std::uint64_t wall_rows_generation_ = ~std::uint64_t{0};
   double sigma_n_, thickness_, length_ = 0;
   bool servo_;
   double gain_, vmax_, wall_mass_, wall_damping_;
