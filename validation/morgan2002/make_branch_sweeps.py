@@ -12,9 +12,10 @@ files it writes are committed (run it again only to change the design).
   fig7_down.yaml       x1/100 velocity steps from 0.1 um/s (Figure 7)
   fig7_up.yaml         x100 steps back up, from the end of fig7_down
   fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
-  variant_reset_never_{slide,holds}.yaml   the healing age from contact formation (three packings)
+  variant_reset_never_{slide,holds,continue,steps_down,steps_up}.yaml   the healing age from contact
+                       formation (three packings): the slides, holds, continuations and steps
   variant_static_dynamic_{slide,holds}.yaml  static/dynamic friction, the paper's option 1 (three packings)
-  more_packings_{slide,holds}.yaml   packings 4-6 for the hold test (b 0 control, reset: never b 0.03)
+  more_packings_{slide,holds}.yaml   packings 4-9 for the hold test (b 0 control, reset: never b 0.03)
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -74,28 +75,32 @@ def write(name, text):
     print("wrote", os.path.join(DEST, name))
 
 
-def continue_sweep():
+def continue_sweep(filename="fig3_continue.yaml", out_root=None, bs=("0.01", "0"), extra="", title=None):
+    """Each slide continued from its 138 % state to 150 % (158 % at 0.1 um/s).
+    out_root, bs and extra make the same sweep for a variant (its slides in
+    out_root/slide, only the healing laws bs, extra settings)."""
+    out_root = out_root or OUT
     cases = []
     for seed in SEEDS:
         for v, dens in VELOCITIES:
-            for b in ("0.01", "0"):
+            for b in bs:
                 cases.append((seed, v, dens, b))
         cases.append((seed, "0.1", "3.6e15", "0.03"))
-    out = header("Figures 2-4, second stage: each slide of fig3_slide.yaml continued from its 138 % state to 150 %",
+    out = header(title or "Figures 2-4, second stage: each slide of fig3_slide.yaml continued from its 138 % state to 150 %",
                  ["strain at the same velocity, density and healing law (an unchanged branch continues the run",
                   "bit for bit); the 0.1 um/s slides to 158 %, the control of the velocity steps (Figure 7).",
                   "The analysis joins the two parts. ~30-45 s per case.",
                   "",
-                  "  build/bin/gouge sweep validation/morgan2002/fig3_continue.yaml -j 2"])
-    out += sweep_head("continue") + "cases:\n"
+                  f"  build/bin/gouge sweep validation/morgan2002/{filename} -j 2"])
+    out += f"sweep: 1\nscene: {SCENE}\noutput_dir: {out_root}/continue\nthreads: 1\ncases:\n"
     for seed, v, dens, b in cases:
         name = f"seed{seed}_v{v}_b{b}"
         # The 0.1 um/s slides go on to 158 %: the constant-velocity control of the steps.
         strain = 0.20 if v == "0.1" else 0.12
-        out += (f"  - {{name: {name}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}, "
+        out += (f"  - {{name: {name}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}{extra}, "
                 f"engines.wall.program: [{{velocity: {v} um/s, strain: {strain}}}]}}, "
-                f"args: [--from, {SLIDE}/{name}.ckpt.h5]}}\n")
-    write("fig3_continue.yaml", out)
+                f"args: [--from, {out_root}/slide/{name}.ckpt.h5]}}\n")
+    write(filename, out)
 
 
 def hold_program(hold, velocity="0.1", reload_strain=None, ramp=None):
@@ -178,31 +183,38 @@ def static_holds_sweep():
                       "stop over 10 t_c) on all three packings; 300 t_c passes on two (docs/accuracy.md 4.2)."])
 
 
-def steps_sweeps():
+def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0.01", "0"), extra="", title=""):
+    """The x1/100 steps from the 0.1 um/s slides' 138 % states and the x100
+    steps back up. out_root, bs and extra make the same sweeps for a
+    variant (its slides in out_root/slide, only the healing laws bs)."""
+    out_root = out_root or OUT
     # Fixed inertia: at a fixed inertial number a run at V with density
     # 3.6e15 (0.1 um/s / V)^2 is the 0.1 um/s run slowed down in time, so a
     # x1/100 step is exactly a x100 change of the healing clock at 0.1 um/s
     # (docs/contact-laws.md, clock_factor). Fixed density: the wall really
     # slows down, the inertial number with it (I 1e-3 -> 1e-5).
-    down = header("Figure 7, steps down (x1/100) from the 138 % states of the 0.1 um/s slides",
+    down = header(title + "Figure 7, steps down (x1/100) from the 138 % states of the 0.1 um/s slides",
                   [f"fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),",
                    f"{STEP_STRAIN:g} strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain:",
-                   f"{FIXED_DENSITY_STEP_STRAIN:g} strain, ~47 min per leg). Each with healing (b 0.01) and without (the b 0 slide).",
-                   "Written by make_branch_sweeps.py. fig7_up.yaml steps back up from these.",
+                   f"{FIXED_DENSITY_STEP_STRAIN:g} strain, ~47 min per leg). " +
+                   ("Each with healing (b 0.01) and without (the b 0 slide)." if "0" in bs else
+                    "Healing (b 0.01) only: the b 0 legs are fig7_down.yaml's."),
+                   f"Written by make_branch_sweeps.py. {names[1]} steps back up from these.",
                    "",
-                   "  build/bin/gouge sweep validation/morgan2002/fig7_down.yaml -j 2"])
-    up = header("Figure 7, steps up (x100) from the ends of fig7_down.yaml",
+                   f"  build/bin/gouge sweep validation/morgan2002/{names[0]} -j 2"])
+    up = header(title + f"Figure 7, steps up (x100) from the ends of {names[0]}",
                 [f"{STEP_STRAIN:g} strain (fixed density: {FIXED_DENSITY_STEP_STRAIN:g}) after the step, back at 0.1 um/s (or at",
                  "the clock of 0.1 um/s).",
                  "Written by make_branch_sweeps.py.",
                  "",
-                 "  build/bin/gouge sweep validation/morgan2002/fig7_up.yaml -j 2"])
-    down += sweep_head("steps_down") + "cases:\n"
-    up += sweep_head("steps_up") + "cases:\n"
+                 f"  build/bin/gouge sweep validation/morgan2002/{names[1]} -j 2"])
+    head = lambda sub: f"sweep: 1\nscene: {SCENE}\noutput_dir: {out_root}/{sub}\nthreads: 1\ncases:\n"  # noqa: E731
+    down += head("steps_down")
+    up += head("steps_up")
     # Fixed density: every packing's healing leg before the controls (the
     # -j 2 sweep then runs the healing legs, the most expensive cases, first).
-    order = [("fixed_inertia", seed, b) for seed in SEEDS for b in ("0.01", "0")]
-    order += [("fixed_density", seed, b) for b in ("0.01", "0") for seed in FIXED_DENSITY_SEEDS]
+    order = [("fixed_inertia", seed, b) for seed in SEEDS for b in bs]
+    order += [("fixed_density", seed, b) for b in bs for seed in FIXED_DENSITY_SEEDS]
     for kind, seed, b in order:
         name = f"{kind}_seed{seed}_b{b}"
         if kind == "fixed_inertia":
@@ -214,12 +226,12 @@ def steps_sweeps():
             d_prog = f"[{{velocity: 0.001 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
             u_prog = f"[{{velocity: 0.1 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
             d_extra = u_extra = ""
-        down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}, "
-                 f"engines.wall.program: {d_prog}}}, args: [--from, {SLIDE}/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
-        up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}, "
-               f"engines.wall.program: {u_prog}}}, args: [--from, {OUT}/steps_down/{name}.ckpt.h5]}}\n")
-    write("fig7_down.yaml", down)
-    write("fig7_up.yaml", up)
+        down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}{extra}, "
+                 f"engines.wall.program: {d_prog}}}, args: [--from, {out_root}/slide/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
+        up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}{extra}, "
+               f"engines.wall.program: {u_prog}}}, args: [--from, {out_root}/steps_down/{name}.ckpt.h5]}}\n")
+    write(names[0], down)
+    write(names[1], up)
 
 
 def reset_never():
@@ -255,6 +267,13 @@ def reset_never():
                 "Variant reset: never - the static holds of fig5_holds_static.yaml from variant_reset_never_slide.yaml",
                 ramp=RAMP_STATIC, output="holds_static", cost="~40-80 s",
                 note=["The b 0 control is fig5_holds_static.yaml's (the rule does nothing without healing)."])
+    # Figures 2-4's continuations and Figure 7's steps with the rule: the
+    # healing branches only (b 0 does not depend on it).
+    never = ", engines.contact_healing.reset: never"
+    continue_sweep("variant_reset_never_continue.yaml", out_root=OUT, bs=("0.01",), extra=never,
+                   title="Variant reset: never - the continuations of fig3_continue.yaml from variant_reset_never_slide.yaml")
+    steps_sweeps(("variant_reset_never_steps_down.yaml", "variant_reset_never_steps_up.yaml"), out_root=OUT,
+                 bs=("0.01",), extra=never, title="Variant reset: never - ")
 
 
 def static_dynamic():
@@ -294,17 +313,20 @@ def static_dynamic():
 
 
 def more_packings():
-    """Three more packings (seeds 4-6, consolidated as seeds 1-3 were) for
+    """Six more packings (seeds 4-9, consolidated as seeds 1-3 were) for
     the hold test of the variant that gives a positive beta: reset: never
-    with b 0.03 against the b 0 control, static holds (1000 t_c ramps),
-    six holds each. Over three packings that beta was 2.4 SE above the
-    control's; the issue's test asks for 3."""
+    with b 0.03 (and 0.01) against the b 0 control, static holds (1000 t_c
+    ramps), six holds each. Over three packings the b 0.03 beta was 2.4 SE
+    above the control's, over six 2.8 SE; the issue's test asks for 3."""
     out = OUT + "/more_packings"
     head = lambda sub: f"sweep: 1\nscene: {SCENE}\noutput_dir: {out}/{sub}\nthreads: 1\n"  # noqa: E731
-    seeds, holds = (4, 5, 6), (0, 1, 10, 100, 1000, 10000)
-    families = (("control", "0", ""), ("healing0.03", "0.03", ", engines.contact_healing.reset: never"))
-    slide = header("Packings 4-6 for the hold test: slides to 138 % at 0.1 um/s, b 0 and reset: never b 0.03",
-                   ["Consolidate first: for s in 4 5 6: gouge run scenes/morgan2002/consolidate.yaml --set",
+    seeds, holds = (4, 5, 6, 7, 8, 9), (0, 1, 10, 100, 1000, 10000)
+    # healing0.01 was added after the first two (session 8): listed last, so
+    # the earlier cases keep their numbers.
+    families = (("control", "0", ""), ("healing0.03", "0.03", ", engines.contact_healing.reset: never"),
+                ("healing0.01", "0.01", ", engines.contact_healing.reset: never"))
+    slide = header("Packings 4-9 for the hold test: slides to 138 % at 0.1 um/s, b 0 and reset: never b 0.03 and 0.01",
+                   ["Consolidate first: for s in 4 5 6 7 8 9: gouge run scenes/morgan2002/consolidate.yaml --set",
                     "particles.0.seed=$s -o out/morgan2002/consolidate_seed$s.h5, then copy its packing.txt to",
                     "scenes/morgan2002/packings/seed$s.txt. ~300 s per case. Written by make_branch_sweeps.py.",
                     "", "  build/bin/gouge sweep validation/morgan2002/more_packings_slide.yaml -j 2"])
@@ -314,8 +336,9 @@ def more_packings():
             slide += (f"  - {{name: seed{seed}_v0.1_b{b}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
                       f"engines.wall.program: [{{velocity: 0.1 um/s, strain: 1.38}}]}}}}\n")
     write("more_packings_slide.yaml", slide)
-    hold = header("Packings 4-6: static holds (1000 t_c ramps) from more_packings_slide.yaml",
-                  ["control (b 0) and healing0.03 (reset: never, b 0.03), holds 0-10000 s. ~30 s per case.",
+    hold = header("Packings 4-9: static holds (1000 t_c ramps) from more_packings_slide.yaml",
+                  ["control (b 0), healing0.03 and healing0.01 (reset: never, b 0.03 and 0.01), holds 0-10000 s.",
+                   "~30 s per case.",
                    "Written by make_branch_sweeps.py.", "",
                    "  build/bin/gouge sweep validation/morgan2002/more_packings_holds.yaml -j 2"])
     hold += head("holds_static") + "set: [output.snapshot_every=0, output.every=50]\ncases:\n"

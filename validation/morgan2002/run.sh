@@ -15,7 +15,7 @@
 #   fig5_holds_slow.yaml         holds at I ~ 1e-5 from the fixed-density steps down
 #   variant_reset_never_*.yaml   the healing age from contact formation (three packings)
 #   variant_static_dynamic_*.yaml static/dynamic friction, the paper's option 1 (three packings)
-#   more_packings_*.yaml          packings 4-6 for the hold test of reset: never (b 0.03) and the control
+#   more_packings_*.yaml          packings 4-9 for the hold test of reset: never (b 0.03, 0.01) and the control
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -25,13 +25,14 @@ quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 cd "$root"
 if [ $quick = 0 ]; then
-  for s in 4 5 6; do  # packings 4-6, for the hold test of reset: never
+  for s in 4 5 6 7 8 9; do  # packings 4-9, for the hold test of reset: never
     [ -s scenes/morgan2002/packings/seed$s.txt ] && continue
     "$gouge" run scenes/morgan2002/consolidate.yaml -q --set particles.0.seed=$s -o out/morgan2002/consolidate_seed$s.h5
     cp out/morgan2002/consolidate_seed$s.packing.txt scenes/morgan2002/packings/seed$s.txt
   done
   for sweep in fig1 fig3_slide fig3_continue fig5_holds_static fig5_holds fig7_down fig7_up fig5_holds_slow \
-               variant_reset_never_slide variant_reset_never_holds variant_static_dynamic_slide \
+               variant_reset_never_slide variant_reset_never_holds variant_reset_never_continue \
+               variant_reset_never_steps_down variant_reset_never_steps_up variant_static_dynamic_slide \
                variant_static_dynamic_holds more_packings_slide more_packings_holds; do
     "$gouge" sweep "validation/morgan2002/$sweep.yaml" -j "${JOBS:-2}"
   done
@@ -68,16 +69,21 @@ if [ $quick = 0 ]; then
   /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $v/holds_static --seeds 1,2,3 $static \
     --summary validation/morgan2002/reset_never/summary.json \
     --label "Static holds (1000 t_c ramps) with the age from contact formation (reset: never), 138 %, 0.1 µm/s"
-  # The hold test of reset: never b 0.03 on six packings (1-3 above, 4-6 from
-  # more_packings_*.yaml), over the six holds all of them have.
-  b6=out/morgan2002/reset_never_6; mkdir -p $b6 validation/morgan2002/reset_never_6
-  for f in $v/holds_static/healing0.03_seed[123]_* out/morgan2002/holds_static/control_seed[123]_* \
-           out/morgan2002/more_packings/holds_static/*_seed[456]_*; do
-    case $f in *.h5|*.status) ln -sf "$root/$f" $b6/;; esac
+  # The hold test of reset: never (b 0.03 and 0.01) on nine packings (1-3
+  # above, 4-9 from more_packings_*.yaml), over the six holds all of them have.
+  b9=out/morgan2002/reset_never_9; mkdir -p $b9 validation/morgan2002/reset_never_9
+  for f in $v/holds_static/healing0.0[13]_seed[123]_* out/morgan2002/holds_static/control_seed[123]_* \
+           out/morgan2002/more_packings/holds_static/*_seed[456789]_*; do
+    case $f in *.h5|*.status) ln -sf "$root/$f" $b9/;; esac
   done
-  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $b6 --seeds 1,2,3,4,5,6 $static \
-    --hold-times 0,1,10,100,1000,10000 --summary validation/morgan2002/reset_never_6/summary.json \
-    --label "Static holds, reset: never b 0.03 against the b 0 control, six packings"
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $b9 --seeds 1,2,3,4,5,6,7,8,9 $static \
+    --hold-times 0,1,10,100,1000,10000 --summary validation/morgan2002/reset_never_9/summary.json \
+    --label "Static holds, reset: never b 0.03 and 0.01 against the b 0 control, nine packings"
+  # The same without the longest hold: is the growth log-linear from 1 s?
+  mkdir -p validation/morgan2002/reset_never_9/holds_to_1000s
+  /usr/bin/python3 validation/morgan2002/analyze_fig5.py --holds $b9 --seeds 1,2,3,4,5,6,7,8,9 $static \
+    --hold-times 0,1,10,100,1000 --summary validation/morgan2002/reset_never_9/holds_to_1000s/summary.json \
+    --label "Static holds 0-1000 s, reset: never b 0.03 and 0.01 against the b 0 control, nine packings"
   /usr/bin/python3 validation/morgan2002/analyze_static_dynamic.py
   /usr/bin/python3 validation/morgan2002/write_report.py
   exit 0

@@ -297,20 +297,47 @@ def holds_sentence(summary, control_from=None, verdict_only=False):
     return text
 
 
-def six_packings(summary):
-    """The b = 0.03 hold test of reset: never on packings 1-6, if run."""
+def nine_packings(summary, short=None):
+    """The hold test of reset: never on packings 1-9 (b 0.03 on all nine,
+    b 0.01 on those that have it), if run; short: the same analysis without
+    the longest hold."""
     d = summary.get("fig6_detail", {})
+    c = d.get("control", {}).get("peak", {})
+    if not c.get("packings"):
+        return ""
+    parts, passed = [], []
+    for fam, b in (("healing0.03", "0.03"), ("healing0.01", "0.01")):
+        h = d.get(fam, {}).get("peak", {})
+        if not h.get("packings"):
+            continue
+        sep = d.get(f"{fam}_vs_control", {}).get("separation_in_se", float("nan"))
+        parts.append(f"β = {f4(h['beta'])} ± {f4(h['beta_se'], False)} per decade with b = {b} ({h['packings']} "
+                     f"packings, {sep:+.1f} SE above the control)")
+        if sep >= 3:
+            passed.append(b)
+    return (f"\n\nOn nine packings (1–3 and 4–9 of `more_packings_*.yaml`, over the six holds 0–10⁴ s that all "
+            f"of them have; "
+            f"[reset_never_9/fig5_table.md](../validation/morgan2002/reset_never_9/fig5_table.md)): "
+            + "; ".join(parts) + f"; the control {f4(c['beta'])} ± {f4(c['beta_se'], False)} ({c['packings']}). " +
+            ("**The issue's test (≥ 3 SE) passes with the age counted from contact formation at b = "
+             + " and ".join(passed) + ".**" if passed else "**The issue's test (≥ 3 SE) still fails.**")
+            + short_holds(short))
+
+
+def short_holds(summary):
+    """β of b = 0.03 over the holds up to 1000 s: where the growth is."""
+    d = (summary or {}).get("fig6_detail", {})
     h, c = d.get("healing0.03", {}).get("peak", {}), d.get("control", {}).get("peak", {})
-    if not h.get("packings") or not c.get("packings"):
+    if not h.get("packings"):
         return ""
     sep = d.get("healing0.03_vs_control", {}).get("separation_in_se", float("nan"))
-    return (f"\n\nOn six packings (1–3 and 4–6 of `more_packings_*.yaml`, over the six holds 0–10⁴ s that all "
-            f"of them have; "
-            f"[reset_never_6/fig5_table.md](../validation/morgan2002/reset_never_6/fig5_table.md)): β = "
-            f"{f4(h['beta'])} ± {f4(h['beta_se'], False)} per decade with b = 0.03 ({h['packings']} packings) "
-            f"against {f4(c['beta'])} ± {f4(c['beta_se'], False)} for the control ({c['packings']}): "
-            f"{sep:+.1f} SE. " + ("**The issue's test (≥ 3 SE) passes with the age counted from contact formation "
-                                  "at b = 0.03.**" if sep >= 3 else "**The issue's test (≥ 3 SE) still fails.**"))
+    return (f" But the growth is all in the longest hold: over the holds 1–1000 s alone β = {f4(h['beta'])} ± "
+            f"{f4(h['beta_se'], False)} with b = 0.03 against {f4(c['beta'])} ± {f4(c['beta_se'], False)} "
+            f"({sep:+.1f} SE; [reset_never_9/holds_to_1000s/fig5_table.md]"
+            "(../validation/morgan2002/reset_never_9/holds_to_1000s/fig5_table.md)). With the age counted from "
+            "formation a contact is already about 10⁴ s old at the stop (the mean age at 0.1 µm/s plus the "
+            "ramp), so a hold t_h adds b ln(1 + t_h/age) to its µ: nothing measurable until t_h reaches the "
+            "age. The paper's log-linear growth from 1 s is not reproduced; ours is the onset of that law.")
 
 
 def main():
@@ -508,8 +535,9 @@ def main():
                         "0.1 µm/s** (b = 0.01), the order of the paper's rise (peak µf 0.60-0.62 in the control, "
                         "≈ 0.7 with healing), where the reset-on-slip default raises it by less than 0.01; our "
                         "levels are higher than the paper's.\n\nStatic holds (1000 t_c ramps, against the b = 0 "
-                        "control of `fig5_holds_static.yaml`): " + holds_sentence(var) + six_packings(
-                            load(os.path.join(HERE, "reset_never_6", "summary.json"))))
+                        "control of `fig5_holds_static.yaml`): " + holds_sentence(var) + nine_packings(
+                            load(os.path.join(HERE, "reset_never_9", "summary.json")),
+                            load(os.path.join(HERE, "reset_never_9", "holds_to_1000s", "summary.json"))))
     else:
         v["VARIANT"] = "Not finished when this was written."
     rt = s.get("runtime_s", {})
