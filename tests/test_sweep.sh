@@ -8,7 +8,7 @@
 #           the same for a sweep of branches (args: [--from, CKPT])
 #   mpi     mpirun -np 2 ... --mpi: each rank runs its share (skipped, exit 77,
 #           without mpirun); the rank arithmetic from the environment; --mpi refused without it
-#   slurm   --slurm writes a job-array script (checked, and run as task 1), --dry-run, --list
+#   slurm   --slurm writes a job-array script (checked, and run as task 1), --dry-run, --list, --only
 #   errors  bad sweep files and options: exit 2 with file:line and key
 set -u
 PART=$1
@@ -432,6 +432,24 @@ EOF
   # --case K out of range.
   "$GOUGE" sweep s.yaml --case 3 > c3.log 2>&1
   [ $? -eq 2 ] && grep -q "command line: '--case': case 3 does not exist: the sweep has 3 case(s), 0 to 2" c3.log || { cat c3.log; fail "--case 3"; }
+  # --only PATTERN: a subset by name (any of several patterns), run and listed.
+  "$GOUGE" sweep s.yaml --only 'damping=0.[15]' --list > only.log 2>&1 || { cat only.log; fail "--only --list"; }
+  [ "$(grep -Ec '^ +[0-9]+  damping=' only.log)" = 2 ] && grep -Eq '^ +0  damping=0.1 ' only.log &&
+    grep -Eq '^ +2  damping=0.5 ' only.log || { cat only.log; fail "--only lists the wrong cases"; }
+  "$GOUGE" sweep s.yaml --only 'damping=0.5' --only 'nothing*' -j 2 > only_run.log 2>&1
+  [ $? -eq 2 ] && grep -q "command line: '--only': no case of s.yaml is named like 'nothing\*'" only_run.log ||
+    { cat only_run.log; fail "--only without a match"; }
+  "$GOUGE" sweep s.yaml --only 'damping=0.5' -j 2 > only_run.log 2>&1 || { cat only_run.log; fail "--only run"; }
+  grep -q "1 of 1 case(s) finished" only_run.log || { cat only_run.log; fail "--only ran more than its case"; }
+  pycheck <<EOF
+from helpers import *
+head, rows = index("out/s")
+st = [r[head.index("status")] for r in rows]
+if st != ["pending", "finished", "finished"]: die("index statuses after --only %r" % st)
+print("ok: --only ran its case only; the index lists every case")
+EOF
+  "$GOUGE" sweep s.yaml --only 'damping=0.1' --case 0 > oc.log 2>&1
+  [ $? -eq 2 ] && grep -q "'--only': cannot be combined with --case" oc.log || { cat oc.log; fail "--only with --case"; }
 
   # Names: the shortest unique tail of each key; explicit names kept.
   cat > names.yaml <<EOF
@@ -450,7 +468,7 @@ EOF
   for n in "0  newton.damping=0.1,other.damping=0.2um_s " "1  newton.damping=0.1,other.damping=1_2 " "2  steps=5 " "3  mine "; do
     grep -q "^ *$n" names.log || fail "expected case $n"
   done
-  ok "--list, --case range and case names"
+  ok "--list, --case range, --only and case names"
   ;;
 
 # ---------------------------------------------------------------------------

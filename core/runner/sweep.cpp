@@ -10,6 +10,7 @@
 #include "sweep.hpp"
 
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -1121,17 +1122,20 @@ struct Options {
   std::string slurm_file;
   std::optional<std::size_t> one_case;
   std::string case_text;
+  std::vector<std::string> only;  // case-name patterns (fnmatch); empty: every case
   bool list = false;
   bool dry_run = false;
   bool no_check = false;
 };
 
 const char* kSweepUsage =
-    "usage: gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run] [--no-check]\n"
+    "usage: gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--only PATTERN ...] [--list] [--dry-run]\n"
+    "                  [--no-check]\n"
     "  -j N          run up to N cases at once (default 1)\n"
     "  --mpi         under mpirun: rank r of K runs the cases i with i % K == r\n"
     "  --slurm [F]   write a Slurm job-array script (default OUTDIR/sweep.slurm); does not submit\n"
     "  --case K      run case K only (0-based), as a Slurm array task does\n"
+    "  --only P      run only the cases whose names match the shell pattern P (may be repeated: any of them)\n"
     "  --list        print the cases, their parameters and status\n"
     "  --dry-run     print what would be run (or the Slurm script), run nothing\n"
     "  --no-check    do not load each case's scene before starting\n"
@@ -1185,6 +1189,9 @@ Options parse_options(int argc, char** argv) {
     } else if (s == "--case" || s.rfind("--case=", 0) == 0) {
       o.case_text = s == "--case" ? value("--case") : s.substr(7);
       o.one_case = static_cast<std::size_t>(parse_count("--case", o.case_text, 0, 1L << 40));
+    } else if (s == "--only" || s.rfind("--only=", 0) == 0) {
+      o.only.push_back(s == "--only" ? value("--only") : s.substr(7));
+      if (o.only.back().empty()) cmdline_error("--only", "needs a case-name pattern");
     } else if (s == "--list") {
       o.list = true;
     } else if (s == "--dry-run" || s == "-n") {
@@ -1212,6 +1219,8 @@ Options parse_options(int argc, char** argv) {
   if (o.mpi && o.one_case) cmdline_error("--mpi", "cannot be combined with --case");
   if (o.mpi && o.slurm) cmdline_error("--mpi", "cannot be combined with --slurm");
   if (o.slurm && o.one_case) cmdline_error("--slurm", "cannot be combined with --case (the script runs every case)");
+  if (!o.only.empty() && o.one_case) cmdline_error("--only", "cannot be combined with --case");
+  if (!o.only.empty() && o.slurm) cmdline_error("--only", "cannot be combined with --slurm (the script runs every case)");
   if (o.list && o.slurm) cmdline_error("--list", "cannot be combined with --slurm");
   return o;
 }
@@ -1327,9 +1336,22 @@ int cmd_sweep(int argc, char** argv) {
                                   " case(s), 0 to " + std::to_string(sw.cases.size() - 1));
     Runner runner(sw, rank, ranks);
 
+    auto selected = [&](const std::string& name) {
+      if (o.only.empty()) return true;
+      for (const std::string& p : o.only)
+        if (fnmatch(p.c_str(), name.c_str(), 0) == 0) return true;
+      return false;
+    };
+    for (const std::string& p : o.only) {
+      bool any = false;
+      for (const Case& c : sw.cases) any = any || fnmatch(p.c_str(), c.name.c_str(), 0) == 0;
+      if (!any) cmdline_error("--only", "no case of " + o.file + " is named like '" + p + "' (`gouge sweep " + o.file +
+                                            " --list` shows the names)");
+    }
     std::vector<std::size_t> scope;
     for (std::size_t i = 0; i < sw.cases.size(); ++i) {
       if (o.one_case && i != *o.one_case) continue;
+      if (!selected(sw.cases[i].name)) continue;
       if (o.mpi && static_cast<int>(i % static_cast<std::size_t>(ranks)) != rank) continue;
       scope.push_back(i);
     }

@@ -1,8 +1,11 @@
 # Constant-velocity shear of the Morgan (2002) layer with log-time contact
 # healing (Figures 2-7): the base layer (base.yaml: mu_p 0.3, no rolling,
 # kappa 1e4, I ~ 1e-3 at 0.1 um/s) with the healing updater after the
-# contact law, mu = mu0 + b ln(t / t0), the age reset by slip. b = 0 is the
-# no-healing control: the same engines and the same code path, mu = mu0.
+# contact law, mu = mu0 + b ln(t / t0), t the contact's duration: its age
+# since it formed (reset: never), as the paper "tracks contact duration".
+# reset: sliding (the engine's default) instead restarts the age at every
+# slip; docs/reproduction.md compares the two. b = 0 is the no-healing
+# control: the same engines and the same code path, mu = mu0.
 #
 # The experiments set the velocity and the density scale (fixed inertia:
 # density_scale = 3.6e15 (0.1 um/s / V)^2) from their sweep files
@@ -21,6 +24,7 @@ engines:
     mu0: 0.3
     b: 0.01
     t0: 1 s
+    reset: never            # the age counts from contact formation
   - type: wall_controller
     label: wall
     normal_stress: 40 MPa

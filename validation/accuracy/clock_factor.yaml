@@ -15,7 +15,8 @@ sweep: 1
 scene: ../../scenes/morgan2002/shear.yaml
 output_dir: out/accuracy_clock
 threads: 1
-set: [output.snapshot_every=0, "engines.wall.program=[{velocity: 0.1 um/s, strain: 0.6}]", engines.contact_healing.b=0.01]
+set: [output.snapshot_every=0, "engines.wall.program=[{velocity: 0.1 um/s, strain: 0.6}]", engines.contact_healing.b=0.01,
+      engines.contact_healing.reset=sliding]
 grid:
   particles.0.file: [scenes/morgan2002/packings/seed1.txt, scenes/morgan2002/packings/seed2.txt,
                      scenes/morgan2002/packings/seed3.txt]

@@ -23,6 +23,7 @@ import json
 import os
 import sys
 
+import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -213,7 +214,15 @@ def main():
     sl_c, sl_c_se, n_c = slope("0", "friction")
     slow_h = table.get("v0.001_b0.01", {})
     slow_c = table.get("v0.001_b0", {})
+    # The healing rule of the healing runs, as their outputs record it.
+    rules = set()
+    for name, r in runs.items():
+        if r["b"] != "0":
+            with h5py.File(os.path.join(a.out, "slide", name + ".h5"), "r") as f:
+                g = f["parameters/engines/contact_healing"].attrs
+                rules.add(g["reset"].decode() if isinstance(g["reset"], bytes) else str(g["reset"]))
     summary.update({
+        "healing_rule": ",".join(sorted(rules)),
         "fig3_cases": len(runs),
         "fig3_complete": bool(complete and len(runs) == 21),
         "fig3_packings": list(SEEDS),

@@ -153,6 +153,10 @@ def main():
         # of at least 10 t_c; a zero hold reloads at once).
         r["max_change_10_t_c"] = float(max([c["change_10_t_c"] for k, c in cases.items()
                                             if k[0] == fam and k[2] >= 10 * T_C] or [np.nan]))
+        r["max_change_10_t_c_by_packing"] = {
+            str(seed): float(max(c["change_10_t_c"] for k, c in cases.items() if k[0] == fam and k[1] == seed
+                                 and k[2] >= 10 * T_C))
+            for seed in SEEDS if any(k[0] == fam and k[1] == seed and k[2] >= 10 * T_C for k in cases)}
         longest = [c for k, c in cases.items() if k[0] == fam and k[2] == max(HOLDS)]
         r["age_gain_longest_hold"] = float(np.mean([c["age_gain_hold"] for c in longest])) if longest else float("nan")
         r["mu_gain_longest_hold"] = float(np.mean([c["mu_gain_hold"] for c in longest])) if longest else float("nan")

@@ -43,7 +43,8 @@ def main():
     # Slides: the variant and the two references, over 30-138 %.
     laws = {"static_dynamic": (os.path.join(a.out, "static_dynamic", "slide"), "seed{s}_v{v}"),
             "control": (os.path.join(a.out, "slide"), "seed{s}_v{v}_b0"),
-            "healing0.01": (os.path.join(a.out, "slide"), "seed{s}_v{v}_b0.01")}
+            # healing: the paper's rule (the age since the contact formed)
+            "healing0.01": (os.path.join(a.out, "reset_never", "slide"), "seed{s}_v{v}_b0.01")}
     slides, table = {}, {}
     for law, (d, pattern) in laws.items():
         for v in VELOCITIES:

@@ -34,6 +34,18 @@ SCENE = "../../scenes/morgan2002/shear.yaml"  # relative to DEST
 OUT = "out/morgan2002"                      # the sweeps' output root (relative to the repository root)
 SLIDE = OUT + "/slide"
 SEEDS = (1, 2, 3)
+# The healing rule of every case with healing (b > 0): the fig* files run
+# the age reset by slip, set explicitly since the Morgan scene's own rule is
+# the paper's (the age since the contact formed, reset: never); the
+# variant_reset_never files run that; the quick set takes the scene's.
+SLIP, NEVER = ", engines.contact_healing.reset: sliding", ", engines.contact_healing.reset: never"
+RULE = SLIP
+
+
+def rule(b):
+    return RULE if b != "0" else ""
+
+
 FAMILIES = (("healing0.01", "0.01", "0.01", ""), ("healing0.03", "0.03", "0.03", ""), ("control", "0", "0", ""),
             ("frozen0.01", "0.01", "0.01", ", engines.contact_healing.clock_factor: 1e-12"))
 VELOCITIES = (("0.1", "3.6e15"), ("0.01", "3.6e17"), ("0.001", "3.6e19"))
@@ -75,10 +87,10 @@ def write(name, text):
     print("wrote", os.path.join(DEST, name))
 
 
-def continue_sweep(filename="fig3_continue.yaml", out_root=None, bs=("0.01", "0"), extra="", title=None):
+def continue_sweep(filename="fig3_continue.yaml", out_root=None, bs=("0.01", "0"), title=None):
     """Each slide continued from its 138 % state to 150 % (158 % at 0.1 um/s).
-    out_root, bs and extra make the same sweep for a variant (its slides in
-    out_root/slide, only the healing laws bs, extra settings)."""
+    out_root and bs make the same sweep for a variant (its slides in
+    out_root/slide, only the healing laws bs)."""
     out_root = out_root or OUT
     cases = []
     for seed in SEEDS:
@@ -97,7 +109,7 @@ def continue_sweep(filename="fig3_continue.yaml", out_root=None, bs=("0.01", "0"
         name = f"seed{seed}_v{v}_b{b}"
         # The 0.1 um/s slides go on to 158 %: the constant-velocity control of the steps.
         strain = 0.20 if v == "0.1" else 0.12
-        out += (f"  - {{name: {name}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}{extra}, "
+        out += (f"  - {{name: {name}, set: {{{packing(seed, dens)}, engines.contact_healing.b: {b}{rule(b)}, "
                 f"engines.wall.program: [{{velocity: {v} um/s, strain: {strain}}}]}}, "
                 f"args: [--from, {out_root}/slide/{name}.ckpt.h5]}}\n")
     write(filename, out)
@@ -130,7 +142,7 @@ def slow_holds():
         for seed in FIXED_DENSITY_SEEDS:
             for hold in (0, 100, 1000, 10000, 10, 300, 3000):  # the last three added after the first four
                 name = f"{family}_seed{seed}_hold{hold}"
-                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
+                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}{rule(b)}, "
                         f"engines.wall.program: {hold_program(hold, '0.001', 0.004)}}}, "
                         f"args: [--from, {OUT}/steps_down/fixed_density_seed{seed}_b{b}.ckpt.h5]}}\n")
     write("fig5_holds_slow.yaml", out)
@@ -165,7 +177,7 @@ def holds_sweep(filename="fig5_holds.yaml", title="Figures 5-6: slide-hold-slide
         for seed in SEEDS:
             for hold in HOLDS:
                 name = f"{family}_seed{seed}_hold{hold}"
-                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}, "
+                out += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{extra}{rule(b)}, "
                         f"engines.wall.program: {hold_program(hold, ramp=ramp)}}}, "
                         f"args: [--from, {SLIDE}/seed{seed}_v0.1_b{slide_b}.ckpt.h5]}}\n")
     write(filename, out)
@@ -183,10 +195,10 @@ def static_holds_sweep():
                       "stop over 10 t_c) on all three packings; 300 t_c passes on two (docs/accuracy.md 4.2)."])
 
 
-def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0.01", "0"), extra="", title=""):
+def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0.01", "0"), title=""):
     """The x1/100 steps from the 0.1 um/s slides' 138 % states and the x100
-    steps back up. out_root, bs and extra make the same sweeps for a
-    variant (its slides in out_root/slide, only the healing laws bs)."""
+    steps back up. out_root and bs make the same sweeps for a variant (its
+    slides in out_root/slide, only the healing laws bs)."""
     out_root = out_root or OUT
     # Fixed inertia: at a fixed inertial number a run at V with density
     # 3.6e15 (0.1 um/s / V)^2 is the 0.1 um/s run slowed down in time, so a
@@ -226,9 +238,9 @@ def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0
             d_prog = f"[{{velocity: 0.001 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
             u_prog = f"[{{velocity: 0.1 um/s, strain: {FIXED_DENSITY_STEP_STRAIN}}}]"
             d_extra = u_extra = ""
-        down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}{extra}, "
+        down += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}{rule(b)}, "
                  f"engines.wall.program: {d_prog}}}, args: [--from, {out_root}/slide/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
-        up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}{extra}, "
+        up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}{rule(b)}, "
                f"engines.wall.program: {u_prog}}}, args: [--from, {out_root}/steps_down/{name}.ckpt.h5]}}\n")
     write(names[0], down)
     write(names[1], up)
@@ -242,11 +254,11 @@ def reset_never():
     holds (1000 t_c ramps) from the 0.1 um/s states. The b 0 controls are
     fig3_slide.yaml's and fig5_holds_static.yaml's: with b 0 the rule does
     nothing."""
-    global OUT, SLIDE, FAMILIES
+    global OUT, SLIDE, FAMILIES, RULE
     OUT = "out/morgan2002/reset_never"
     SLIDE = OUT + "/slide"
-    FAMILIES = tuple((f, sb, b, extra + ", engines.contact_healing.reset: never") for f, sb, b, extra in FAMILIES
-                     if f != "control")
+    RULE = NEVER
+    FAMILIES = tuple(f for f in FAMILIES if f[0] != "control")
     slide = header("Variant: the healing age counts from when the contact formed (contact_healing.reset: never)",
                    ["Slides of packings 1-3 at 0.1, 0.01 and 0.001 um/s (fixed inertia) to 138 % with b 0.01, and at",
                     "0.1 um/s with b 0.03. Packing 1's b 0.01 slides ran first (session 5).",
@@ -269,11 +281,10 @@ def reset_never():
                 note=["The b 0 control is fig5_holds_static.yaml's (the rule does nothing without healing)."])
     # Figures 2-4's continuations and Figure 7's steps with the rule: the
     # healing branches only (b 0 does not depend on it).
-    never = ", engines.contact_healing.reset: never"
-    continue_sweep("variant_reset_never_continue.yaml", out_root=OUT, bs=("0.01",), extra=never,
+    continue_sweep("variant_reset_never_continue.yaml", out_root=OUT, bs=("0.01",),
                    title="Variant reset: never - the continuations of fig3_continue.yaml from variant_reset_never_slide.yaml")
     steps_sweeps(("variant_reset_never_steps_down.yaml", "variant_reset_never_steps_up.yaml"), out_root=OUT,
-                 bs=("0.01",), extra=never, title="Variant reset: never - ")
+                 bs=("0.01",), title="Variant reset: never - ")
 
 
 def static_dynamic():
@@ -354,12 +365,13 @@ def more_packings():
 def quick(dest):
     """The quick set: one 450-disk packing, two velocities, three holds, the
     fixed-inertia steps, all short."""
-    global DEST, SCENE, OUT, SLIDE, SEEDS, HOLDS, RELOAD_STRAIN, STEP_STRAIN, FIXED_DENSITY_SEEDS, FAMILIES, packing
+    global DEST, SCENE, OUT, SLIDE, SEEDS, HOLDS, RELOAD_STRAIN, STEP_STRAIN, FIXED_DENSITY_SEEDS, FAMILIES, RULE, packing
     DEST = OUT = os.path.abspath(dest)
     SCENE = os.path.join(ROOT, "scenes", "morgan2002", "shear.yaml")
     SLIDE = OUT + "/slide"
     SEEDS, HOLDS, RELOAD_STRAIN, STEP_STRAIN, FIXED_DENSITY_SEEDS = (1,), (0, 100, 1000, 10000), 0.02, 0.03, ()
     FAMILIES = tuple(f for f in FAMILIES if f[0] != "healing0.03")
+    RULE = ""  # the scene's: the paper's rule
 
     def packing(seed, density="3.6e15"):  # noqa: F811 - the quick layer
         return f"particles.0.file: {OUT}/packing.txt, domain.period_x: 2 mm, particles.0.density_scale: {density}"
