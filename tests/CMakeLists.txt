@@ -44,6 +44,9 @@ add_test(NAME out_of_tree_plugin
 gouge_test(test_contact_physics)
 # The batched law's two-lane arithmetic against plain doubles, bit for bit.
 gouge_test(test_lanes)
+# The batched Cundall-Strack law against its one-contact reference form, bit for bit, on sheared layers.
+gouge_test(test_law_reference)
+target_include_directories(test_law_reference PRIVATE "${CMAKE_SOURCE_DIR}/plugins/cundall_strack")
 # The collider's pair search is compiled in directly, to compare it with brute force.
 gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
 target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")

@@ -161,8 +161,9 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
 }
 
 // Stage two, the same rows: the law proper, branch-free, in the same
-// operations (the same bits) as the scalar form docs/formulation.md writes
-// out, whatever the width. Damped: viscous normal dashpot; StaticDynamic:
+// operations (the same bits) as the one-contact reference form,
+// reference_law.hpp (tests/test_law_reference.cpp compares them on sheared
+// layers), whatever the width. Damped: viscous normal dashpot; StaticDynamic:
 // slip continues at mu_slide until the contact sticks.
 template <class L, bool Damped, bool StaticDynamic>
 inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
