@@ -10,10 +10,10 @@
 # The last three cases slide with a stronger healing law (b 0.03) at
 # 0.1 um/s only: the start of the second family of holds.
 #
-# The healing cases here count the age from the contact's last slip
-# (reset: sliding); the paper's rule, the age since the contact formed (the
-# Morgan scene's own), is variant_reset_never_slide.yaml. The b 0 controls
-# serve both.
+# Every case here counts the age from the contact's last slip (reset:
+# sliding, set explicitly); the paper's rule, the age since the contact
+# formed (the Morgan scene's own), is variant_reset_never_slide.yaml. The
+# b 0 controls serve both: at b = 0 the rule changes only the age column.
 #
 # The second stage branches from each case's end state (138 %): the
 # continuation to 150 % (fig3_continue.yaml), the holds (fig5_holds.yaml)
@@ -27,23 +27,23 @@ output_dir: out/morgan2002/slide
 threads: 1
 cases:
   - {name: seed1_v0.1_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
-  - {name: seed1_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
+  - {name: seed1_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
   - {name: seed1_v0.01_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
-  - {name: seed1_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
+  - {name: seed1_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
   - {name: seed1_v0.001_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
-  - {name: seed1_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
+  - {name: seed1_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
   - {name: seed2_v0.1_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
-  - {name: seed2_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
+  - {name: seed2_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
   - {name: seed2_v0.01_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
-  - {name: seed2_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
+  - {name: seed2_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
   - {name: seed2_v0.001_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
-  - {name: seed2_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
+  - {name: seed2_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
   - {name: seed3_v0.1_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
-  - {name: seed3_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
+  - {name: seed3_v0.1_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
   - {name: seed3_v0.01_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
-  - {name: seed3_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
+  - {name: seed3_v0.01_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e17, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.01 um/s, strain: 1.38}]}}
   - {name: seed3_v0.001_b0.01, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0.01, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
-  - {name: seed3_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
+  - {name: seed3_v0.001_b0, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e19, engines.contact_healing.b: 0, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.001 um/s, strain: 1.38}]}}
   - {name: seed1_v0.1_b0.03, set: {particles.0.file: scenes/morgan2002/packings/seed1.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.03, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
   - {name: seed2_v0.1_b0.03, set: {particles.0.file: scenes/morgan2002/packings/seed2.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.03, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}
   - {name: seed3_v0.1_b0.03, set: {particles.0.file: scenes/morgan2002/packings/seed3.txt, particles.0.density_scale: 3.6e15, engines.contact_healing.b: 0.03, engines.contact_healing.reset: sliding, engines.wall.program: [{velocity: 0.1 um/s, strain: 1.38}]}}

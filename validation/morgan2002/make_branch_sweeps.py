@@ -38,12 +38,15 @@ SEEDS = (1, 2, 3)
 # the age reset by slip, set explicitly since the Morgan scene's own rule is
 # the paper's (the age since the contact formed, reset: never); the
 # variant_reset_never files run that; the quick set takes the scene's.
+# The b 0 controls were run with reset: sliding too, and keep it: at b = 0
+# the rule changes nothing but the contacts' age column, a diagnostic, and
+# keeping it makes a rerun give the committed outputs' bits.
 SLIP, NEVER = ", engines.contact_healing.reset: sliding", ", engines.contact_healing.reset: never"
 RULE = SLIP
 
 
 def rule(b):
-    return RULE if b != "0" else ""
+    return RULE if b != "0" else (SLIP if RULE else "")
 
 
 FAMILIES = (("healing0.01", "0.01", "0.01", ""), ("healing0.03", "0.03", "0.03", ""), ("control", "0", "0", ""),
@@ -334,7 +337,7 @@ def more_packings():
     seeds, holds = (4, 5, 6, 7, 8, 9), (0, 1, 10, 100, 1000, 10000)
     # healing0.01 was added after the first two (session 8): listed last, so
     # the earlier cases keep their numbers.
-    families = (("control", "0", ""), ("healing0.03", "0.03", ", engines.contact_healing.reset: never"),
+    families = (("control", "0", SLIP), ("healing0.03", "0.03", ", engines.contact_healing.reset: never"),
                 ("healing0.01", "0.01", ", engines.contact_healing.reset: never"))
     slide = header("Packings 4-9 for the hold test: slides to 138 % at 0.1 um/s, b 0 and reset: never b 0.03 and 0.01",
                    ["Consolidate first: for s in 4 5 6 7 8 9: gouge run scenes/morgan2002/consolidate.yaml --set",

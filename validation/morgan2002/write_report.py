@@ -36,6 +36,10 @@ healing rule, the age counted from contact formation;
 
 {FIG4_TABLE}
 
+(Mean contact age: since the contact formed with healing; since its last
+slip for the b = 0 controls, which were run with `reset: sliding`: at b = 0
+the rule changes nothing but that column.)
+
 - **Healing raises µf by about the paper's amount.** With b = 0.01 µf is
   {MU_H_FAST} at 0.1 µm/s against {MU_C_FAST} for the control, +{RISE_FAST}
   ({RISE_SE} SE of the difference); the mean peak before a stress drop at
