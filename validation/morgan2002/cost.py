@@ -47,7 +47,8 @@ FULL = [("fig1", None), ("fig3_slide", "*_b0"), ("fig3_continue", "*_b0"), ("fig
         ("more_packings_slide", None), ("more_packings_holds", None), ("variant_static_dynamic_slide", None),
         ("variant_static_dynamic_holds", None)]
 EXTENDED = [("fig3_slide", "!*_b0"), ("fig3_continue", "!*_b0"), ("fig5_holds_static", "!control_*"),
-            ("fig7_down", "!*_b0"), ("fig7_up", "!*_b0"), ("fig5_holds", None), ("fig5_holds_slow", None)]
+            ("fig7_down", "!*_b0"), ("fig7_up", "!*_b0"), ("fig5_holds", None), ("fig5_holds_slow", None),
+            ("fig1_kappa", None)]
 
 
 # One representative case per kind, run from a packing for a fixed number

@@ -25,6 +25,7 @@
 # slip: slides, continuations, holds, steps) and
 #   fig5_holds.yaml                the holds with 300 t_c ramps (static on two packings of three)
 #   fig5_holds_slow.yaml           holds at I ~ 1e-5 from the fixed-density steps down (slip-reset rule)
+#   fig1_kappa.yaml                Figure 1's end members (mu_p 0.3, rolling free and none) at kappa 1e5
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -59,6 +60,7 @@ if [ "$mode" != --quick ]; then
   if [ "$mode" = --extended ]; then
     sweep fig5_holds
     sweep fig5_holds_slow
+    sweep fig1_kappa
   fi
   # Static holds: ramps of 2755 s (1000 t_c) cover 1.5 % strain on
   # reloading, so the peak is taken within 1.6 % (and 3.1 %).
@@ -112,6 +114,9 @@ if [ "$mode" != --quick ]; then
     $py $m/analyze_fig5.py --holds $o/holds_slow --seeds 1,2,3 --hold-times 0,10,100,300,1000,3000,10000 \
       --summary $r/holds_slow/summary.json \
       --label "Holds at I ~ 1e-5 from the fixed-density steps down (144 % strain), reloaded at 0.001 µm/s, age reset by slip"
+    # Figure 1's end members at kappa 1e5.
+    mkdir -p $m/fig1_kappa
+    $py $m/analyze_fig1.py $o/fig1_kappa --summary $m/fig1_kappa/summary.json
   fi
   $py $m/write_report.py
   exit 0
