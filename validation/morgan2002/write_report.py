@@ -430,6 +430,11 @@ def runtime_text(s):
                 f", two cases at once {r.get('pair_slowdown', 1):.2f}× the time of one "
                 "([cost.json](../validation/morgan2002/cost.json)). Not an end-to-end timed run: the cases were "
                 "run over several sessions, most of them sharing the cores with other work. ")
+        for sweep, r in sorted(cost.get("reruns", {}).items()):
+            text += (f"Checked on `{sweep}.yaml` run again from scratch (`check_rerun.py`): {r['identical']} of "
+                     f"{r['cases']} cases identical to the committed outputs bit for bit, in {r['wall_s'] / 60:.0f} "
+                     f"min against {r['predicted_wall_s'] / 60:.0f} min estimated "
+                     f"({r['measured_over_predicted']:.2f}×). ")
     if rt:
         text += ("The cases' own wall times (`runtime_s`, summed, inflated by that sharing): " +
                  ", ".join(f"{k} {rt[k] / 3600:.2f} h" for k in sorted(rt)) + ".")
