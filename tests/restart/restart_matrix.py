@@ -30,11 +30,12 @@ import sys
 import tempfile
 import time
 
-import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "validation", "lib"))
+from gouge_h5 import datasets  # noqa: E402
 STEPS = 3000  # N: the split point; the runs go to 2N (per case below if not this)
 COMMON = ["output.every=50", "output.snapshot_every=0", "output.writers=[]", "run.parallel_min_items=0"]
 # name: (scene, --set overrides[, N])
@@ -75,16 +76,6 @@ class Runner:
         if r.returncode != expect:
             raise RuntimeError(f"exit {r.returncode} (expected {expect}): {' '.join(args)}\n{r.stdout}{r.stderr}")
         return r
-
-
-def datasets(path):
-    out = {}
-    with h5py.File(path, "r") as f:
-        def visit(name, obj):
-            if isinstance(obj, h5py.Dataset):
-                out[name] = obj[()]
-        f.visititems(visit)
-    return out
 
 
 def differences(ref, other, what):

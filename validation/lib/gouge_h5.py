@@ -17,6 +17,17 @@ def attrs(path):
         return {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
 
 
+def datasets(path):
+    """Every dataset of a file, by its path in the file (for bit-for-bit comparisons)."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                out[name] = obj[()]
+        f.visititems(visit)
+    return out
+
+
 def snapshot(path, index=-1):
     """Particle columns (and group names) of snapshot `index` (-1: last)."""
     with h5py.File(path, "r") as f:

@@ -228,30 +228,18 @@ def f4(x, sign=True):
     return f"{x:+.4f}" if sign else f"{x:.4f}"
 
 
-def holds_sentence(summary, control_from=None, verdict_only=False):
-    """β of every family (mean ± SE over packings), the static test, and
-    the issue's verdict (healing above its control by >= 3 SE); or the
-    comparison with the controls and the verdict alone."""
+def holds_verdict(summary):
+    """The hold test's verdict: healing β against the control (and against
+    the stopped clock), whether it clears the issue's 3 SE, and whether the
+    contacts healed."""
     d = summary.get("fig6_detail", {})
     if not d:
         return "not run yet."
-    parts = []
-    for fam, label in (("healing0.01", "b = 0.01"), ("healing0.03", "b = 0.03"), ("control", "control b = 0"),
-                       ("frozen0.01", "b = 0.01 with the clock stopped")):
-        r = d.get(fam, {}).get("peak", {})
-        if r and r.get("packings"):
-            parts.append(f"{label} {f4(r.get('beta'))} ± {f4(r.get('beta_se'), False)}")
-    static = d.get("control", {}).get("max_change_10_t_c", float("nan"))  # the issue's b = 0 pilot
     seps = {f: d.get(f"{f}_vs_control", {}).get("separation_in_se", float("nan")) for f in ("healing0.01", "healing0.03")}
     pf = d.get("healing0.01_vs_frozen0.01", {})
     passed = [f for f, v in seps.items() if np.isfinite(v) and v >= 3]
     gain = d.get("healing0.01", {}).get("mu_gain_longest_hold", float("nan"))
-    head = (f"β per decade (reload peak, mean ± SE over packings): {'; '.join(parts)}. The largest change of µf "
-            f"in the first 10 t_c after the stop, without healing, is {static:.3f} (static: ≤ 0.02). " +
-            (f"Over the longest hold the mean contact friction rises by {gain:+.3f} with b = 0.01. "
-             if np.isfinite(gain) else ""))
-    text = (("" if verdict_only else head) +
-            f"Healing against the control{control_from or ''}: {seps['healing0.01']:+.1f} SE (b = 0.01), "
+    text = (f"Healing against the control: {seps['healing0.01']:+.1f} SE (b = 0.01), "
             f"{seps['healing0.03']:+.1f} SE (b = 0.03); paired against the stopped clock "
             f"{f4(pf.get('paired_beta'))} ± {f4(pf.get('paired_beta_se'), False)} "
             f"({pf.get('paired_separation_in_se', float('nan')):+.1f} SE). ")
@@ -263,9 +251,8 @@ def holds_sentence(summary, control_from=None, verdict_only=False):
         below = [f for f, v in seps.items() if np.isfinite(v) and v <= -3]
         if below:
             text += (" With " + " and ".join("b = " + f.replace("healing", "") for f in below) +
-                     " β is even below the control's by 3 SE or more (three packings: a t-test with two degrees "
-                     "of freedom, so weak evidence either way).")
-    if verdict_only and np.isfinite(gain):
+                     " β is even below the control's by 3 SE or more.")
+    if np.isfinite(gain):
         text += (f" The contacts heal: over the longest hold the mean contact friction rises by {gain:+.3f} with "
                  "b = 0.01" + (", but the layer's reload peak does not follow." if not passed else "."))
     return text
@@ -494,7 +481,7 @@ def main():
             beta_rows.append(f"{label} {f4(r.get('beta'))} ± {f4(r.get('beta_se'), False)} ({r.get('packings')} packings; "
                              f"relaxation {f4(rr.get('beta'))} ± {f4(rr.get('beta_se'), False)})")
     v["BETA_TABLE"] = "; ".join(beta_rows) + "."
-    v["BETA_VERDICT"] = holds_sentence(s, verdict_only=True)
+    v["BETA_VERDICT"] = holds_verdict(s)
     v["STATIC_HOLDS"] = static_holds(d.get("control", {}).get("max_change_10_t_c_by_packing", {}))
     pilot = load(os.path.join(ROOT, "validation", "accuracy", "hold_ramp.json")).get("rows", [])
     worst = lambda tc: max((r["max_change_10_t_c"] for r in pilot if r["ramp_t_c"] == tc), default=nan)  # noqa: E731
