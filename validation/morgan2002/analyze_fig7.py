@@ -2,8 +2,9 @@
 """Figure 7 of Morgan (2002): x1/100 and x100 velocity steps.
 
 From each 138 % state of a 0.1 um/s slide (out/morgan2002/slide), a step
-down (fig7_down.yaml, 10 % strain) and from its end a step back up
-(fig7_up.yaml, 10 %). Two kinds:
+down (fig7_down.yaml, 10 % strain; 6 % at a fixed mass) and from its end a
+step back up (fig7_up.yaml, the same), and the slow leg continued
+(fig7_stay.yaml, 1 %). Two kinds:
   fixed_inertia  the healing clock x100 at 0.1 um/s: exactly a step to
                  0.001 um/s with the density scaled by 1e4 (the inertial
                  number stays ~1e-3); only the contact ages feel the step
@@ -15,10 +16,16 @@ continuation of the same slide to 158 % (out/morgan2002/continue); at
 Per step, with µ_before the mean over the 2 % strain before the step:
   direct     the extreme of µf (max for up, min for down) within 0.5 %
              strain after the step, minus µ_before
+  direct_paired  the extreme of µf(step) - µf(control) within 0.5 %, the
+             control the run from the same state that did not step (the
+             0.1 um/s continuation for a step down, the slow leg continued,
+             steps_stay, for a step up): the shared fluctuations cancel
   evolution  the mean over the last 4 % of the leg minus µ_before
-  slip length gamma_c from fitting µ_before + evolution + A exp(-(g - g0)/gamma_c)
-             to the leg (least squares over gamma_c), also in mean grain
-             diameters (gamma_c h / d)
+  slip length  slip_strain_ensemble: the strain at which the packings'
+             mean transient has come back to 1/e of its extreme (efold_strain),
+             error by the jackknife over packings, also in mean grain
+             diameters (gamma h / d); slip_strain: a fit of
+             c + A exp(-(g - g0)/gamma) to each leg, mean over packings
 Errors: standard errors over packings (NaN with one packing).
 
   /usr/bin/python3 validation/morgan2002/analyze_fig7.py [--out DIR] [--summary PATH] [--seeds 1,2,3]
@@ -40,6 +47,7 @@ import gouge_h5  # noqa: E402
 SEEDS = (1, 2, 3)
 H_OVER_D = 9.0e-3 / 0.2e-3  # layer thickness / mean grain diameter
 BEFORE, DIRECT, LATE = 0.02, 0.005, 0.04
+GC_MIN, GC_MAX = 0.001, 0.3  # the slip lengths the fit can return
 DEST = HERE
 
 
@@ -47,7 +55,7 @@ def fit_decay(g, mu, g0):
     """mu = c + A exp(-(g - g0)/gc): the gc of least squares (grid search,
     c and A linear), with its residual curve for an error estimate."""
     best = None
-    for gc in np.logspace(np.log10(0.001), np.log10(0.3), 120):
+    for gc in np.logspace(np.log10(GC_MIN), np.log10(GC_MAX), 120):
         X = np.vstack([np.ones_like(g), np.exp(-(g - g0) / gc)]).T
         coef, *_ = np.linalg.lstsq(X, mu, rcond=None)
         r = float(np.sum((mu - X @ coef) ** 2))
@@ -56,7 +64,85 @@ def fit_decay(g, mu, g0):
     return best[1], best[2]
 
 
-def step_measures(before, leg, direction):
+def paired_direct(leg, control, direction):
+    """The direct effect against the run that did not step: the extreme
+    of mu_step - mu_control within DIRECT strain of the step, the control
+    interpolated to the step leg's strains. The two start from one state
+    and have not diverged yet, so the fluctuations they share cancel (a
+    step that changes nothing gives exactly 0)."""
+    if control is None:
+        return float("nan")
+    g, gc = leg["shear_strain"], control["shear_strain"]
+    e0 = g[0]
+    w = (g - e0 <= DIRECT) & (g <= gc[-1])
+    if gc[0] > e0 + 1e-12 or gc[-1] < e0 + DIRECT * 0.99:
+        return float("nan")
+    d = leg["friction"][w] - np.interp(g[w], gc, control["friction"])
+    return float(np.max(d) if direction == "up" else np.min(d))
+
+
+def log_binned(legs, bins=40):
+    """Each leg's mean in log-spaced bins of the strain since the step,
+    over the bins every leg has a sample in: (bin centres, legs x bins)."""
+    span = min(x[-1] for x, _ in legs)
+    x0 = max(min(x[1] for x, _ in legs), span * 1e-4)
+    edges = np.logspace(np.log10(x0), np.log10(span), bins + 1)
+    rows = []
+    for x, y in legs:
+        k = np.digitize(x, edges) - 1
+        rows.append([np.mean(y[k == i]) if np.any(k == i) else np.nan for i in range(bins)])
+    rows = np.array(rows)
+    ok = np.all(np.isfinite(rows), axis=0)
+    return np.sqrt(edges[:-1] * edges[1:])[ok], rows[:, ok]
+
+
+def efold_strain(legs, late=LATE, direct=DIRECT, bins=40):
+    """The characteristic slip length of the packings' mean transient: the
+    strain after the step at which mu - mu_late has come back to 1/e of
+    its extreme within `direct` of the step (log-interpolated between
+    log-spaced strain bins). No shape is assumed: the transients are not
+    one exponential (a fast inertial part within 0.1 % and a slow
+    recovery over ~1 %). mu_late is the mean transient's mean over the
+    last `late` strain. Returns NaN when no extreme stands out (|A| less
+    than twice the late part's scatter), the span of the legs when the
+    transient has not decayed by their end."""
+    span = min(x[-1] for x, _ in legs)
+    xc, rows = log_binned(legs, bins)
+    plateaus = np.array([np.mean(y[x >= span - late]) for x, y in legs])
+    d = rows.mean(axis=0) - plateaus.mean()
+    early = np.flatnonzero(xc <= direct)
+    if len(early) == 0:
+        return float("nan")
+    k0 = early[np.argmax(np.abs(d[early]))]
+    amp = d[k0]
+    # Is there a transient? Its amplitude against the packings' scatter of it.
+    per = rows[:, k0] - plateaus
+    if len(legs) > 1 and abs(amp) < 2 * np.std(per, ddof=1) / np.sqrt(len(legs)):
+        return float("nan")
+    for k in range(k0 + 1, len(d)):
+        if abs(d[k]) <= abs(amp) / np.e:
+            # log-interpolate between bins k-1 and k
+            f = (abs(d[k - 1]) - abs(amp) / np.e) / max(abs(d[k - 1]) - abs(d[k]), 1e-300)
+            return float(np.exp(np.log(xc[k - 1]) + f * (np.log(xc[k]) - np.log(xc[k - 1]))))
+    return float(span)
+
+
+def ensemble_slip(legs):
+    """efold_strain of the packings' legs with its jackknife error (leave
+    one packing out)."""
+    gc = efold_strain(legs)
+    n = len(legs)
+    out = {"slip_strain_ensemble": gc, "slip_diameters_ensemble": gc * H_OVER_D,
+           "slip_strain_ensemble_se": float("nan"), "slip_diameters_ensemble_se": float("nan")}
+    if n > 2:
+        jk = np.array([efold_strain(legs[:i] + legs[i + 1:]) for i in range(n)])
+        if np.all(np.isfinite(jk)):
+            se = float(np.sqrt((n - 1) / n * np.sum((jk - jk.mean()) ** 2)))
+            out.update({"slip_strain_ensemble_se": se, "slip_diameters_ensemble_se": se * H_OVER_D})
+    return out
+
+
+def step_measures(before, leg, direction, control=None):
     e0 = leg["shear_strain"][0]
     wb = before["shear_strain"] >= before["shear_strain"][-1] - BEFORE
     mu_b = float(np.mean(before["friction"][wb]))
@@ -67,7 +153,8 @@ def step_measures(before, leg, direction):
     evolution = float(np.mean(mu[wl]) - mu_b)
     gc, coef = fit_decay(g, mu, e0)
     sl_b = float(np.mean(before["sliding_fraction"][wb]))
-    return {"mu_before": mu_b, "direct": direct, "evolution": evolution, "slip_strain": float(gc),
+    return {"mu_before": mu_b, "direct": direct, "direct_paired": paired_direct(leg, control, direction),
+            "evolution": evolution, "slip_strain": float(gc),
             "slip_diameters": float(gc * H_OVER_D), "fit_amplitude": float(coef[1]),
             "sliding_direct": float((np.max if direction == "up" else np.min)(leg["sliding_fraction"][wd]) - sl_b),
             "sliding_evolution": float(np.mean(leg["sliding_fraction"][wl]) - sl_b),
@@ -84,7 +171,7 @@ def main():
     a = ap.parse_args()
     SEEDS = tuple(int(x) for x in a.seeds.split(","))
     DEST = os.path.dirname(os.path.abspath(a.summary))
-    res, curves = {}, {}
+    res, curves, legs = {}, {}, {}
     wall = 0.0
     for kind in ("fixed_inertia", "fixed_density"):
         for seed in SEEDS:
@@ -99,10 +186,19 @@ def main():
                 wall += sum(float(gouge_h5.attrs(p).get("wall_seconds", 0)) for p in (pd, pu))
                 down["_wall_seconds"] = gouge_h5.attrs(pd).get("wall_seconds", np.nan)
                 up["_wall_seconds"] = gouge_h5.attrs(pu).get("wall_seconds", np.nan)
-                res[(kind, seed, b, "down")] = step_measures(slide, down, "down")
-                res[(kind, seed, b, "up")] = step_measures(down, up, "up")
+                # The paired controls: the 0.1 um/s continuation from the same
+                # 138 % state (the step down's) and the slow leg continued at
+                # its own velocity (the step up's, steps_stay).
                 cont = os.path.join(a.out, "continue", f"seed{seed}_v0.1_b{b}.h5")
-                curves[(kind, seed, b)] = (slide, down, up, gouge_h5.series(cont) if gouge_h5.finished(cont) else None)
+                cont = gouge_h5.series(cont) if gouge_h5.finished(cont) else None
+                stay = os.path.join(a.out, "steps_stay", name + ".h5")
+                stay = gouge_h5.series(stay) if gouge_h5.finished(stay) else None
+                res[(kind, seed, b, "down")] = step_measures(slide, down, "down", cont)
+                res[(kind, seed, b, "up")] = step_measures(down, up, "up", stay)
+                curves[(kind, seed, b)] = (slide, down, up, cont)
+                for d, leg in (("down", down), ("up", up)):
+                    legs[(kind, seed, b, d)] = (leg["shear_strain"] - leg["shear_strain"][0],
+                                                leg["friction"] - res[(kind, seed, b, d)]["mu_before"])
     print(f"{len(res)} steps")
     table = {}
     for kind in ("fixed_inertia", "fixed_density"):
@@ -114,6 +210,7 @@ def main():
                 row = {"branches": len(rr)}
                 for key in rr[0]:
                     row[key], row[key + "_se"] = gouge_h5.mean_se([r[key] for r in rr])
+                row.update(ensemble_slip([legs[k] for k in sorted(legs) if k[0] == kind and k[2] == b and k[3] == d]))
                 table[f"{kind}_b{b}_{d}"] = row
     summary = json.load(open(a.summary)) if os.path.exists(a.summary) else {}
     fi_up, fi_down = table.get("fixed_inertia_b0.01_up", {}), table.get("fixed_inertia_b0.01_down", {})
@@ -163,6 +260,7 @@ def main():
                     f"{r['evolution']:+.3f} ± {r['evolution_se']:.3f} | {r['slip_strain']:.3f} ± {r['slip_strain_se']:.3f} | "
                     f"{r['slip_diameters']:.1f} | {r['sliding_direct']:+.3f} | {r['sliding_evolution']:+.3f} |\n")
     plots(curves)
+    plot_transients(legs)
 
 
 def plots(curves):
@@ -197,6 +295,38 @@ def plots(curves):
         axes[0, col].legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(DEST, "fig7_steps.png"), dpi=110)
+    plt.close(fig)
+
+
+def plot_transients(legs):
+    """The packings' mean transient after each fixed-mass step (mu minus
+    the mean over the 2 % before the step) against the strain since the
+    step on a log axis, +- SE over packings, with healing and without."""
+    if not any(k[0] == "fixed_density" for k in legs):
+        return  # the quick set has none
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))
+    for col, d in enumerate(("down", "up")):
+        ax = axes[col]
+        for b, color in (("0.01", "k"), ("0", "0.55")):
+            ll = [legs[k] for k in sorted(legs) if k[0] == "fixed_density" and k[2] == b and k[3] == d]
+            if not ll:
+                continue
+            xc, rows = log_binned(ll)
+            m = rows.mean(axis=0)
+            se = rows.std(axis=0, ddof=1) / np.sqrt(len(ll)) if len(ll) > 1 else 0 * m
+            ax.plot(xc, m, color=color, lw=1.2, label=f"b {b} ({len(ll)} packings)")
+            ax.fill_between(xc, m - se, m + se, color=color, alpha=0.2, lw=0)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xscale("log")
+        ax.set_xlabel("shear strain since the step")
+        ax.set_ylabel("µf − µf before the step")
+        ax.set_title("fixed mass, 0.1 → 0.001 µm/s" if d == "down" else "fixed mass, 0.001 → 0.1 µm/s", fontsize=9)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(DEST, "fig7_transients.png"), dpi=110)
     plt.close(fig)
 
 

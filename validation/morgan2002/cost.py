@@ -41,14 +41,16 @@ OUT = os.path.join(HERE, "cost.json")
 # The sweeps of run.sh's full set, with the case-name pattern run.sh gives
 # them (--only; None: every case), and what --extended adds.
 FULL = [("fig1", None), ("fig3_slide", "*_b0"), ("fig3_continue", "*_b0"), ("fig5_holds_static", "control_*"),
-        ("fig7_down", "*_b0"), ("fig7_up", "*_b0"), ("variant_reset_never_slide", None),
+        ("fig7_down", "*_b0"), ("fig7_up", "*_b0"), ("fig7_stay", "*_b0"), ("variant_reset_never_slide", None),
         ("variant_reset_never_holds", None), ("variant_reset_never_continue", None),
         ("variant_reset_never_steps_down", None), ("variant_reset_never_steps_up", None),
-        ("more_packings_slide", None), ("more_packings_holds", None), ("variant_static_dynamic_slide", None),
+        ("variant_reset_never_steps_stay", None), ("more_packings_slide", None), ("more_packings_holds", None),
+        ("more_packings_continue", None), ("more_packings_steps_down", None), ("more_packings_steps_up", None),
+        ("more_packings_steps_stay", None), ("variant_static_dynamic_slide", None),
         ("variant_static_dynamic_holds", None)]
 EXTENDED = [("fig3_slide", "!*_b0"), ("fig3_continue", "!*_b0"), ("fig5_holds_static", "!control_*"),
-            ("fig7_down", "!*_b0"), ("fig7_up", "!*_b0"), ("fig5_holds", None), ("fig5_holds_slow", None),
-            ("fig1_kappa", None)]
+            ("fig7_down", "!*_b0"), ("fig7_up", "!*_b0"), ("fig7_stay", "!*_b0"), ("fig5_holds", None),
+            ("fig5_holds_slow", None), ("fig1_kappa", None)]
 
 
 # One representative case per kind, run from a packing for a fixed number

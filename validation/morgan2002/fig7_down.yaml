@@ -2,7 +2,7 @@
 #
 # fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),
 # 0.1 strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain:
-# 0.06 strain, ~47 min per leg). Each with healing (b 0.01) and without (the b 0 slide).
+# 0.06 strain, ~10 min per leg). Each with healing (b 0.01) and without (the b 0 slide).
 # Written by make_branch_sweeps.py. fig7_up.yaml steps back up from these.
 #
 #   build/bin/gouge sweep validation/morgan2002/fig7_down.yaml -j 2

@@ -11,11 +11,13 @@ files it writes are committed (run it again only to change the design).
   fig5_holds_static.yaml  the same with ramps of 1000 t_c, static on all three packings
   fig7_down.yaml       x1/100 velocity steps from 0.1 um/s (Figure 7)
   fig7_up.yaml         x100 steps back up, from the end of fig7_down
+  fig7_stay.yaml       the ends of fig7_down continued at their velocity: the steps up's paired control
   fig5_holds_slow.yaml holds at I ~ 1e-5, from the ends of the fixed-density steps down
-  variant_reset_never_{slide,holds,continue,steps_down,steps_up}.yaml   the healing age from contact
+  variant_reset_never_{slide,holds,continue,steps_*}.yaml   the healing age from contact
                        formation (three packings): the slides, holds, continuations and steps
   variant_static_dynamic_{slide,holds}.yaml  static/dynamic friction, the paper's option 1 (three packings)
   more_packings_{slide,holds}.yaml   packings 4-9 for the hold test (b 0 control, reset: never b 0.03)
+  more_packings_{continue,steps_*}.yaml   packings 4-9 for Figure 7 (b 0.01 and b 0)
 
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py
   /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick DIR   # run.sh --quick
@@ -70,6 +72,7 @@ STEP_STRAIN = 0.10
 # takes 6-8 %). Packing 1 was run first (session 5), packings 2 and 3 after.
 FIXED_DENSITY_SEEDS = (1, 2, 3)
 FIXED_DENSITY_STEP_STRAIN = 0.06
+STAY_STRAIN = 0.01
 
 
 def packing(seed, density="3.6e15"):
@@ -211,7 +214,7 @@ def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0
     down = header(title + "Figure 7, steps down (x1/100) from the 138 % states of the 0.1 um/s slides",
                   [f"fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),",
                    f"{STEP_STRAIN:g} strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain:",
-                   f"{FIXED_DENSITY_STEP_STRAIN:g} strain, ~47 min per leg). " +
+                   f"{FIXED_DENSITY_STEP_STRAIN:g} strain, ~10 min per leg). " +
                    ("Each with healing (b 0.01) and without (the b 0 slide)." if "0" in bs else
                     "Healing (b 0.01) only: the b 0 legs are fig7_down.yaml's."),
                    f"Written by make_branch_sweeps.py. {names[1]} steps back up from these.",
@@ -223,9 +226,21 @@ def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0
                  "Written by make_branch_sweeps.py.",
                  "",
                  f"  build/bin/gouge sweep validation/morgan2002/{names[1]} -j 2"])
+    # The paired control of the step up: the slow leg continued at its own
+    # velocity (clock) for 1 % strain from the same state, so the direct
+    # effect is the step leg minus this one while the two have not yet
+    # diverged (the step down's paired control is the 0.1 um/s continuation).
+    stay_name = names[0].replace("_down", "_stay")
+    stay = header(title + f"Figure 7, the paired control of the steps up: the ends of {names[0]} continued",
+                  [f"{STAY_STRAIN:g} strain at the slow leg's own velocity (or clock); the step up minus this is the direct",
+                   "effect, free of the fluctuations both share. Fixed density ~2 min per case.",
+                   "Written by make_branch_sweeps.py.",
+                   "",
+                   f"  build/bin/gouge sweep validation/morgan2002/{stay_name} -j 2"])
     head = lambda sub: f"sweep: 1\nscene: {SCENE}\noutput_dir: {out_root}/{sub}\nthreads: 1\ncases:\n"  # noqa: E731
     down += head("steps_down")
     up += head("steps_up")
+    stay += head("steps_stay")
     # Fixed density: every packing's healing leg before the controls (the
     # -j 2 sweep then runs the healing legs, the most expensive cases, first).
     order = [("fixed_inertia", seed, b) for seed in SEEDS for b in bs]
@@ -245,8 +260,12 @@ def steps_sweeps(names=("fig7_down.yaml", "fig7_up.yaml"), out_root=None, bs=("0
                  f"engines.wall.program: {d_prog}}}, args: [--from, {out_root}/slide/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
         up += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{u_extra}{rule(b)}, "
                f"engines.wall.program: {u_prog}}}, args: [--from, {out_root}/steps_down/{name}.ckpt.h5]}}\n")
+        s_prog = d_prog.replace(f"strain: {d_prog.split('strain: ')[1].split('}')[0]}", f"strain: {STAY_STRAIN}")
+        stay += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{d_extra}{rule(b)}, "
+                 f"engines.wall.program: {s_prog}}}, args: [--from, {out_root}/steps_down/{name}.ckpt.h5]}}\n")
     write(names[0], down)
     write(names[1], up)
+    write(stay_name, stay)
 
 
 def reset_never():
@@ -363,6 +382,34 @@ def more_packings():
                          f"engines.contact_healing.b: {b}{extra}, engines.wall.program: {hold_program(h, ramp=RAMP_STATIC)}}}, "
                          f"args: [--from, {out}/slide/seed{seed}_v0.1_b{b}.ckpt.h5]}}\n")
     write("more_packings_holds.yaml", hold)
+    more_packings_steps(out, seeds)
+
+
+def more_packings_steps(out, seeds):
+    """Figure 7 on packings 4-9: the steps of variant_reset_never_steps_*
+    (b 0.01, the age from contact formation) and their b 0 controls, and
+    the constant-velocity continuations, from more_packings_slide.yaml's
+    138 % states. With packings 1-3 that makes nine per step; three left
+    the evolution unresolved (+1.3 and -1.2 SE)."""
+    global SEEDS, FIXED_DENSITY_SEEDS, RULE
+    saved = SEEDS, FIXED_DENSITY_SEEDS, RULE
+    SEEDS = FIXED_DENSITY_SEEDS = seeds
+    RULE = NEVER
+    steps_sweeps(("more_packings_steps_down.yaml", "more_packings_steps_up.yaml"), out_root=out,
+                 bs=("0.01", "0"), title="Packings 4-9 - ")
+    cont = header("Packings 4-9 - the 0.1 um/s slides of more_packings_slide.yaml continued from 138 % to 158 %",
+                  ["at the same velocity and healing law: the constant-velocity control of the velocity steps.",
+                   "~20 s per case. Written by make_branch_sweeps.py.", "",
+                   "  build/bin/gouge sweep validation/morgan2002/more_packings_continue.yaml -j 2"])
+    cont += f"sweep: 1\nscene: {SCENE}\noutput_dir: {out}/continue\nthreads: 1\ncases:\n"
+    for seed in seeds:
+        for b in ("0.01", "0"):
+            name = f"seed{seed}_v0.1_b{b}"
+            cont += (f"  - {{name: {name}, set: {{{packing(seed)}, engines.contact_healing.b: {b}{rule(b)}, "
+                     f"engines.wall.program: [{{velocity: 0.1 um/s, strain: 0.2}}]}}, "
+                     f"args: [--from, {out}/slide/{name}.ckpt.h5]}}\n")
+    write("more_packings_continue.yaml", cont)
+    SEEDS, FIXED_DENSITY_SEEDS, RULE = saved
 
 
 def quick(dest):

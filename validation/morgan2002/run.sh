@@ -18,8 +18,10 @@
 #   fig3_continue.yaml             their continuations to 150 % (158 % at 0.1 um/s)
 #   fig5_holds_static.yaml         slide-hold-slide, ramps of 1000 t_c (static on every packing): the control
 #   fig7_down.yaml, fig7_up.yaml   velocity steps (Figure 7): the control legs
+#   fig7_stay.yaml                 the slow legs continued, the steps up's paired control (its b 0 cases)
 #   variant_reset_never_*.yaml     the paper's rule: slides, holds, continuations, steps (three packings)
 #   more_packings_*.yaml           packings 4-9 for the hold test (b 0.03, 0.01 and the control)
+#                                  and for Figure 7 (continuations and steps, b 0.01 and the control)
 #   variant_static_dynamic_*.yaml  static/dynamic friction, the paper's option 1 (three packings)
 # --extended adds the healing cases of the fig* sweeps (the age reset by
 # slip: slides, continuations, holds, steps) and
@@ -52,8 +54,11 @@ if [ "$mode" != --quick ]; then
   controls fig5_holds_static 'control_*'
   controls fig7_down '*_b0'
   controls fig7_up '*_b0'
+  controls fig7_stay '*_b0'
   for s in variant_reset_never_slide variant_reset_never_holds variant_reset_never_continue \
-           variant_reset_never_steps_down variant_reset_never_steps_up more_packings_slide more_packings_holds \
+           variant_reset_never_steps_down variant_reset_never_steps_up variant_reset_never_steps_stay \
+           more_packings_slide more_packings_holds more_packings_continue \
+           more_packings_steps_down more_packings_steps_up more_packings_steps_stay \
            variant_static_dynamic_slide variant_static_dynamic_holds; do
     sweep $s
   done
@@ -68,7 +73,7 @@ if [ "$mode" != --quick ]; then
   o=out/morgan2002
   # The paper's rule beside the b 0 controls, linked from the fig* sweeps.
   v=$o/reset_never
-  for part in slide continue steps_down steps_up; do
+  for part in slide continue steps_down steps_up steps_stay; do
     mkdir -p $v/$part
     for f in $o/$part/*_b0.h5 $o/$part/*_b0.status; do ln -sf "$root/$f" $v/$part/; done
   done
@@ -79,10 +84,19 @@ if [ "$mode" != --quick ]; then
   for f in $v/holds_static/*_seed[123]_* $o/more_packings/holds_static/*_seed[456789]_*; do
     case $f in *.h5|*.status) ln -sf "$root/$f" $b9/;; esac
   done
+  # Nine packings for Figure 7: 1-3 (the paper's rule and the controls,
+  # as linked above) and 4-9 from more_packings_*.yaml.
+  s9=$o/steps_9
+  for part in slide continue steps_down steps_up steps_stay; do
+    mkdir -p $s9/$part
+    for f in $v/$part/*seed[123]_* $o/more_packings/$part/*seed[456789]_*; do
+      case $f in *.h5|*.status) ln -sf "$(readlink -f "$f")" $s9/$part/;; esac
+    done
+  done
   rm -f $m/summary.json  # every key is written again below
   $py $m/analyze_fig1.py
   $py $m/analyze_fig3.py --out $v
-  $py $m/analyze_fig7.py --out $v
+  $py $m/analyze_fig7.py --out $s9 --seeds 1,2,3,4,5,6,7,8,9
   $py $m/analyze_fig5.py --holds $b9 --seeds 1,2,3,4,5,6,7,8,9 $static --hold-times 0,1,10,100,1000,10000 \
     --label "Static holds (1000 t_c ramps) at 138 % strain, 0.1 µm/s, age from contact formation, nine packings"
   # The same without the longest hold: is the growth log-linear from 1 s?
@@ -147,7 +161,7 @@ YAML
 # without healing to 25 %, holds of 0, 100, 1000 and 10000 s from their ends, and
 # fixed-inertia velocity steps (make_branch_sweeps.py --quick).
 /usr/bin/python3 validation/morgan2002/make_branch_sweeps.py --quick "$out" > /dev/null
-for sweep in quick_slide fig5_holds fig7_down fig7_up; do
+for sweep in quick_slide fig5_holds fig7_down fig7_up fig7_stay; do
   "$gouge" sweep "$out/$sweep.yaml" -j "${JOBS:-2}"
 done
 m=validation/morgan2002

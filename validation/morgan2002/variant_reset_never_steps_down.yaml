@@ -2,7 +2,7 @@
 #
 # fixed_inertia: the healing clock x100 at 0.1 um/s (the same as 0.001 um/s at density x1e4),
 # 0.1 strain; fixed_density: the wall at 0.001 um/s (100x the cost per strain:
-# 0.06 strain, ~47 min per leg). Healing (b 0.01) only: the b 0 legs are fig7_down.yaml's.
+# 0.06 strain, ~10 min per leg). Healing (b 0.01) only: the b 0 legs are fig7_down.yaml's.
 # Written by make_branch_sweeps.py. variant_reset_never_steps_up.yaml steps back up from these.
 #
 #   build/bin/gouge sweep validation/morgan2002/variant_reset_never_steps_down.yaml -j 2
