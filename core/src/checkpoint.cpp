@@ -227,6 +227,7 @@ void write_checkpoint_file(const std::string& tmp, const Simulation& sim, const 
     std::vector<std::string> qn;
     std::vector<double> qv;
     for (const auto& q : sim.scene.quantities) {
+      if (q.compute) continue;  // the state determines it
       qn.push_back(q.name);
       qv.push_back(q.value);
     }
@@ -350,7 +351,8 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     auto qn = h5::read_strings(f, "quantity_names");
     auto qv = h5::read_array<double>(f, "quantity_values");
     for (std::size_t i = 0; i < qn.size() && i < qv.size(); ++i)
-      if (std::size_t k = sim.scene.find_quantity(qn[i]); k != Scene::npos) sim.scene.quantities[k].value = qv[i];
+      if (std::size_t k = sim.scene.find_quantity(qn[i]); k != Scene::npos && !sim.scene.quantities[k].compute)
+        sim.scene.quantities[k].value = qv[i];
     h5::Id eg = h5::open_group(f, "engines");
     for (auto& e : sim.engines) {
       if (!h5::exists(eg, e.label)) throw InputError(where, "engines/" + e.label, "checkpoint has no state for this engine");

@@ -1,5 +1,7 @@
 #include "gouge/scene.hpp"
 
+#include <utility>
+
 #include "gouge/error.hpp"
 
 namespace gouge {
@@ -118,8 +120,14 @@ std::size_t Scene::publish(const std::string& name, const std::string& unit, con
   if (std::size_t i = find_quantity(name); i != npos) {
     throw Error("quantity '" + name + "' is published by both '" + quantities[i].owner + "' and '" + owner + "'");
   }
-  quantities.push_back(PublishedQuantity{name, unit, doc, owner, 0.0});
+  quantities.push_back(PublishedQuantity{name, unit, doc, owner, 0.0, {}});
   return quantities.size() - 1;
+}
+std::size_t Scene::publish_computed(const std::string& name, const std::string& unit, const std::string& doc,
+                                    const std::string& owner, std::function<double(const Scene&)> compute) {
+  const std::size_t i = publish(name, unit, doc, owner);
+  quantities[i].compute = std::move(compute);
+  return i;
 }
 std::size_t Scene::find_quantity(const std::string& name) const {
   for (std::size_t i = 0; i < quantities.size(); ++i)

@@ -43,7 +43,7 @@ void QuantitySampler::setup(const Scene& s) {
 std::vector<SeriesSpec> QuantitySampler::series() const { return specs_; }
 
 void QuantitySampler::sample(const Scene& s, double* out) const {
-  for (std::size_t k = 0; k < ids_.size(); ++k) out[k] = s.quantities[ids_[k]].value;
+  for (std::size_t k = 0; k < ids_.size(); ++k) out[k] = s.quantity_value(ids_[k]);
 }
 
 }  // namespace gouge::basic

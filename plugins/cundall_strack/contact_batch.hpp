@@ -20,7 +20,7 @@
 // walls first gathers each batch into a PairBatch (gather()), where a wall
 // pair looks like a disk pair to the arithmetic.
 //
-// contact_kernel.hpp has the scalar helpers that rate_state uses;
+// gouge/contact/ has the scalar helpers that rate_state uses;
 // reference_law.hpp writes the Cundall-Strack law with them, one contact at
 // a time, and tests/test_law_reference.cpp checks that this batched form
 // gives its bits.
@@ -31,7 +31,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact_kernel.hpp"
+#include "gouge/contact.hpp"
 
 namespace gouge::contact {
 

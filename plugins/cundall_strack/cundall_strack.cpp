@@ -27,7 +27,7 @@ const ParamList& CundallStrack::params() {
 CundallStrack::CundallStrack(const Params& p, Scene& s)
     : k_(p), mu_(p.real("friction")), yade_tan_(p.boolean("yade_friction_angle")) {
   c_.add(s.contacts);
-  energy_.publish(s, p, k_);
+  energy_.publish(s, p, k_, c_);
 }
 
 Contract CundallStrack::contract() const {

@@ -22,7 +22,7 @@
 //   cohesion  a shear strength in N added to the cap while the contact sticks
 #pragma once
 
-#include "contact_kernel.hpp"
+#include "gouge/contact.hpp"
 #include "gouge/engine.hpp"
 
 namespace gouge::cundall {
@@ -35,7 +35,7 @@ class CundallStrack final : public Engine {
   void setup(Scene& s) override;
   void step(Scene& s) override;
   double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
-  double stored_energy(const Scene& s) const override { return contact::elastic_energy(s, c_); }
+  double stored_energy(const Scene& s) const override { return s.quantity_value(energy_.elastic); }
   void report(const Scene& s, Report& r) const override;
 
  private:

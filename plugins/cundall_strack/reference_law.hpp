@@ -1,6 +1,6 @@
 // The Cundall-Strack law for one contact, written plainly: the reference
 // form of what cundall_strack.cpp's batched loop computes two rows at a time
-// without branches. It is built from contact_kernel.hpp's scalar helpers
+// without branches. It is built from gouge/contact/'s scalar helpers
 // (YADE's geometry, the shear rotation, the force and torques) and must give
 // the batched form's bits for every row, touching or not, opening, sliding,
 // across the period, with flat walls, the YADE stiffness, the viscous
@@ -14,7 +14,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "contact_kernel.hpp"
+#include "gouge/contact.hpp"
 
 namespace gouge::cundall {
 

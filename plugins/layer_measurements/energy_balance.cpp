@@ -36,6 +36,9 @@ void EnergyBalance::setup(const Scene& s) {
     } else if (ends_with(n, "_dissipation")) {
       diss_ids_.push_back(i);
       diss_names_ += (diss_names_.empty() ? "" : " + ") + n;
+    } else if (ends_with(n, ".elastic_energy")) {
+      elastic_ids_.push_back(i);
+      elastic_names_ += (elastic_names_.empty() ? "" : " + ") + n;
     }
   }
   if (work_ids_.empty())
@@ -44,26 +47,12 @@ void EnergyBalance::setup(const Scene& s) {
                 "body_force.work); "
                 "published:" +
                 (published.empty() ? std::string(" (none)") : published));
-  auto need_i = [&](const char* n) {
-    ColumnId<std::int32_t> id = s.contacts.find<std::int32_t>(n);
-    if (!id.valid())
-      throw Error(std::string("energy_balance needs the contact column `") + n +
-                  "` for the elastic energy; it comes from a contact law such as cundall_strack (plugin cundall_strack)");
-    return id;
-  };
-  auto need_r = [&](const char* n) {
-    ColumnId<double> id = s.contacts.find<double>(n);
-    if (!id.valid())
-      throw Error(std::string("energy_balance needs the contact column `") + n +
-                  "` for the elastic energy; it comes from a contact law such as cundall_strack (plugin cundall_strack)");
-    return id;
-  };
-  real_ = need_i("real");
-  fn_ = need_r("fn");
-  fsx_ = need_r("fs_x");
-  fsy_ = need_r("fs_y");
-  kn_ = need_r("kn");
-  ks_ = need_r("ks");
+  // The elastic energy is the contact law's own: only it knows its springs.
+  if (elastic_ids_.empty())
+    throw Error("energy_balance needs the elastic energy stored in the contacts: a published quantity named "
+                "*.elastic_energy, from a contact law (e.g. cundall_strack.elastic_energy; a law built on "
+                "gouge/contact/energy.hpp publishes it); published:" +
+                (published.empty() ? std::string(" (none)") : published));
   // Reference: the state as loaded (before step 0), the same for a resumed run.
   w0_ = sum_of(s, work_ids_);
   d0_ = sum_of(s, diss_ids_);
@@ -78,19 +67,9 @@ double EnergyBalance::sum_of(const Scene& s, const std::vector<std::size_t>& ids
 }
 
 double EnergyBalance::elastic(const Scene& s) const {
-  const auto& C = s.contacts;
-  const std::int32_t* real = C.col(real_).data();
-  const double* fn = C.col(fn_).data();
-  const double* fsx = C.col(fsx_).data();
-  const double* fsy = C.col(fsy_).data();
-  const double* kn = C.col(kn_).data();
-  const double* ks = C.col(ks_).data();
-  return fixed_order_sum(C.size(), [&](std::size_t k) {
-    if (real[k] <= 0) return 0.0;
-    double e = kn[k] > 0.0 ? 0.5 * fn[k] * fn[k] / kn[k] : 0.0;
-    if (ks[k] > 0.0) e += 0.5 * (fsx[k] * fsx[k] + fsy[k] * fsy[k]) / ks[k];
-    return e;
-  });
+  double e = 0.0;
+  for (std::size_t i : elastic_ids_) e += s.quantity_value(i);
+  return e;
 }
 
 double EnergyBalance::kinetic(const Scene& s) const { return free_kinetic_energy(s); }
@@ -98,7 +77,7 @@ double EnergyBalance::kinetic(const Scene& s) const { return free_kinetic_energy
 std::vector<SeriesSpec> EnergyBalance::series() const {
   return {
       {prefix_ + "work_in", "J", "work done on the system: " + work_names_},
-      {prefix_ + "elastic_energy", "J", "Σ over real contacts ½ fn²/kn + ½ |fs|²/ks"},
+      {prefix_ + "elastic_energy", "J", "elastic energy in the contacts: " + elastic_names_},
       {prefix_ + "dissipation", "J", "energy dissipated: " + (diss_names_.empty() ? std::string("(none published)") : diss_names_)},
       {prefix_ + "kinetic_energy_all", "J", "½ m v² of particles with free translation + ½ I ω² of free rotation"},
       {prefix_ + "energy_residual", "J", "ΔW - (ΔE_el + ΔE_k + ΔD) since the start; 0 for exact bookkeeping"},

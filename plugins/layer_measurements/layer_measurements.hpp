@@ -54,12 +54,14 @@
 //       the index: for a steady value, average the profiles over samples and
 //       apply the definition to the mean profile.
 //
-// energy_balance (needs contact columns real, fn, fs_x, fs_y, kn, ks)
+// energy_balance (needs a contact law that publishes `<label>.elastic_energy`)
 //   work_in = Σ published quantities named *.work (e.g. wall_controller.work,
 //       body_force.work: `<engine label>.work`)
 //   dissipation = Σ published quantities named *_dissipation
 //       (e.g. newton.damping_dissipation, cundall_strack.friction_dissipation)
-//   elastic_energy = Σ_real contacts ½ fn²/kn + ½ (fs_x² + fs_y²)/ks
+//   elastic_energy = Σ published quantities named *.elastic_energy: each
+//       contact law's own (gouge/contact/energy.hpp; ½ fn²/kn + ½ |fs|²/ks
+//       for the linear laws, (2/5) kn_h δ^2.5 + ... for a Hertzian one)
 //   kinetic_energy_all = Σ ½ m v² over particles whose x and y are not both
 //       blocked + Σ ½ I ω² over particles whose rotation is not blocked
 //   energy_residual = ΔW - (ΔE_el + ΔE_k + ΔD), Δ: change since setup (the
@@ -189,10 +191,8 @@ class EnergyBalance final : public Measurement {
   double kinetic(const Scene& s) const;
   double sum_of(const Scene& s, const std::vector<std::size_t>& ids) const;
   std::string prefix_;
-  std::vector<std::size_t> work_ids_, diss_ids_;
-  std::string work_names_, diss_names_;
-  ColumnId<std::int32_t> real_;
-  ColumnId<double> fn_, fsx_, fsy_, kn_, ks_;
+  std::vector<std::size_t> work_ids_, diss_ids_, elastic_ids_;
+  std::string work_names_, diss_names_, elastic_names_;
   double w0_ = 0, d0_ = 0, el0_ = 0, k0_ = 0;
 };
 

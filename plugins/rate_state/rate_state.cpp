@@ -74,7 +74,7 @@ RateStateContacts::RateStateContacts(const Params& p, Scene& s) : k_(p) {
   theta_ = C.add<double>({"theta", ColumnType::Real, "s", "rate-and-state state variable θ", true, theta0_});
   rate_ = C.add<double>({"slip_rate", ColumnType::Real, "m/s", "slip rate V over the last step", true, 0.0});
   mu_ = C.add<double>({"mu", ColumnType::Real, "", "current friction µ(V, θ) = |Fs|/Fn", true, 0.0});
-  energy_.publish(s, p, k_);
+  energy_.publish(s, p, k_, c_);
 }
 
 Contract RateStateContacts::contract() const {

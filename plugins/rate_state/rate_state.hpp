@@ -1,6 +1,6 @@
 // rate_state_contacts: a contact law with Dieterich-Ruina rate-and-state
 // friction at every contact (rsf.hpp), on the same geometry, stiffness and
-// normal force as cundall_strack (contact_kernel.hpp). There is no static
+// normal force as cundall_strack (gouge/contact.hpp). There is no static
 // Coulomb cap: every loaded contact slips at the rate its friction law gives,
 // however small.
 //
@@ -14,7 +14,7 @@
 // Δt at rate V (rsf.hpp). Contacts store θ, V and µ.
 #pragma once
 
-#include "contact_kernel.hpp"
+#include "gouge/contact.hpp"
 #include "gouge/engine.hpp"
 #include "rsf.hpp"
 
@@ -32,7 +32,7 @@ class RateStateContacts final : public Engine {
   void setup(Scene& s) override;
   void step(Scene& s) override;
   double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
-  double stored_energy(const Scene& s) const override { return contact::elastic_energy(s, c_); }
+  double stored_energy(const Scene& s) const override { return s.quantity_value(energy_.elastic); }
   void report(const Scene& s, Report& r) const override;
 
  private:

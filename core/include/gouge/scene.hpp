@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,11 +43,18 @@ struct FlatWall {
   double force[2] = {0.0, 0.0};     // force the particles exert on it this step
 };
 
+class Scene;
+
 // A named scalar that an engine publishes each step (e.g. a wall's force)
-// for measurements to sample. Looked up by name once, read by index.
+// for measurements to sample. Looked up by name once, read by index, with
+// Scene::quantity_value. A computed quantity (compute set) is evaluated from
+// the state when read, e.g. a contact law's elastic energy, which only the
+// law knows how to compute and which is needed only when sampled; it is not
+// checkpointed (the state determines it).
 struct PublishedQuantity {
   std::string name, unit, doc, owner;
   double value = 0.0;
+  std::function<double(const Scene&)> compute;
 };
 
 class Scene {
@@ -93,7 +101,14 @@ class Scene {
   // Published quantities.
   std::size_t publish(const std::string& name, const std::string& unit, const std::string& doc,
                       const std::string& owner);
+  std::size_t publish_computed(const std::string& name, const std::string& unit, const std::string& doc,
+                               const std::string& owner, std::function<double(const Scene&)> compute);
   std::size_t find_quantity(const std::string& name) const;  // npos if absent
+  // The value of quantity i: computed now for a computed one, else stored.
+  double quantity_value(std::size_t i) const {
+    const PublishedQuantity& q = quantities[i];
+    return q.compute ? q.compute(*this) : q.value;
+  }
   std::vector<PublishedQuantity> quantities;
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 

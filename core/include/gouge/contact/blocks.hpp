@@ -1,0 +1,56 @@
+// The loop over contacts in fixed blocks, with this step's energies summed
+// per block and the blocks summed in order: the same bits for any number of
+// threads.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "gouge/reduce.hpp"
+
+namespace gouge::contact {
+
+// This step's energies, summed over contacts (J).
+struct EnergySums {
+  double friction = 0.0;  // slip times the shear force after it
+  double viscous = 0.0;   // the normal dashpot's dissipation
+  double onset = 0.0;     // ½ kn δ² of the contacts that formed this step
+};
+
+// Calls block(lo, hi, sums) for fixed blocks [lo, hi) of kContactBlock rows
+// covering [0, m), the blocks in parallel, each adding its energies to its
+// own sums, and adds the block sums in block order: the sums have the same
+// bits for any number of threads. The energies never go through per-contact
+// columns (memory traffic the loop does not need).
+inline constexpr std::size_t kContactBlock = 512;
+template <class Block>
+EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block) {
+  const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
+  partial.assign(blocks, EnergySums{});
+  EnergySums* part = partial.data();
+#pragma omp parallel for schedule(static) if (worth_threads(m))
+  for (std::size_t b = 0; b < blocks; ++b) {
+    EnergySums e;
+    block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
+    part[b] = e;
+  }
+  EnergySums total;
+  for (const EnergySums& e : partial) {
+    total.friction += e.friction;
+    total.viscous += e.viscous;
+    total.onset += e.onset;
+  }
+  return total;
+}
+
+// Calls body(k, sums) for every contact k in [0, m), in for_each_block's
+// blocks, each block's energies summed in row order.
+template <class Body>
+EnergySums for_each_contact(std::size_t m, std::vector<EnergySums>& partial, Body&& body) {
+  return for_each_block(m, partial, [&](std::size_t lo, std::size_t hi, EnergySums& e) {
+    for (std::size_t k = lo; k < hi; ++k) body(k, e);
+  });
+}
+
+}  // namespace gouge::contact
