@@ -39,6 +39,11 @@ add_dependencies(test_runner gouge gouge_test_plugins)
 # The example out-of-tree plugin, built against an installed gouge.
 add_test(NAME out_of_tree_plugin
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+# The out-of-tree contact law (P10): built against the installed headers, run
+# on the sheared layer beside the built-in law (energy, mu_f, speed).
+add_test(NAME hertz_mindlin_example
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/hertz_mindlin_example.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(hertz_mindlin_example PROPERTIES RUN_SERIAL TRUE)
 
 # Physics (P2)
 gouge_test(test_contact_physics)
