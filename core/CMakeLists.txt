@@ -18,6 +18,7 @@ add_library(gouge_core SHARED
   src/scene.cpp
   src/component.cpp
   src/engine_order.cpp
+  src/contract_check.cpp
   src/plugin_loader.cpp
   src/simulation.cpp
   src/stability_guard.cpp

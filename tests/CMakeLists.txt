@@ -39,6 +39,9 @@ add_dependencies(test_runner gouge gouge_test_plugins)
 # The example out-of-tree plugin, built against an installed gouge.
 add_test(NAME out_of_tree_plugin
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
+# Every in-tree scene's engines write only what their contracts declare (P10).
+add_test(NAME contract_check_scenes
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/contract_check_scenes.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
 # The out-of-tree contact law (P10): built against the installed headers, run
 # on the sheared layer beside the built-in law (energy, mu_f, speed).
 add_test(NAME hertz_mindlin_example

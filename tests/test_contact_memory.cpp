@@ -190,7 +190,7 @@ TEST(ContactMemory, HealingBeforeTheLawIsRefused) {
     Sim s(scene);
     FAIL() << "healing before the law was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("contact.sliding"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("contact.slip"), std::string::npos) << e.what();
   }
 }
 

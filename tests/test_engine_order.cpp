@@ -43,6 +43,45 @@ TEST(EngineOrder, ResetThenAddThenIntegrateIsValid) {
   EXPECT_NO_THROW(validate_engine_order(v));
 }
 
+// A Write of a resource that another engine adds to is refused, naming both.
+TEST(EngineOrder, WritingWhatOthersAddToIsRefused) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("contacts", kAdd, 2));
+  v.push_back(slot("overwriter", {{res::force, Access::Write}}, 3));
+  v.push_back(slot("newton", kIntegrate, 4));
+  try {
+    validate_engine_order(v);
+    FAIL() << "accepted a write of a resource another engine adds to";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 3);
+    EXPECT_NE(std::string(e.what()).find("'overwriter' writes particle.force, which engine 'contacts' adds to"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A contact law needs this step's contact list (ReadFinal of `contacts`): one
+// placed before the collider is refused.
+TEST(EngineOrder, ALawBeforeTheColliderIsRefused) {
+  const Contract law = {{res::contacts, Access::ReadFinal}, {res::force, Access::Accumulate}};
+  const Contract collider = {{res::position, Access::Read}, {res::contacts, Access::Write}};
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("law", law, 2));
+  v.push_back(slot("collider", collider, 3));
+  v.push_back(slot("newton", kIntegrate, 4));
+  try {
+    validate_engine_order(v);
+    FAIL() << "accepted a law before the collider";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 3);
+    EXPECT_NE(std::string(e.what()).find("'law' needs the final contacts"), std::string::npos) << e.what();
+  }
+  std::swap(v[1], v[2]);
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
 TEST(EngineOrder, AddingBeforeTheResetIsRefusedNamingBoth) {
   std::vector<EngineSlot> v;
   v.push_back(slot("contacts", kAdd, 7));

@@ -80,6 +80,40 @@ TEST(Runner, CheckPrintsTheResolvedEngineListAndDerivedNumbers) {
   EXPECT_NE(out.find("scene OK"), std::string::npos) << out;
 }
 
+// The contract check (gouge check --contracts): an engine that changes the
+// velocities without declaring it is named with the resource and the column;
+// the same engine without the undeclared write passes.
+TEST(Runner, ContractCheckCatchesAnUndeclaredWrite) {
+  test::TempDir dir;
+  const std::string scene = dir.write("c.yaml", R"(plugins: [integrator, body_force, good_test]
+time: {dt: 1 ms}
+particles:
+  - {type: inline, density: 1000 kg/m^3, xyr: [[0, 0, 0.01], [0.05, 0, 0.01]]}
+engines:
+  - type: force_resetter
+  - type: body_force
+    acceleration: [0 m/s^2, -9.81 m/s^2]
+  - type: call_counter
+    undeclared_write: true
+  - type: newton
+run: {steps: 100}
+)");
+  ::setenv("GOUGE_PLUGIN_PATH", GOUGE_TEST_BAD_PLUGIN_DIR, 1);
+  std::string out;
+  EXPECT_EQ(test::run_gouge({"check", scene, "--contracts", "5"}, out, dir.file("l1")), 1) << out;
+  EXPECT_NE(out.find("contracts: 5 steps checked, 1 undeclared write"), std::string::npos) << out;
+  EXPECT_NE(out.find("engine 'call_counter' changed column vx of particles (resource particle.velocity)"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(test::run_gouge({"check", scene, "--contracts", "5", "--set", "engines.call_counter.undeclared_write=false"},
+                            out, dir.file("l2")),
+            0)
+      << out;
+  EXPECT_NE(out.find("0 undeclared writes"), std::string::npos) << out;
+  EXPECT_EQ(test::run_gouge({"run", scene, "--contracts", "5"}, out, dir.file("l3")), 2) << out;
+  ::unsetenv("GOUGE_PLUGIN_PATH");
+}
+
 TEST(Runner, BadCommandLineIsExitCode2WithUsage) {
   test::TempDir dir;
   std::string out;

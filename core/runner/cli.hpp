@@ -17,6 +17,7 @@ struct Args {
   bool json = false;
   bool quiet = false;
   bool no_clobber = false;
+  long long contracts = 0;  // check: steps to run with the contract check (0: none)
 };
 
 // Exit codes.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli.hpp"
+#include "gouge/contract_check.hpp"
 #include "gouge/engine.hpp"
 #include "gouge/error.hpp"
 #include "gouge/plugin_loader.hpp"
@@ -89,7 +90,15 @@ int cmd_check(const Args& a) {
   Simulation sim(a.positional[0], load_options(a), pm);
   print_setup(std::cout, sim);
   std::cout << "scene OK\n";
-  return kOk;
+  if (a.contracts <= 0) return kOk;
+  const std::int64_t step0 = sim.scene.step;
+  const auto bad = check_contracts(sim, a.contracts);
+  std::cout << "contracts: " << sim.scene.step - step0 << " steps checked, " << bad.size() << " undeclared write"
+            << (bad.size() == 1 ? "" : "s") << "\n";
+  for (const auto& v : bad)
+    std::cout << "  step " << v.step << ": engine '" << v.engine << "' changed " << v.what << " (resource " << v.resource
+              << ") without declaring a write of " << v.resource << " in its contract\n";
+  return bad.empty() ? kOk : kFailed;
 }
 
 int cmd_run(const Args& a) {

@@ -19,7 +19,8 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--no-clobber] [--quiet]\n"
-    "  gouge check SCENE.yaml [--set key.path=value ...]\n"
+    "  gouge check SCENE.yaml [--set key.path=value ...] [--contracts STEPS]   (STEPS steps, each engine's writes\n"
+    "                                    checked against its contract; no output written)\n"
     "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
@@ -80,6 +81,12 @@ int main(int argc, char** argv) {
       long n = std::strtol(v.c_str(), &end, 10);
       if (*end || n < 1 || n > 1024) usage_error("--threads needs a whole number from 1 to 1024, got '" + v + "'");
       a.threads = static_cast<int>(n);
+    } else if (s == "--contracts") {
+      std::string v = value("--contracts");
+      char* end = nullptr;
+      long long n = std::strtoll(v.c_str(), &end, 10);
+      if (*end || n < 1 || n > 100000000) usage_error("--contracts needs a number of steps from 1 to 1e8, got '" + v + "'");
+      a.contracts = n;
     } else if (s == "--json") a.json = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "--no-clobber") a.no_clobber = true;
@@ -89,6 +96,7 @@ int main(int argc, char** argv) {
   try {
     if (a.command == "run" || a.command == "check") {
       if (a.positional.size() != 1) usage_error("'" + a.command + "' takes exactly one scene file");
+      if (a.contracts && a.command != "check") usage_error("--contracts is an option of 'gouge check'");
       if (!a.resume.empty() && !a.from.empty())
         usage_error("--resume continues a run, --from branches a new one from another's state: give one");
       return a.command == "run" ? cmd_run(a) : cmd_check(a);

@@ -104,6 +104,21 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
         }
       }
     }
+    // 4b. A Write where others add: the writer would throw away what was
+    //     added before it, or what it wrote would be added to as if it were
+    //     a sum. Declare Accumulate (after a Reset) instead.
+    {
+      auto acc = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return u.access == Access::Accumulate; });
+      auto wr = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return u.access == Access::Write; });
+      if (acc != uses.end() && wr != uses.end()) {
+        const EngineSlot& w = engines[wr->engine];
+        const EngineSlot& a = engines[acc->engine];
+        throw InputError(w.loc, w.label,
+                         who(w) + " writes " + resource + ", which " + who(a) +
+                             " adds to: a write would discard the sum. An engine that contributes to " + resource +
+                             " declares Accumulate (and one engine Resets it first)");
+      }
+    }
     // 4. A plugin resource read by someone must be produced by someone.
     if (!res::is_core(resource)) {
       bool produced = std::any_of(uses.begin(), uses.end(), [](const Use& u) { return modifies(u.access); });

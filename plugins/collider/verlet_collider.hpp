@@ -19,7 +19,10 @@ class VerletCollider final : public Engine {
   static const ParamList& params();
   VerletCollider(const Params& p, Scene& s);
   Contract contract() const override {
-    return {{res::position, Access::Read}, {res::mass, Access::Read}, {res::contacts, Access::Write}};
+    // It sorts the particle rows in space (particle.order) and rebuilds the
+    // contact list, carrying the history of the pairs it keeps.
+    return {{res::position, Access::Read}, {res::mass, Access::Read}, {res::contacts, Access::Write},
+            {"particle.order", Access::Write}};
   }
   void setup(Scene& s) override;
   void step(Scene& s) override;

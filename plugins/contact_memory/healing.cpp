@@ -50,9 +50,11 @@ ContactHealing::ContactHealing(const Params& p, Scene& s)
 }
 
 Contract ContactHealing::contract() const {
-  // After the contact law: it must know which contacts slid this step.
+  // After the contact law: it must know which contacts slipped this step
+  // (the `slip` column) and which are in contact (`real`).
   Contract c = {{res::contacts, Access::Read},
-                {"contact.sliding", Access::ReadFinal},
+                {"contact.slip", Access::ReadFinal},
+                {"contact.state", Access::ReadFinal},
                 {"contact.mu", Access::Write},
                 {"contact.age", Access::Write}};
   if (cohesion_.valid()) c.push_back({"contact.cohesion", Access::Write});

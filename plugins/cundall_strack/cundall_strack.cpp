@@ -31,10 +31,12 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
 }
 
 Contract CundallStrack::contract() const {
-  return {{res::contacts, Access::Read},      {res::position, Access::Read},
+  return {{res::contacts, Access::ReadFinal},      {res::position, Access::Read},
           {res::velocity, Access::Read},      {res::mass, Access::Read},
           {res::force, Access::Accumulate},   {"contact.force", Access::Write},
-          {"contact.sliding", Access::Write}, {"contact.mu", Access::ReadOptional},
+          {"contact.sliding", Access::Write}, {"contact.state", Access::Write},
+          {"contact.stiffness", Access::Write}, {"contact.slip", Access::Write},
+          {"flat_wall.force", Access::Write}, {"contact.mu", Access::ReadOptional},
           {"contact.mu_slide", Access::ReadOptional}, {"contact.cohesion", Access::ReadOptional}};
 }
 

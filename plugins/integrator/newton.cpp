@@ -64,7 +64,8 @@ Contract Newton::contract() const {
   return {{res::force, Access::ReadFinal},
           {res::mass, Access::Read},
           {res::velocity, Access::Write},
-          {res::position, Access::Write}};
+          {res::position, Access::Write},
+          {"flat_wall.position", Access::Write}};
 }
 
 namespace {

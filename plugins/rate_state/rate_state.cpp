@@ -78,9 +78,11 @@ RateStateContacts::RateStateContacts(const Params& p, Scene& s) : k_(p) {
 }
 
 Contract RateStateContacts::contract() const {
-  return {{res::contacts, Access::Read},    {res::position, Access::Read},       {res::velocity, Access::Read},
+  return {{res::contacts, Access::ReadFinal},    {res::position, Access::Read},       {res::velocity, Access::Read},
           {res::mass, Access::Read},        {res::force, Access::Accumulate},    {"contact.force", Access::Write},
-          {"contact.sliding", Access::Write}, {"contact.mu", Access::Write}};
+          {"contact.sliding", Access::Write}, {"contact.mu", Access::Write},       {"contact.state", Access::Write},
+          {"contact.stiffness", Access::Write}, {"contact.slip", Access::Write}, {"flat_wall.force", Access::Write},
+          {"contact.theta", Access::Write},   {"contact.slip_rate", Access::Write}};
 }
 
 void RateStateContacts::setup(Scene& s) { history_columns_ = contact::history_columns(s.contacts); }

@@ -99,14 +99,17 @@ WallController::WallController(const Params& p, Scene& s)
 
 Contract WallController::contract() const {
   // The servo reads the contact stiffnesses and normal forces (columns kn,
-  // fn, real of the law) and, with viscous damping, the overlaps of the
-  // wall's contacts (positions and radii).
+  // fn, real of the law: contact.stiffness, contact.force, contact.state)
+  // and, with viscous damping, the overlaps of the wall's contacts
+  // (positions and radii).
   return {{res::force, Access::ReadFinal},
           {res::position, Access::Read},
           {res::mass, Access::Read},
           {res::velocity, Access::Write},
           {res::contacts, Access::Read},
-          {"contact.force", servo_ ? Access::Read : Access::ReadOptional}};
+          {"contact.force", servo_ ? Access::Read : Access::ReadOptional},
+          {"contact.stiffness", servo_ ? Access::Read : Access::ReadOptional},
+          {"contact.state", servo_ ? Access::Read : Access::ReadOptional}};
 }
 
 void WallController::setup(Scene& s) {

@@ -1,5 +1,7 @@
 // A minimal valid plugin for loader tests: one engine that counts its calls
-// and publishes the count, so tests can see it really ran.
+// and publishes the count, so tests can see it really ran. With
+// `undeclared_write: true` it also changes the particles' velocities without
+// declaring it: the contract check must catch that.
 #include "gouge/engine.hpp"
 #include "gouge/plugin.hpp"
 
@@ -9,16 +11,23 @@ using namespace gouge;
 class CallCounter final : public Engine {
  public:
   static const ParamList& params() {
-    static const ParamList p = {Param::integer("increment", "added per call").def("1")};
+    static const ParamList p = {Param::integer("increment", "added per call").def("1"),
+                                Param::boolean("undeclared_write", "also add 1e-12 m/s to vx, undeclared").def("false")};
     return p;
   }
-  CallCounter(const Params& p, Scene&) : inc_(static_cast<double>(p.integer("increment"))) {}
+  CallCounter(const Params& p, Scene&)
+      : inc_(static_cast<double>(p.integer("increment"))), nudge_(p.boolean("undeclared_write")) {}
   Contract contract() const override { return {}; }
   void setup(Scene& s) override { q_ = s.publish("call_counter.count", "", "calls so far", "call_counter"); }
-  void step(Scene& s) override { s.quantities[q_].value += inc_; }
+  void step(Scene& s) override {
+    s.quantities[q_].value += inc_;
+    if (nudge_)
+      for (double& v : s.particles.col(s.p.vx)) v += 1e-12;
+  }
 
  private:
   double inc_;
+  bool nudge_;
   std::size_t q_ = 0;
 };
 

@@ -1,0 +1,160 @@
+#include "gouge/contract_check.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+#include <variant>
+
+#include "gouge/engine.hpp"
+
+namespace gouge {
+
+std::string resource_of(const Table& t, const std::string& c) {
+  if (t.name() == "particles") {
+    if (c == "x" || c == "y" || c == "theta") return res::position;
+    if (c == "vx" || c == "vy" || c == "omega") return res::velocity;
+    if (c == "fx" || c == "fy" || c == "torque") return res::force;
+    if (c == "radius" || c == "mass" || c == "inertia") return res::mass;
+    if (c == "uid") return "particle.order";
+    if (c == "group" || c == "dofs") return "particle.dofs";
+    return "particle." + c;
+  }
+  if (c == "id1" || c == "id2" || c == "shift_x" || c == "shift_y") return res::contacts;
+  if (c == "real") return "contact.state";
+  if (c == "nx" || c == "ny" || c == "fn" || c == "fs_x" || c == "fs_y" || c == "f_x" || c == "f_y" || c == "torque1" ||
+      c == "torque2")
+    return "contact.force";
+  if (c == "kn" || c == "ks") return "contact.stiffness";
+  if (c == "slip") return "contact.slip";
+  return "contact." + c;
+}
+
+namespace {
+
+// FNV-1a over the bytes of a column, rows taken in `order` (empty: as stored).
+std::uint64_t hash_column(const Table::Storage& st, const std::vector<std::int32_t>& order) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto eat = [&](const void* p, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  std::visit(
+      [&](const auto& v) {
+        if (order.empty())
+          for (const auto& x : v) eat(&x, sizeof x);
+        else
+          for (std::int32_t r : order) eat(&v[static_cast<std::size_t>(r)], sizeof v[0]);
+      },
+      st);
+  return h;
+}
+
+// A hash per (resource, what) of the state an engine may change.
+using Hashes = std::map<std::pair<std::string, std::string>, std::uint64_t>;
+
+Hashes hash_state(const Scene& s) {
+  Hashes out;
+  // Particle columns in uid order, so that a reordering of the rows (the
+  // collider's) changes only particle.order, the uid column as stored.
+  const std::vector<std::int32_t> by_uid = s.rows_by_uid();
+  for (std::size_t i = 0; i < s.particles.column_count(); ++i) {
+    const std::string& n = s.particles.spec(i).name;
+    const bool order = n == "uid";
+    out[{resource_of(s.particles, n), "column " + n + " of particles"}] =
+        hash_column(s.particles.storage(i), order ? std::vector<std::int32_t>{} : by_uid);
+  }
+  for (std::size_t i = 0; i < s.contacts.column_count(); ++i) {
+    const std::string& n = s.contacts.spec(i).name;
+    out[{resource_of(s.contacts, n), "column " + n + " of contacts"}] = hash_column(s.contacts.storage(i), {});
+  }
+  out[{res::contacts, "the number of contacts"}] = s.contacts.size();
+  std::vector<double> pos, force;
+  for (const auto& w : s.flat_walls) {
+    pos.insert(pos.end(), {w.point[0], w.point[1]});
+    force.insert(force.end(), {w.force[0], w.force[1]});
+  }
+  out[{"flat_wall.position", "the flat walls' positions"}] = hash_column(Table::Storage{pos}, {});
+  out[{"flat_wall.force", "the flat walls' forces"}] = hash_column(Table::Storage{force}, {});
+  out[{res::cell, "the periodic cell"}] =
+      hash_column(Table::Storage{std::vector<double>{s.cell.period[0], s.cell.period[1]}}, {});
+  return out;
+}
+
+bool modifies(Access a) { return a == Access::Reset || a == Access::Accumulate || a == Access::Write; }
+
+// True if contact column `name` changed only in rows whose contact opened
+// this step (real went from non-zero to 0), each to the column's initial
+// value: the history reset of erase_opened.
+bool only_opened_rows_changed(const Table& before, const Table& after, const std::string& name) {
+  const std::size_t i = after.index_of(name), r = after.index_of("real");
+  if (i == Table::npos || r == Table::npos || before.size() != after.size() || before.index_of(name) != i) return false;
+  const auto& real0 = std::get<std::vector<std::int32_t>>(before.storage(r));
+  const auto& real1 = std::get<std::vector<std::int32_t>>(after.storage(r));
+  const double init = after.spec(i).initial;
+  bool ok = true;
+  std::visit(
+      [&](const auto& v1) {
+        using V = std::decay_t<decltype(v1)>;
+        const V& v0 = std::get<V>(before.storage(i));
+        for (std::size_t k = 0; k < v1.size() && ok; ++k) {
+          if (std::memcmp(&v0[k], &v1[k], sizeof v1[k]) == 0) continue;
+          const auto reset_value = static_cast<typename V::value_type>(init);
+          ok = real0[k] != 0 && real1[k] == 0 && std::memcmp(&v1[k], &reset_value, sizeof v1[k]) == 0;
+        }
+      },
+      after.storage(i));
+  return ok;
+}
+
+// "column mu of contacts" -> "mu"
+std::string column_name(const std::string& what) {
+  const std::size_t a = what.find(' '), b = what.rfind(" of ");
+  return what.substr(a + 1, b - a - 1);
+}
+
+}  // namespace
+
+std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t steps) {
+  std::vector<ContractViolation> out;
+  std::set<std::pair<std::string, std::string>> reported;  // (engine, resource)
+  Scene& s = sim.scene;
+  for (std::int64_t n = 0; n < steps && !sim.finished(); ++n) {
+    for (auto& e : sim.engines) {
+      if (e.dead || s.step % e.every != 0) continue;
+      std::set<std::string> may;
+      for (const auto& u : e.engine->contract())
+        if (modifies(u.access)) may.insert(u.resource);
+      const bool rebuilds = may.count(res::contacts) > 0;
+      // A contact that opens forgets its history (gouge/contact/columns.hpp,
+      // erase_opened): whoever writes contact.state resets the checkpointed
+      // contact columns of the rows that opened, plugin columns included.
+      const bool opens = may.count("contact.state") > 0;
+      const Hashes before = hash_state(s);
+      std::optional<Table> contacts_before;
+      if (opens) contacts_before = s.contacts;
+      e.engine->step(s);
+      const Hashes after = hash_state(s);
+      for (const auto& [key, h] : after) {
+        const auto it = before.find(key);
+        if (it != before.end() && it->second == h) continue;
+        const std::string& resource = key.first;
+        if (may.count(resource)) continue;
+        // A rebuild of the contact list moves every contact column.
+        if (rebuilds && key.second.find(" of contacts") != std::string::npos) continue;
+        if (opens && key.second.find(" of contacts") != std::string::npos && resource.rfind("contact.", 0) == 0 &&
+            only_opened_rows_changed(*contacts_before, s.contacts, column_name(key.second)))
+          continue;
+        if (!reported.insert({e.label, resource}).second) continue;
+        out.push_back({s.step, e.label, resource, key.second});
+      }
+    }
+    s.time += s.dt;
+    s.step += 1;
+  }
+  return out;
+}
+
+}  // namespace gouge
