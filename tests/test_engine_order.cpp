@@ -82,6 +82,28 @@ TEST(EngineOrder, ALawBeforeTheColliderIsRefused) {
   EXPECT_NO_THROW(validate_engine_order(v));
 }
 
+// A resource provided for others (healing's µ) that no engine reads is
+// refused: the provider would have no effect. A law that reads it if
+// present makes the scene valid.
+TEST(EngineOrder, ProvidingWhatNobodyReadsIsRefused) {
+  const Contract healing = {{"contact.mu", Access::Provide}};
+  std::vector<EngineSlot> v;
+  v.push_back(slot("law", {{"contact.mu", Access::Write}}, 1));  // writes µ itself, never reads it
+  v.push_back(slot("healing", healing, 2));
+  try {
+    validate_engine_order(v);
+    FAIL() << "accepted healing whose µ no engine reads";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().line, 2);
+    EXPECT_NE(std::string(e.what()).find("'healing' provides contact.mu for other engines, but no engine of this "
+                                         "scene reads contact.mu"),
+              std::string::npos)
+        << e.what();
+  }
+  v[0] = slot("law", {{"contact.mu", Access::ReadOptional}}, 1);
+  EXPECT_NO_THROW(validate_engine_order(v));
+}
+
 TEST(EngineOrder, AddingBeforeTheResetIsRefusedNamingBoth) {
   std::vector<EngineSlot> v;
   v.push_back(slot("contacts", kAdd, 7));

@@ -83,7 +83,9 @@ Hashes hash_state(const Scene& s) {
   return out;
 }
 
-bool modifies(Access a) { return a == Access::Reset || a == Access::Accumulate || a == Access::Write; }
+bool modifies(Access a) {
+  return a == Access::Reset || a == Access::Accumulate || a == Access::Write || a == Access::Provide;
+}
 
 // True if contact column `name` changed only in rows whose contact opened
 // this step (real went from non-zero to 0), each to the column's initial

@@ -19,6 +19,7 @@ const char* to_string(Access a) {
     case Access::Reset: return "resets";
     case Access::Accumulate: return "adds to";
     case Access::Write: return "writes";
+    case Access::Provide: return "provides";
   }
   return "?";
 }
@@ -29,7 +30,11 @@ std::string who(const EngineSlot& e) {
   return e.label == e.type ? "engine '" + e.label + "'" : "engine '" + e.label + "' (" + e.type + ")";
 }
 
-bool modifies(Access a) { return a == Access::Reset || a == Access::Accumulate || a == Access::Write; }
+bool modifies(Access a) {
+  return a == Access::Reset || a == Access::Accumulate || a == Access::Write || a == Access::Provide;
+}
+bool writes(Access a) { return a == Access::Write || a == Access::Provide; }
+bool reads(Access a) { return a == Access::Read || a == Access::ReadOptional || a == Access::ReadFinal; }
 
 }  // namespace
 
@@ -93,8 +98,8 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
       if (uses[k].access != Access::Reset) continue;
       for (std::size_t j = k; j-- > 0;) {
         Access a = uses[j].access;
-        if (a == Access::Read || a == Access::ReadOptional || a == Access::ReadFinal || a == Access::Reset) break;
-        if (a == Access::Accumulate || a == Access::Write) {
+        if (reads(a) || a == Access::Reset) break;
+        if (a == Access::Accumulate || writes(a)) {
           const EngineSlot& lost = engines[uses[j].engine];
           const EngineSlot& resetter = engines[uses[k].engine];
           throw InputError(resetter.loc, resetter.label,
@@ -109,7 +114,7 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
     //     a sum. Declare Accumulate (after a Reset) instead.
     {
       auto acc = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return u.access == Access::Accumulate; });
-      auto wr = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return u.access == Access::Write; });
+      auto wr = std::find_if(uses.begin(), uses.end(), [](const Use& u) { return writes(u.access); });
       if (acc != uses.end() && wr != uses.end()) {
         const EngineSlot& w = engines[wr->engine];
         const EngineSlot& a = engines[acc->engine];
@@ -117,6 +122,20 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
                          who(w) + " writes " + resource + ", which " + who(a) +
                              " adds to: a write would discard the sum. An engine that contributes to " + resource +
                              " declares Accumulate (and one engine Resets it first)");
+      }
+    }
+    // 6. What an engine provides for others must be read by one, or the
+    //    engine has no effect (healing's µ in a scene whose law ignores µ).
+    for (const auto& u : uses) {
+      if (u.access != Access::Provide) continue;
+      const bool read = std::any_of(uses.begin(), uses.end(),
+                                    [&](const Use& r) { return r.engine != u.engine && reads(r.access); });
+      if (!read) {
+        const EngineSlot& e = engines[u.engine];
+        throw InputError(e.loc, e.label,
+                         who(e) + " provides " + resource + " for other engines, but no engine of this scene reads " +
+                             resource + ", so it would have no effect; add an engine that uses it (e.g. the contact "
+                             "law cundall_strack reads contact.mu) or remove " + who(e));
       }
     }
     // 4. A plugin resource read by someone must be produced by someone.

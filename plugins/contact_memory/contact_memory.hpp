@@ -50,7 +50,7 @@ class StaticDynamicFriction final : public Engine {
   static const ParamList& params();
   StaticDynamicFriction(const Params& p, Scene& s);
   Contract contract() const override {
-    return {{"contact.mu", Access::Write}, {"contact.mu_slide", Access::Write}};
+    return {{"contact.mu", Access::Provide}, {"contact.mu_slide", Access::Provide}};
   }
   void step(Scene&) override {}
   void report(const Scene& s, Report& r) const override;

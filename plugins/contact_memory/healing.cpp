@@ -55,9 +55,9 @@ Contract ContactHealing::contract() const {
   Contract c = {{res::contacts, Access::Read},
                 {"contact.slip", Access::ReadFinal},
                 {"contact.state", Access::ReadFinal},
-                {"contact.mu", Access::Write},
+                {"contact.mu", Access::Provide},
                 {"contact.age", Access::Write}};
-  if (cohesion_.valid()) c.push_back({"contact.cohesion", Access::Write});
+  if (cohesion_.valid()) c.push_back({"contact.cohesion", Access::Provide});
   return c;
 }
 

@@ -33,6 +33,9 @@ enum class Access {
   Reset,       // sets it to a known state (e.g. forces to zero)
   Accumulate,  // adds to it: needs a Reset before, in the same step
   Write,       // overwrites or updates it
+  Provide,     // writes it for other engines to read (a friction plugin's µ):
+               // refused when no engine of the scene reads it, since the
+               // writer would then have no effect
 };
 const char* to_string(Access a);
 

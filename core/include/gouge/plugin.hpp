@@ -19,7 +19,8 @@ namespace gouge {
 // 4: Scene gained particles_generation and the `uid` column; rows may be
 //    re-sorted (Table::permute). 5: Engine gained stored_energy().
 // 6: Writer gained files() and check_resume().
-// 7: PublishedQuantity gained `compute` (Scene::publish_computed, quantity_value).
+// 7: PublishedQuantity gained `compute` (Scene::publish_computed, quantity_value);
+//    Access gained Provide.
 inline constexpr std::uint32_t kPluginAbiVersion = 7;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
