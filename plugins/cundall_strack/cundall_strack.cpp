@@ -279,17 +279,15 @@ void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c,
 using LawBatch = void (*)(const contact::ParticleView&, const contact::ColumnPointers&, std::size_t, std::size_t,
                           contact::PairBatch&, const BatchInputs&, const contact::Stiffness&, double);
 
-template <bool Walls, bool Young, bool Damped>
-LawBatch pick(bool static_dynamic) {
-  return static_dynamic ? law_batch<Walls, Young, Damped, true> : law_batch<Walls, Young, Damped, false>;
-}
-template <bool Walls>
-LawBatch pick(bool young, bool damped, bool static_dynamic) {
-  if (young) return damped ? pick<Walls, true, true>(static_dynamic) : pick<Walls, true, false>(static_dynamic);
-  return damped ? pick<Walls, false, true>(static_dynamic) : pick<Walls, false, false>(static_dynamic);
-}
-LawBatch pick(bool walls, bool young, bool damped, bool static_dynamic) {
-  return walls ? pick<true>(young, damped, static_dynamic) : pick<false>(young, damped, static_dynamic);
+// The instantiation of law_batch for run-time flags: pick<>(w, y, d, s) is
+// law_batch<w, y, d, s> with each flag made a template argument in turn
+// (2^4 instantiations, generated rather than written out).
+template <bool... Chosen, class... Rest>
+LawBatch pick(bool first, Rest... rest) {
+  if constexpr (sizeof...(Rest) == 0)
+    return first ? &law_batch<Chosen..., true> : &law_batch<Chosen..., false>;
+  else
+    return first ? pick<Chosen..., true>(rest...) : pick<Chosen..., false>(rest...);
 }
 
 }  // namespace
@@ -308,7 +306,7 @@ void CundallStrack::step(Scene& s) {
   const double mu_c = yade_tan_ ? std::tan(std::atan(mu_)) : mu_;
   const bool yade_tan = yade_tan_;
   const bool damped = K.beta > 0.0;
-  const LawBatch law = pick(!s.flat_walls.empty(), K.young, damped, mu_slide_col != nullptr);
+  const LawBatch law = pick<>(!s.flat_walls.empty(), K.young, damped, mu_slide_col != nullptr);
   // µ per contact: the friction plugin's column (through tan(atan µ) for
   // YADE's rounding, into a scratch column), or the law's constant.
   const double* mu_rows = mu_col;
