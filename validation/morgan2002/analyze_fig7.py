@@ -139,6 +139,10 @@ def ensemble_slip(legs):
         if np.all(np.isfinite(jk)):
             se = float(np.sqrt((n - 1) / n * np.sum((jk - jk.mean()) ** 2)))
             out.update({"slip_strain_ensemble_se": se, "slip_diameters_ensemble_se": se * H_OVER_D})
+        else:
+            # The transient does not stand out without one of the packings:
+            # not determined (a no-op step's noise can pass the test once).
+            out.update({"slip_strain_ensemble": float("nan"), "slip_diameters_ensemble": float("nan")})
     return out
 
 
@@ -219,12 +223,13 @@ def main():
         # The paper's steps are at a fixed mass: the fixed-density steps.
         **{f"fig7_{name}_{d}{se}": row.get(key + se)
            for d, row in (("up", fd_up), ("down", fd_down)) for se in ("", "_se")
-           for name, key in (("slip_length_strain", "slip_strain"), ("slip_length_diameters", "slip_diameters"),
-                             ("direct", "direct"), ("evolution", "evolution"))},
-        "fig7_fixed_inertia_slip_length_strain_up": fi_up.get("slip_strain"),
-        "fig7_fixed_inertia_slip_length_strain_up_se": fi_up.get("slip_strain_se"),
-        "fig7_fixed_inertia_slip_length_strain_down": fi_down.get("slip_strain"),
-        "fig7_fixed_inertia_slip_length_strain_down_se": fi_down.get("slip_strain_se"),
+           for name, key in (("slip_length_strain", "slip_strain_ensemble"),
+                             ("slip_length_diameters", "slip_diameters_ensemble"),
+                             ("direct", "direct"), ("direct_paired", "direct_paired"), ("evolution", "evolution"))},
+        "fig7_fixed_inertia_slip_length_strain_up": fi_up.get("slip_strain_ensemble"),
+        "fig7_fixed_inertia_slip_length_strain_up_se": fi_up.get("slip_strain_ensemble_se"),
+        "fig7_fixed_inertia_slip_length_strain_down": fi_down.get("slip_strain_ensemble"),
+        "fig7_fixed_inertia_slip_length_strain_down_se": fi_down.get("slip_strain_ensemble_se"),
         "fig7_table": table,
         # Every branch on its own (accuracy.md §4.4 quotes packing 1's).
         "fig7_branches": {f"{k[0]}_seed{k[1]}_b{k[2]}_{k[3]}": r for k, r in res.items()},
@@ -249,16 +254,21 @@ def main():
     with open(a.summary, "w") as f:
         json.dump(summary, f, indent=1, sort_keys=True)
     with open(os.path.join(DEST, "fig7_table.md"), "w") as f:
-        f.write("Velocity steps at 138 % (down) and 148 % (up) strain; µf changes relative to the mean over the 2 % "
-                "before the step; ± SE over packings (nan: one packing).\n\n")
-        f.write("| kind | b | step | branches | direct | evolution | slip length (strain) | (grain diameters) | "
-                "sliding: direct | sliding: evolution |\n|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("Velocity steps at 138 % (down) and 144 % or 148 % (up) strain; µf changes relative to the mean over "
+                "the 2 % before the step; direct, paired: against the branch from the same state that did not step; "
+                "slip length: the strain at which the packings' mean transient is back to 1/e of its extreme "
+                "(jackknife error; nan: no transient above the packings' scatter with every packing left out in turn); ± SE over packings (nan: one packing).\n\n")
+        f.write("| kind | b | step | branches | direct | direct, paired | evolution | slip length (strain) | "
+                "(grain diameters) | sliding: direct | sliding: evolution |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
         for key, r in table.items():
             kind, rest = key.split("_b", 1)
             b, d = rest.split("_")
             f.write(f"| {kind} | {b} | {d} | {r['branches']} | {r['direct']:+.3f} ± {r['direct_se']:.3f} | "
-                    f"{r['evolution']:+.3f} ± {r['evolution_se']:.3f} | {r['slip_strain']:.3f} ± {r['slip_strain_se']:.3f} | "
-                    f"{r['slip_diameters']:.1f} | {r['sliding_direct']:+.3f} | {r['sliding_evolution']:+.3f} |\n")
+                    f"{r['direct_paired']:+.3f} ± {r['direct_paired_se']:.3f} | "
+                    f"{r['evolution']:+.3f} ± {r['evolution_se']:.3f} | "
+                    f"{r['slip_strain_ensemble']:.4f} ± {r['slip_strain_ensemble_se']:.4f} | "
+                    f"{r['slip_diameters_ensemble']:.2f} ± {r['slip_diameters_ensemble_se']:.2f} | "
+                    f"{r['sliding_direct']:+.3f} | {r['sliding_evolution']:+.3f} |\n")
     plots(curves)
     plot_transients(legs)
 

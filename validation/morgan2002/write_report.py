@@ -143,33 +143,43 @@ a direct increase on the step up, decaying to a higher mean value over
 Sliding contacts mirror friction.
 
 **Ours** ([fig7_table.md](../validation/morgan2002/fig7_table.md),
-[fig7_steps.png](../validation/morgan2002/fig7_steps.png);
-`variant_reset_never_steps_*.yaml`, the control legs from `fig7_*.yaml`):
-from the 138 % states, a step down then, from its end, a step back up,
-with healing and without; constant-velocity control: the continuation at
-0.1 µm/s.
+[fig7_steps.png](../validation/morgan2002/fig7_steps.png),
+[fig7_transients.png](../validation/morgan2002/fig7_transients.png);
+`variant_reset_never_steps_*.yaml` and `more_packings_steps_*.yaml`, the
+control legs from `fig7_*.yaml`): from the 138 % states of {FD_N}
+packings, a step down then, from its end, a step back up, with healing and
+without; the paired controls: the continuation at 0.1 µm/s (for the step
+down) and the slow leg continued 1 % (`*_steps_stay.yaml`, for the step up).
 
 {STEPS_TABLE}
 
-- **The direct effect's noise floor.** The direct effect is the extreme of
-  a fluctuating µf within 0.5 % strain of the step, so it is biased even
-  without a step. The fixed-inertia steps without healing are exact no-ops
-  (the clock factor does nothing at b = 0) and measure that bias: {FIC_DIR_DOWN}
-  (down) and {FIC_DIR_UP} (up), ± SE over packings.
-- **Fixed mass** ({FD_N} packings, 6 % per leg): direct effects
-  {FD_DIR_DOWN} on the step down and {FD_DIR_UP} on the step up with
-  healing, {FDC_DIR_DOWN} and {FDC_DIR_UP} without: the paper's signs, but
-  mostly present without healing, the inertial ρ c dV of a density-scaled
-  layer (accuracy.md §4.1); healing adds {FD_DIR_ADD_DOWN} and
-  {FD_DIR_ADD_UP}. The evolution with healing is {FD_EV_DOWN} after the
-  step down and {FD_EV_UP} after the step up; without healing
-  {FDC_EV_DOWN} and {FDC_EV_UP}. Fitted slip lengths {FD_SL_DOWN} (down)
-  and {FD_SL_UP} strain (up), in grain diameters {FD_SLD_DOWN} and
-  {FD_SLD_UP}.
-- **Fixed inertia** (three packings: the healing clock ×100 at 0.1 µm/s,
-  then ×1, 10 % per leg): with healing the evolution is {FI_EV_DOWN}
-  (down) and {FI_EV_UP} (up), against {FIC_EV_DOWN} and {FIC_EV_UP} for
-  the no-op steps; slip-length fits {FI_SL_DOWN} and {FI_SL_UP} strain.
+- **Paired direct effects.** The unpaired direct effect (the extreme of µf
+  within 0.5 % strain of the step, minus the mean before) is biased by the
+  fluctuations of µf: the fixed-inertia steps without healing change
+  nothing (the clock factor does nothing at b = 0) and still give
+  {FIC_DIR_DOWN} (down) and {FIC_DIR_UP} (up). Against the branch from the
+  same state that did not step, the same no-op steps give {FICP_DOWN} and
+  {FICP_UP}: the pairing removes that floor.
+- **Fixed mass** ({FD_N} packings, 6 % per leg): paired direct effects
+  {FDP_DOWN} on the step down and {FDP_UP} on the step up with healing,
+  {FDCP_DOWN} and {FDCP_UP} without: the paper's signs, mostly present
+  without healing (the inertial ρ c dV of a density-scaled layer,
+  accuracy.md §4.1); healing adds {FDP_ADD_DOWN} and {FDP_ADD_UP}. The
+  evolution with healing is {FD_EV_DOWN} after the step down and
+  {FD_EV_UP} after the step up; without healing {FDC_EV_DOWN} and
+  {FDC_EV_UP}. The transients ([fig7_transients.png](../validation/morgan2002/fig7_transients.png))
+  recover over about a decade of strain from 1e-4 to 1e-2, not as one
+  exponential. Slip length, the strain at which the packings' mean transient
+  is back to 1/e of its extreme (jackknife error): {FD_SLE_DOWN} (down) and
+  {FD_SLE_UP} (up) with healing, {FDC_SLE_DOWN} and {FDC_SLE_UP} without
+  ("not determined": no transient stands out of the packings' scatter with
+  each packing left out in turn); the paper's transients take ~6 % (up) and
+  7–8 % (down).
+- **Fixed inertia** ({FI_N} packings: the healing clock ×100 at 0.1 µm/s,
+  then ×1, 10 % per leg): with healing the paired direct effects are
+  {FIP_DOWN} and {FIP_UP}, the evolution {FI_EV_DOWN} (down) and {FI_EV_UP}
+  (up), against {FIC_EV_DOWN} and {FIC_EV_UP} for the no-op steps; slip
+  lengths {FI_SLE_DOWN} and {FI_SLE_UP}.
 - {STEPS_VERDICT}
 
 ## Static/dynamic friction
@@ -382,9 +392,19 @@ def steps_verdict(q):
         text += "its signs follow the velocity, as the paper's do. "
     else:
         text += "its signs do not form a steady-state trend. "
+    sl = [(d, q(f"fixed_density_b0.01_{d}", "slip_strain_ensemble"), q(f"fixed_density_b0.01_{d}", "slip_strain_ensemble_se"))
+          for d in ("down", "up")]
+    det = [f"{x:.4f} ± {se:.4f} strain on the step {d}" for d, x, se in sl if np.isfinite(x) and np.isfinite(se)]
+    und = [d for d, x, se in sl if not (np.isfinite(x) and np.isfinite(se))]
+    slip_text = ("The slip length with healing is " + " and ".join(det) if det else "")
+    if det:
+        slip_text += (", an order of magnitude or more below the paper's ~6–8 %" if max(x for _, x, _ in sl if np.isfinite(x)) < 0.01
+                      else "")
+    if und:
+        slip_text += ("; " if det else "The slip length with healing is ") + "not determined on the step " + " and ".join(und)
     return text + ("The direct effects have the paper's signs but appear without healing too (inertia), so **the "
                    "paper's rate-and-state-like response (a direct increase decaying to a higher level on the step "
-                   "up) is not reproduced**; the slip lengths are fitted with errors of the order of themselves.")
+                   "up) is not reproduced**. " + slip_text + ".")
 
 
 def static_holds(by_packing):
@@ -499,17 +519,26 @@ def main():
     path7 = os.path.join(HERE, "fig7_table.md")
     srows = [line.rstrip("\n") for line in open(path7) if line.startswith("|")] if os.path.exists(path7) else []
     v["STEPS_TABLE"] = "\n".join(srows).replace(" ± nan", "")
+    def slip(k):
+        x, se = q(k, "slip_strain_ensemble"), q(k, "slip_strain_ensemble_se")
+        if not np.isfinite(x):
+            return "not determined"
+        d, dse = q(k, "slip_diameters_ensemble"), q(k, "slip_diameters_ensemble_se")
+        return (f"{x:.4f} ± {se:.4f} strain ({d:.2f} ± {dse:.2f} grain diameters)" if np.isfinite(se)
+                else f"{x:.4f} strain ({d:.2f} grain diameters, one packing)")
     for tag, dirn in (("DOWN", "down"), ("UP", "up")):
         h, c = f"fixed_density_b0.01_{dirn}", f"fixed_density_b0_{dirn}"
-        v[f"FD_DIR_{tag}"], v[f"FDC_DIR_{tag}"] = qs(h, "direct"), qs(c, "direct")
+        v[f"FDP_{tag}"], v[f"FDCP_{tag}"] = qs(h, "direct_paired"), qs(c, "direct_paired")
         v[f"FD_EV_{tag}"], v[f"FDC_EV_{tag}"] = qs(h, "evolution"), qs(c, "evolution")
-        v[f"FD_SL_{tag}"] = qs(h, "slip_strain", False)
-        v[f"FD_SLD_{tag}"] = f"{q(h, 'slip_diameters'):.2g} ± {q(h, 'slip_diameters_se'):.2g}"
-        add, add_se = q(h, "direct") - q(c, "direct"), float(np.hypot(q(h, "direct_se"), q(c, "direct_se")))
-        v[f"FD_DIR_ADD_{tag}"] = f"{f3(add, True)} ± {f3(add_se)} ({abs(add) / add_se:.1f} SE)"
+        v[f"FD_SLE_{tag}"], v[f"FDC_SLE_{tag}"] = slip(h), slip(c)
+        add = q(h, "direct_paired") - q(c, "direct_paired")
+        add_se = float(np.hypot(q(h, "direct_paired_se"), q(c, "direct_paired_se")))
+        v[f"FDP_ADD_{tag}"] = (f"{f3(add, True)} ± {f3(add_se)} ({abs(add) / add_se:.1f} SE)" if np.isfinite(add_se) and add_se > 0
+                               else f3(add, True))
         k, kc = f"fixed_inertia_b0.01_{dirn}", f"fixed_inertia_b0_{dirn}"
-        v[f"FI_EV_{tag}"], v[f"FI_SL_{tag}"] = qs(k, "evolution"), qs(k, "slip_strain", False)
-        v[f"FIC_EV_{tag}"], v[f"FIC_DIR_{tag}"] = qs(kc, "evolution"), qs(kc, "direct")
+        v[f"FIP_{tag}"], v[f"FI_EV_{tag}"], v[f"FI_SLE_{tag}"] = qs(k, "direct_paired"), qs(k, "evolution"), slip(k)
+        v[f"FIC_EV_{tag}"], v[f"FIC_DIR_{tag}"], v[f"FICP_{tag}"] = qs(kc, "evolution"), qs(kc, "direct"), qs(kc, "direct_paired")
+    v["FI_N"] = str(t7.get("fixed_inertia_b0.01_down", {}).get("branches", 0))
     v["STEPS_VERDICT"] = steps_verdict(q)
     # The divergence of branches (the static holds of packings 1-3).
     div = load(os.path.join(HERE, "divergence.json"))
