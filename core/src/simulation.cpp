@@ -276,6 +276,21 @@ const ComponentSpec* find_component(const PluginManager& pm, ComponentKind kind,
   return pm.find(kind, name);
 }
 
+// Runs f; an Error it throws without a scene location becomes an InputError
+// at `loc` naming `key`, its message prefixed by "<who>: " (nothing when
+// `who` is empty). One helper for every place where the load calls into a
+// component.
+template <class F>
+void located(const SourceLoc& loc, const std::string& key, const std::string& who, F&& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(loc, key, who.empty() ? std::string(e.what()) : who + ": " + e.what());
+  }
+}
+
 // "unknown engine type 'x'" with a suggestion and, if some plugin on the
 // search path provides it, which one to add.
 [[noreturn]] void unknown_component(const PluginManager& pm, ComponentKind kind, const ConfigNode& type_node) {
@@ -354,17 +369,13 @@ std::vector<SlotT> build_list(const ConfigNode& list, const std::string& what, C
     std::string ctx = std::string(to_string(kind)) + " '" + slot.label + "'";
     slot.params = parse_params(item, *spec->params, ctx, reserved);
     slot.params.set_label(slot.label);
-    try {
+    located(item.loc(), slot.label, ctx, [&] {
       auto obj = spec->create(slot.params, scene);
       T* typed = dynamic_cast<T*>(obj.get());
       if (!typed) throw Error("plugin '" + spec->plugin + "' registered '" + spec->name + "' with the wrong kind");
       obj.release();
       slot.object.reset(typed);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      throw InputError(item.loc(), slot.label, ctx + ": " + e.what());
-    }
+    });
     if constexpr (std::is_same_v<SlotT, EngineBuildSlot>) {
       if (const ConfigNode* ev = item.find("every")) {
         char* end = nullptr;
@@ -393,30 +404,42 @@ Simulation::Simulation(const std::string& scene_path, const LoadOptions& options
   build(plugins, options);
 }
 
+// The load's phases, in order: each reads its part of the scene and fills
+// its part of the simulation; errors name the scene line.
 void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
-  const ConfigNode& root = source.root;
-  core = parse_params(root, scene_params(), "the scene");
+  core = parse_params(source.root, scene_params(), "the scene");
+  load_plugins(plugins);
+  read_settings(options);
+  make_particles(plugins);
+  make_engines(plugins);
+  choose_timestep();
+  make_outputs(plugins);
+  guard_.setup(*this, run.guard);  // after every engine published its work quantities
+}
 
-  // Plugins: exactly those the scene lists.
+namespace {
+// Keys every generator, measurement and writer accepts besides its own.
+const std::vector<std::string> kReservedKeys = {"type", "label"};
+}  // namespace
+
+// Plugins: exactly those the scene lists.
+void Simulation::load_plugins(PluginManager& plugins) {
   const ConfigNode& plist = core.raw("plugins");
   if (!plist.is_sequence() && !plist.is_null()) throw InputError(plist.loc(), "plugins", "expected a list of plugin names");
-  if (plist.is_sequence()) {
-    for (const auto& item : plist.items()) {
-      if (!item.is_scalar() || item.text().empty()) throw InputError(item.loc(), "plugins", "expected a plugin name");
-      try {
-        std::string name = item.text();
-        if (name.find('/') != std::string::npos && fs::path(name).is_relative() && item.loc().line > 0)
-          name = (fs::path(item.loc().file).parent_path() / name).string();
-        plugin_names.push_back(plugins.load(name).name);
-      } catch (const InputError&) {
-        throw;
-      } catch (const Error& e) {
-        throw InputError(item.loc(), "plugins", e.what());
-      }
-    }
+  if (!plist.is_sequence()) return;
+  for (const auto& item : plist.items()) {
+    if (!item.is_scalar() || item.text().empty()) throw InputError(item.loc(), "plugins", "expected a plugin name");
+    located(item.loc(), "plugins", "", [&] {
+      std::string name = item.text();
+      if (name.find('/') != std::string::npos && fs::path(name).is_relative() && item.loc().line > 0)
+        name = (fs::path(item.loc().file).parent_path() / name).string();
+      plugin_names.push_back(plugins.load(name).name);
+    });
   }
+}
 
-  // Domain, time, run, output.
+// Domain, time, run, output.
+void Simulation::read_settings(const LoadOptions& options) {
   const Params& dom = core.section("domain");
   scene.cell.period[0] = dom.real("period_x");
   scene.cell.period[1] = dom.real("period_y");
@@ -462,28 +485,25 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
   output.flush_interval = o.real("flush_interval");
   output.checkpoint_interval = o.real("checkpoint_interval");
   output.progress = o.str("progress");
+}
 
-  // Particles.
-  const std::vector<std::string> reserved = {"type", "label"};
+// Particles: the generators in order, then the checks on what they made.
+void Simulation::make_particles(PluginManager& plugins) {
   generators = build_list<Generator, GeneratorSlot>(core.raw("particles"), "particles", ComponentKind::Generator,
-                                                    reserved, plugins, scene);
+                                                    kReservedKeys, plugins, scene);
   std::vector<GeneratedRows> made;
   for (auto& g : generators) {
     const std::size_t before = scene.particles.size();
-    try {
-      g.object->generate(scene);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& e) {
-      throw InputError(g.loc, g.label, "generator '" + g.label + "': " + e.what());
-    }
+    located(g.loc, g.label, "generator '" + g.label + "'", [&] { g.object->generate(scene); });
     made.push_back({before, scene.particles.size() - before, &g});
   }
   refuse_coincident_centres(scene, made);
-  refuse_particles_behind_walls(scene, made, dom.records("flat_walls"));
+  refuse_particles_behind_walls(scene, made, core.section("domain").records("flat_walls"));
   scene.assign_uids();
+}
 
-  // Engines: built, order-checked, then set up.
+// Engines: built, order-checked, then set up.
+void Simulation::make_engines(PluginManager& plugins) {
   auto built = build_list<Engine, EngineBuildSlot>(core.raw("engines"), "engines", ComponentKind::Engine,
                                                    kEngineReservedKeys, plugins, scene);
   for (auto& b : built) {
@@ -498,27 +518,23 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
     e.dead = b.dead;
     engines.push_back(std::move(e));
   }
-  if (engines.empty()) throw InputError(root.loc(), "engines", "the engine list is empty");
+  if (engines.empty()) throw InputError(source.root.loc(), "engines", "the engine list is empty");
   validate_engine_order(engines);
-  for (auto& e : engines) {
-    try {
-      e.engine->setup(scene);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& ex) {
-      throw InputError(e.loc, e.label, "engine '" + e.label + "': " + ex.what());
-    }
-  }
+  for (auto& e : engines) located(e.loc, e.label, "engine '" + e.label + "'", [&] { e.engine->setup(scene); });
   if (!run.steps && !run.end_time) {
     bool can_stop = false;
     for (const auto& e : engines) can_stop = can_stop || (!e.dead && e.engine->may_stop_run());
+    const Params& r = core.section("run");
     if (!can_stop)
-      throw InputError(r.where().line > 0 ? r.where() : root.loc(), "run",
+      throw InputError(r.where().line > 0 ? r.where() : source.root.loc(), "run",
                        "say when to stop: give run.steps or run.time (no engine of this scene ends the run by itself)");
   }
+}
 
-  // Timestep: given, or a safety fraction of the critical one; never above
-  // critical unless the scene says so.
+// Timestep: given, or a safety fraction of the critical one; never above
+// critical unless the scene says so.
+void Simulation::choose_timestep() {
+  const Params& tp = core.section("time");
   double crit = critical_timestep();
   if (!tp.has("dt")) {
     if (!std::isfinite(crit))
@@ -530,19 +546,16 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
                          " (dt/dt_crit = " + std::to_string(scene.dt / crit) +
                          "); lower it, omit it to use dt_safety x dt_crit, or set time.allow_supercritical_dt: true");
   }
+}
 
-  // Measurements and writers.
+// Measurements (their series named once each) and writers.
+void Simulation::make_outputs(PluginManager& plugins) {
+  const Params& o = core.section("output");
   measurements = build_list<Measurement, MeasurementSlot>(o.raw("measure"), "output.measure",
-                                                          ComponentKind::Measurement, reserved, plugins, scene);
+                                                          ComponentKind::Measurement, kReservedKeys, plugins, scene);
   std::vector<std::string> seen = {"time", "step"};
   for (auto& m : measurements) {
-    try {
-      m.object->setup(scene);
-    } catch (const InputError&) {
-      throw;
-    } catch (const Error& ex) {
-      throw InputError(m.loc, m.label, "measurement '" + m.label + "': " + ex.what());
-    }
+    located(m.loc, m.label, "measurement '" + m.label + "'", [&] { m.object->setup(scene); });
     m.series = m.object->series();
     for (const auto& s : m.series) {
       for (const auto& n : seen)
@@ -559,9 +572,8 @@ void Simulation::build(PluginManager& plugins, const LoadOptions& options) {
                        "no measurement produces series '" + output.progress + "'" +
                            (nearest(output.progress, seen).empty() ? "" : "; did you mean '" + nearest(output.progress, seen) + "'?"));
   }
-  writers = build_list<Writer, WriterSlot>(o.raw("writers"), "output.writers", ComponentKind::Writer, reserved,
+  writers = build_list<Writer, WriterSlot>(o.raw("writers"), "output.writers", ComponentKind::Writer, kReservedKeys,
                                            plugins, scene);
-  guard_.setup(*this, run.guard);  // after every engine published its work quantities
 }
 
 void Simulation::step() {

@@ -112,6 +112,13 @@ class Simulation {
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
+  // build()'s phases, in order.
+  void load_plugins(PluginManager& plugins);
+  void read_settings(const LoadOptions& options);
+  void make_particles(PluginManager& plugins);
+  void make_engines(PluginManager& plugins);
+  void choose_timestep();
+  void make_outputs(PluginManager& plugins);
   StabilityGuard guard_;
 };
 

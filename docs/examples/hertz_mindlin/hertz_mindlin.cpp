@@ -47,10 +47,10 @@ class HertzMindlin final : public Engine {
   }
 
   Contract contract() const override {
-    return {{res::contacts, Access::ReadFinal}, {res::position, Access::Read},      {res::velocity, Access::Read},
-            {res::mass, Access::Read},     {res::force, Access::Accumulate},   {"contact.force", Access::Write},
-            {"contact.sliding", Access::Write}, {"contact.state", Access::Write}, {"contact.stiffness", Access::Write},
-            {"contact.slip", Access::Write},   {"flat_wall.force", Access::Write}};
+    return {{res::contacts, Access::ReadFinal}, {res::position, Access::Read},     {res::velocity, Access::Read},
+            {res::mass, Access::Read},          {res::force, Access::Accumulate},  {"contact.force", Access::Write},
+            {"contact.sliding", Access::Write}, {"contact.state", Access::Write},  {"contact.stiffness", Access::Write},
+            {"contact.slip", Access::Write},    {"flat_wall.force", Access::Write}};
   }
 
   void setup(Scene& s) override { history_ = contact::history_columns(s.contacts); }

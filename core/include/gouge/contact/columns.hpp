@@ -25,10 +25,12 @@ namespace gouge::contact {
 struct Columns {
   ColumnId<std::int32_t> real, sliding;
   ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
-  ColumnId<double> fx, fy, t1, t2;                         // scratch, per step
+  ColumnId<double> fx, fy, t1, t2;                      // scratch, per step
 
   void add(Table& C) {
-    auto i32 = [&](const char* n, const char* doc) { return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true}); };
+    auto i32 = [&](const char* n, const char* doc) {
+      return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true});
+    };
     auto real_col = [&](const char* n, const char* unit, const char* doc, bool ckpt = true) {
       return C.add<double>({n, ColumnType::Real, unit, doc, ckpt});
     };
@@ -36,7 +38,8 @@ struct Columns {
     sliding = i32("sliding", "1 if the contact slid this step (see the law for the criterion)");
     nx = real_col("nx", "", "contact normal x, from particle 1 to 2");
     ny = real_col("ny", "", "contact normal y");
-    fn = real_col("fn", "N", "normal force (repulsive > 0; slightly negative only with viscous damping as a contact opens)");
+    fn = real_col("fn", "N",
+                  "normal force (repulsive > 0; slightly negative only with viscous damping as a contact opens)");
     fsx = real_col("fs_x", "N", "shear force on particle 2, x (YADE's shearForce)");
     fsy = real_col("fs_y", "N", "shear force on particle 2, y");
     kn = real_col("kn", "N/m", "normal tangent stiffness dFn/dδ (a linear law's: fixed when the contact formed)");

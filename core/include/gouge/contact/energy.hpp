@@ -36,7 +36,8 @@ struct EnergyQuantities {
   void publish(Scene& s, const Params& p, double kn_typical, std::function<double(const Scene&)> elastic_energy) {
     const std::string& l = p.label();
     friction = s.publish(l + ".friction_dissipation", "J", "energy dissipated by slip at contacts since the start", l);
-    viscous = s.publish(l + ".viscous_dissipation", "J", "energy dissipated by viscous normal damping since the start", l);
+    viscous =
+        s.publish(l + ".viscous_dissipation", "J", "energy dissipated by viscous normal damping since the start", l);
     onset = s.publish(l + ".onset_work", "J",
                       "elastic energy that contacts already had when detected (the leapfrog's discrete onset; "
                       "large at step 1 for a loaded packing)",
@@ -44,12 +45,16 @@ struct EnergyQuantities {
     elastic = s.publish_computed(l + ".elastic_energy", "J", "elastic energy stored in the contacts now", l,
                                  std::move(elastic_energy));
     for (const auto& w : s.flat_walls) {
-      wall_fx.push_back(s.publish(w.name + ".force_x", "N", "force of the particles on flat wall " + w.name + ", x", l));
-      wall_fy.push_back(s.publish(w.name + ".force_y", "N", "force of the particles on flat wall " + w.name + ", y", l));
-      wall_work.push_back(s.publish(w.name + ".work", "J", "work flat wall " + w.name + " has done on the particles", l));
+      wall_fx.push_back(
+          s.publish(w.name + ".force_x", "N", "force of the particles on flat wall " + w.name + ", x", l));
+      wall_fy.push_back(
+          s.publish(w.name + ".force_y", "N", "force of the particles on flat wall " + w.name + ", y", l));
+      wall_work.push_back(
+          s.publish(w.name + ".work", "J", "work flat wall " + w.name + " has done on the particles", l));
     }
     // One contact law per scene: the name does not carry the label.
-    const std::size_t q_kn = s.publish("contact_law.kn_typical", "N/m", "typical normal stiffness (kn, or E times the mean radius)", l);
+    const std::size_t q_kn =
+        s.publish("contact_law.kn_typical", "N/m", "typical normal stiffness (kn, or E times the mean radius)", l);
     s.quantities[q_kn].value = kn_typical;
   }
   // The linear laws' form: E times the mean radius (or kn), ½ fn²/kn + ½ |fs|²/ks.

@@ -110,7 +110,8 @@ inline void rotate_shear(double& fsx, double& fsy, double o) {
 }
 
 // Force on 1 and torques from the normal force and the shear force (on 2).
-inline void forces(const Geometry& g, double fn, double fsx, double fsy, double& fx, double& fy, double& t1, double& t2) {
+inline void forces(const Geometry& g, double fn, double fsx, double fsy, double& fx, double& fy, double& t1,
+                   double& t2) {
   fx = -fn * g.nx - fsx;
   fy = -fn * g.ny - fsy;
   const double cross = g.nx * fy - g.ny * fx;

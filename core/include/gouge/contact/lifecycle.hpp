@@ -40,8 +40,8 @@ inline bool touch(const ColumnPointers& c, std::size_t k, const ParticleView& P,
 
 // touch() for the linear laws: a new contact gets its springs (fixed for
 // its life, YADE's Ip2 runs once) and its onset energy ½ kn δ² counted.
-inline bool begin_contact(const ColumnPointers& c, std::size_t k, const ParticleView& P, const Stiffness& K, Geometry& g,
-                          double& o, EnergySums& e) {
+inline bool begin_contact(const ColumnPointers& c, std::size_t k, const ParticleView& P, const Stiffness& K,
+                          Geometry& g, double& o, EnergySums& e) {
   bool formed = false;
   if (!touch(c, k, P, g, o, formed)) return false;
   if (formed) {
@@ -54,7 +54,8 @@ inline bool begin_contact(const ColumnPointers& c, std::size_t k, const Particle
 
 // Stores a contact's new state (its normal becomes next step's n_old) and
 // its forces and torques.
-inline void store(const ColumnPointers& c, std::size_t k, const Geometry& g, double fn, double sx, double sy, double slip) {
+inline void store(const ColumnPointers& c, std::size_t k, const Geometry& g, double fn, double sx, double sy,
+                  double slip) {
   c.fsx[k] = sx;
   c.fsy[k] = sy;
   c.nx[k] = g.nx;

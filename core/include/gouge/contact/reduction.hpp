@@ -37,7 +37,8 @@ class ForceReduction {
     if (!sorted_by_id1_) {  // a table not sorted by id1 (not from verlet_collider): list the rows
       as1_.assign(m, 0);
       std::vector<std::int32_t> fill(first1_.begin(), first1_.end() - 1);
-      for (std::size_t k = 0; k < m; ++k) as1_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id1[k])]++)] = static_cast<std::int32_t>(k);
+      for (std::size_t k = 0; k < m; ++k)
+        as1_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id1[k])]++)] = static_cast<std::int32_t>(k);
     }
     as2_.assign(static_cast<std::size_t>(first2_[n]), 0);
     std::vector<std::int32_t> fill(first2_.begin(), first2_.end() - 1);

@@ -31,7 +31,8 @@ struct Stiffness {
 
   explicit Stiffness(const Params& p) {
     const bool has_e = p.has("young"), has_k = p.has("kn");
-    if (has_e == has_k) throw p.error(has_e ? "kn" : "young", "give exactly one of `young` (YADE-style) or `kn` (constant)");
+    if (has_e == has_k)
+      throw p.error(has_e ? "kn" : "young", "give exactly one of `young` (YADE-style) or `kn` (constant)");
     young = has_e;
     E = has_e ? p.real("young") : 0.0;
     kn = has_k ? p.real("kn") : 0.0;
