@@ -45,12 +45,11 @@ FULL = [("fig1", None), ("fig3_slide", "*_b0"), ("fig3_continue", "*_b0"), ("fig
         ("variant_reset_never_holds", None), ("variant_reset_never_continue", None),
         ("variant_reset_never_steps_down", None), ("variant_reset_never_steps_up", None),
         ("variant_reset_never_steps_stay", None), ("more_packings_slide", None), ("more_packings_holds", None),
-        ("more_packings_continue", None), ("more_packings_steps_down", None), ("more_packings_steps_up", None),
-        ("more_packings_steps_stay", None), ("variant_static_dynamic_slide", None),
-        ("variant_static_dynamic_holds", None)]
+        ("variant_static_dynamic_slide", None), ("variant_static_dynamic_holds", None)]
 EXTENDED = [("fig3_slide", "!*_b0"), ("fig3_continue", "!*_b0"), ("fig5_holds_static", "!control_*"),
             ("fig7_down", "!*_b0"), ("fig7_up", "!*_b0"), ("fig7_stay", "!*_b0"), ("fig5_holds", None),
-            ("fig5_holds_slow", None), ("fig1_kappa", None)]
+            ("fig5_holds_slow", None), ("fig1_kappa", None), ("more_packings_continue", None),
+            ("more_packings_steps_down", None), ("more_packings_steps_up", None), ("more_packings_steps_stay", None)]
 
 
 # One representative case per kind, run from a packing for a fixed number

@@ -20,14 +20,15 @@
 #   fig7_down.yaml, fig7_up.yaml   velocity steps (Figure 7): the control legs
 #   fig7_stay.yaml                 the slow legs continued, the steps up's paired control (its b 0 cases)
 #   variant_reset_never_*.yaml     the paper's rule: slides, holds, continuations, steps (three packings)
-#   more_packings_*.yaml           packings 4-9 for the hold test (b 0.03, 0.01 and the control)
-#                                  and for Figure 7 (continuations and steps, b 0.01 and the control)
+#   more_packings_{slide,holds}.yaml  packings 4-9 for the hold test (b 0.03, 0.01 and the control)
 #   variant_static_dynamic_*.yaml  static/dynamic friction, the paper's option 1 (three packings)
 # --extended adds the healing cases of the fig* sweeps (the age reset by
 # slip: slides, continuations, holds, steps) and
 #   fig5_holds.yaml                the holds with 300 t_c ramps (static on two packings of three)
 #   fig5_holds_slow.yaml           holds at I ~ 1e-5 from the fixed-density steps down (slip-reset rule)
 #   fig1_kappa.yaml                Figure 1's end members (mu_p 0.3, rolling free and none) at kappa 1e5
+#   more_packings_{continue,steps_*}.yaml  Figure 7 on packings 4-9 (b 0.01 and the control; ~1.4 h):
+#                                  with packings 1-3, nine per step (steps_nine/)
 # then the analyses, which write summary.json, the tables and the PNGs.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -57,8 +58,7 @@ if [ "$mode" != --quick ]; then
   controls fig7_stay '*_b0'
   for s in variant_reset_never_slide variant_reset_never_holds variant_reset_never_continue \
            variant_reset_never_steps_down variant_reset_never_steps_up variant_reset_never_steps_stay \
-           more_packings_slide more_packings_holds more_packings_continue \
-           more_packings_steps_down more_packings_steps_up more_packings_steps_stay \
+           more_packings_slide more_packings_holds \
            variant_static_dynamic_slide variant_static_dynamic_holds; do
     sweep $s
   done
@@ -66,6 +66,9 @@ if [ "$mode" != --quick ]; then
     sweep fig5_holds
     sweep fig5_holds_slow
     sweep fig1_kappa
+    for s in more_packings_continue more_packings_steps_down more_packings_steps_up more_packings_steps_stay; do
+      sweep $s
+    done
   fi
   # Static holds: ramps of 2755 s (1000 t_c) cover 1.5 % strain on
   # reloading, so the peak is taken within 1.6 % (and 3.1 %).
@@ -84,19 +87,10 @@ if [ "$mode" != --quick ]; then
   for f in $v/holds_static/*_seed[123]_* $o/more_packings/holds_static/*_seed[456789]_*; do
     case $f in *.h5|*.status) ln -sf "$root/$f" $b9/;; esac
   done
-  # Nine packings for Figure 7: 1-3 (the paper's rule and the controls,
-  # as linked above) and 4-9 from more_packings_*.yaml.
-  s9=$o/steps_9
-  for part in slide continue steps_down steps_up steps_stay; do
-    mkdir -p $s9/$part
-    for f in $v/$part/*seed[123]_* $o/more_packings/$part/*seed[456789]_*; do
-      case $f in *.h5|*.status) ln -sf "$(readlink -f "$f")" $s9/$part/;; esac
-    done
-  done
   rm -f $m/summary.json  # every key is written again below
   $py $m/analyze_fig1.py
   $py $m/analyze_fig3.py --out $v
-  $py $m/analyze_fig7.py --out $s9 --seeds 1,2,3,4,5,6,7,8,9
+  $py $m/analyze_fig7.py --out $v
   $py $m/analyze_fig5.py --holds $b9 --seeds 1,2,3,4,5,6,7,8,9 $static --hold-times 0,1,10,100,1000,10000 \
     --label "Static holds (1000 t_c ramps) at 138 % strain, 0.1 µm/s, age from contact formation, nine packings"
   # The same without the longest hold: is the growth log-linear from 1 s?
@@ -131,6 +125,17 @@ if [ "$mode" != --quick ]; then
     # Figure 1's end members at kappa 1e5.
     mkdir -p $m/fig1_kappa
     $py $m/analyze_fig1.py $o/fig1_kappa --summary $m/fig1_kappa/summary.json
+    # Figure 7 on nine packings: 1-3 (the paper's rule and the controls, as
+    # linked above) and 4-9 from more_packings_*.yaml.
+    s9=$o/steps_9
+    for part in slide continue steps_down steps_up steps_stay; do
+      mkdir -p $s9/$part
+      for f in $v/$part/*seed[123]_* $o/more_packings/$part/*seed[456789]_*; do
+        case $f in *.h5|*.status) ln -sf "$(readlink -f "$f")" $s9/$part/;; esac
+      done
+    done
+    mkdir -p $m/steps_nine; rm -f $m/steps_nine/summary.json
+    $py $m/analyze_fig7.py --out $s9 --seeds 1,2,3,4,5,6,7,8,9 --summary $m/steps_nine/summary.json
   fi
   $py $m/write_report.py
   exit 0

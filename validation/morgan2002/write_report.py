@@ -145,9 +145,8 @@ Sliding contacts mirror friction.
 **Ours** ([fig7_table.md](../validation/morgan2002/fig7_table.md),
 [fig7_steps.png](../validation/morgan2002/fig7_steps.png),
 [fig7_transients.png](../validation/morgan2002/fig7_transients.png);
-`variant_reset_never_steps_*.yaml` and `more_packings_steps_*.yaml`, the
-control legs from `fig7_*.yaml`): from the 138 % states of {FD_N}
-packings, a step down then, from its end, a step back up, with healing and
+`variant_reset_never_steps_*.yaml`, the control legs from `fig7_*.yaml`):
+from the 138 % states of {FD_N} packings (nine with `--extended`, below), a step down then, from its end, a step back up, with healing and
 without; the paired controls: the continuation at 0.1 µm/s (for the step
 down) and the slow leg continued 1 % (`*_steps_stay.yaml`, for the step up).
 
@@ -181,6 +180,8 @@ down) and the slow leg continued 1 % (`*_steps_stay.yaml`, for the step up).
   (up), against {FIC_EV_DOWN} and {FIC_EV_UP} for the no-op steps; slip
   lengths {FI_SLE_DOWN} and {FI_SLE_UP}.
 - {STEPS_VERDICT}
+
+{STEPS_NINE}
 
 ## Static/dynamic friction
 
@@ -407,6 +408,46 @@ def steps_verdict(q):
                    "up) is not reproduced**. " + slip_text + ".")
 
 
+def steps_nine(r):
+    """Figure 7 on nine packings (run.sh --extended: packings 4-9 added by
+    more_packings_steps_*.yaml), from steps_nine/summary.json."""
+    t = r.get("fig7_table", {})
+    if not t:
+        return ("**Nine packings** (`run.sh --extended`, steps_nine/): not run yet.")
+    q = lambda k, f: t.get(k, {}).get(f, float("nan"))  # noqa: E731
+    qs = lambda k, f, sign=True: f"{f3(q(k, f), sign)} ± {f3(q(k, f + '_se'))}"  # noqa: E731
+
+    def slip(k):
+        x, se = q(k, "slip_strain_ensemble"), q(k, "slip_strain_ensemble_se")
+        if not (np.isfinite(x) and np.isfinite(se)):
+            return "not determined"
+        return f"{x:.4f} ± {se:.4f} strain ({q(k, 'slip_diameters_ensemble'):.2f} ± {q(k, 'slip_diameters_ensemble_se'):.2f} grain diameters)"
+
+    def z(k, f):
+        x, se = q(k, f), q(k, f + "_se")
+        return f"{x / se:+.1f} SE" if np.isfinite(x) and np.isfinite(se) and se > 0 else "n/a"
+    h, c = "fixed_density_b0.01", "fixed_density_b0"
+    n = t.get(f"{h}_down", {}).get("branches", 0)
+    add = {d: (q(f"{h}_{d}", "direct_paired") - q(f"{c}_{d}", "direct_paired"),
+               float(np.hypot(q(f"{h}_{d}", "direct_paired_se"), q(f"{c}_{d}", "direct_paired_se")))) for d in ("down", "up")}
+    dmu, dmu_se = r.get("fig4_dmu_dlnv_healing"), r.get("fig4_dmu_dlnv_healing_se")
+    dmc, dmc_se = r.get("fig4_dmu_dlnv_fixed_density_control"), r.get("fig4_dmu_dlnv_fixed_density_control_se")
+    return (f"**Nine packings** (`run.sh --extended`: packings 4–9 from `more_packings_steps_*.yaml` with 1–3; "
+            f"[steps_nine/fig7_table.md](../validation/morgan2002/steps_nine/fig7_table.md), "
+            f"[steps_nine/fig7_transients.png](../validation/morgan2002/steps_nine/fig7_transients.png), "
+            f"[steps_nine/fig7_steps.png](../validation/morgan2002/steps_nine/fig7_steps.png)), {n} branches per step "
+            f"at a fixed mass: paired direct effects {qs(h + '_down', 'direct_paired')} (down) and "
+            f"{qs(h + '_up', 'direct_paired')} (up) with healing, {qs(c + '_down', 'direct_paired')} and "
+            f"{qs(c + '_up', 'direct_paired')} without (healing adds {f3(add['down'][0], True)} ± {f3(add['down'][1])} "
+            f"and {f3(add['up'][0], True)} ± {f3(add['up'][1])}); evolution {qs(h + '_down', 'evolution')} "
+            f"({z(h + '_down', 'evolution')}) after the step down and {qs(h + '_up', 'evolution')} "
+            f"({z(h + '_up', 'evolution')}) after the step up with healing, {qs(c + '_down', 'evolution')} and "
+            f"{qs(c + '_up', 'evolution')} without; dµf/d ln V at a fixed mass from the evolution "
+            f"{f4(dmu)} ± {f4(dmu_se, False)} with healing, {f4(dmc)} ± {f4(dmc_se, False)} without. Slip lengths with "
+            f"healing: {slip(h + '_down')} (down) and {slip(h + '_up')} (up); without: {slip(c + '_down')} and "
+            f"{slip(c + '_up')}.")
+
+
 def static_holds(by_packing):
     """The static test on every packing's control holds (µf within 0.02 of
     the stop over the first 10 t_c)."""
@@ -540,6 +581,7 @@ def main():
         v[f"FIC_EV_{tag}"], v[f"FIC_DIR_{tag}"], v[f"FICP_{tag}"] = qs(kc, "evolution"), qs(kc, "direct"), qs(kc, "direct_paired")
     v["FI_N"] = str(t7.get("fixed_inertia_b0.01_down", {}).get("branches", 0))
     v["STEPS_VERDICT"] = steps_verdict(q)
+    v["STEPS_NINE"] = steps_nine(load(os.path.join(HERE, "steps_nine", "summary.json")))
     # The divergence of branches (the static holds of packings 1-3).
     div = load(os.path.join(HERE, "divergence.json"))
     dparts = []
