@@ -84,7 +84,8 @@ density while the wall goes to 0.001 µm/s, so the inertial number falls to
 is {FD_MU_H} with healing and {FD_MU_C} without (mean ± SE over
 packings), the sliding fraction {FD_SL_H} % and {FD_SL_C} %. From the two
 fixed-mass steps dµf/d ln V = {FD_DMU_H} with healing and {FD_DMU_C}
-without (`fig4_dmu_dlnv_healing`, `fig4_dmu_dlnv_fixed_density_control`).
+without (`fig4_dmu_dlnv_healing`, `fig4_dmu_dlnv_fixed_density_control`);
+{FD_DMU_NINE}.
 The accuracy study's density family (no healing, one packing,
 [accuracy.md](accuracy.md) §3) gives the inertial part of a fixed-mass
 series: µf rises from 0.566 at I = 3e-5 to 0.593 at 1e-3 and 0.624 at
@@ -166,9 +167,12 @@ down) and the slow leg continued 1 % (`*_steps_stay.yaml`, for the step up).
   accuracy.md §4.1); healing adds {FDP_ADD_DOWN} and {FDP_ADD_UP}. The
   evolution with healing is {FD_EV_DOWN} after the step down and
   {FD_EV_UP} after the step up; without healing {FDC_EV_DOWN} and
-  {FDC_EV_UP}. The transients ([fig7_transients.png](../validation/morgan2002/fig7_transients.png))
-  recover over about a decade of strain from 1e-4 to 1e-2, not as one
-  exponential. Slip length, the strain at which the packings' mean transient
+  {FDC_EV_UP}. The transients ([fig7_transients.png](../validation/morgan2002/fig7_transients.png);
+  nine packings: [steps_nine/fig7_transients.png](../validation/morgan2002/steps_nine/fig7_transients.png))
+  are not one exponential: after the step down µf recovers about linearly in
+  log strain from ~3e-5 to ~1e-2; after the step up, with healing, it stays
+  high for ~1 % strain and then falls within a few tenths of a per cent
+  (the contacts formed at the slow rate being replaced). Slip length, the strain at which the packings' mean transient
   is back to 1/e of its extreme (jackknife error): {FD_SLE_DOWN} (down) and
   {FD_SLE_UP} (up) with healing, {FDC_SLE_DOWN} and {FDC_SLE_UP} without
   ("not determined": no transient stands out of the packings' scatter with
@@ -375,15 +379,16 @@ def static_dynamic_text(sdy):
         return "Not run yet."
 
 
-def steps_verdict(q):
-    """What the steps show: effects beyond their errors and the noise floor."""
+def steps_verdict(q, n=3):
+    """What the steps show: effects beyond their errors and the noise floor
+    (q: the nine packings' table when --extended has run, else the three's)."""
     def z(key, field):
         x, se = q(key, field), q(key, field + "_se")
         return x / se if np.isfinite(x) and np.isfinite(se) and se > 0 else float("nan")
     zd, zu = z("fixed_density_b0.01_down", "evolution"), z("fixed_density_b0.01_up", "evolution")
     down, up = q("fixed_density_b0.01_down", "evolution"), q("fixed_density_b0.01_up", "evolution")
     resolved = [d for d, zz in (("down", zd), ("up", zu)) if abs(zz) >= 2]
-    text = ("With healing at a fixed mass the evolution is " +
+    text = (f"With healing at a fixed mass ({n} packings) the evolution is " +
             ("resolved (≥ 2 SE) on the step " + " and ".join(resolved) if resolved else
              f"not resolved on either step ({zd:+.1f} and {zu:+.1f} SE)") + "; ")
     if down > 0 > up:
@@ -399,8 +404,8 @@ def steps_verdict(q):
     und = [d for d, x, se in sl if not (np.isfinite(x) and np.isfinite(se))]
     slip_text = ("The slip length with healing is " + " and ".join(det) if det else "")
     if det:
-        slip_text += (", an order of magnitude or more below the paper's ~6–8 %" if max(x for _, x, _ in sl if np.isfinite(x)) < 0.01
-                      else "")
+        longest = max(x for _, x, se in sl if np.isfinite(x) and np.isfinite(se))
+        slip_text += f", at least {0.06 / longest:.0f}× shorter than the paper's ~6–8 %"
     if und:
         slip_text += ("; " if det else "The slip length with healing is ") + "not determined on the step " + " and ".join(und)
     return text + ("The direct effects have the paper's signs but appear without healing too (inertia), so **the "
@@ -580,8 +585,19 @@ def main():
         v[f"FIP_{tag}"], v[f"FI_EV_{tag}"], v[f"FI_SLE_{tag}"] = qs(k, "direct_paired"), qs(k, "evolution"), slip(k)
         v[f"FIC_EV_{tag}"], v[f"FIC_DIR_{tag}"], v[f"FICP_{tag}"] = qs(kc, "evolution"), qs(kc, "direct"), qs(kc, "direct_paired")
     v["FI_N"] = str(t7.get("fixed_inertia_b0.01_down", {}).get("branches", 0))
-    v["STEPS_VERDICT"] = steps_verdict(q)
-    v["STEPS_NINE"] = steps_nine(load(os.path.join(HERE, "steps_nine", "summary.json")))
+    nine = load(os.path.join(HERE, "steps_nine", "summary.json"))
+    t9 = nine.get("fig7_table", {})
+    if t9:
+        v["STEPS_VERDICT"] = steps_verdict(lambda k, f: t9.get(k, {}).get(f, nan),
+                                           t9.get("fixed_density_b0.01_down", {}).get("branches", 0))
+    else:
+        v["STEPS_VERDICT"] = steps_verdict(q)
+    v["STEPS_NINE"] = steps_nine(nine)
+    v["FD_DMU_NINE"] = (f"on nine packings (`--extended`, Figure 7 below) {f4(nine.get('fig4_dmu_dlnv_healing'))} ± "
+                        f"{f4(nine.get('fig4_dmu_dlnv_healing_se'), False)} with healing and "
+                        f"{f4(nine.get('fig4_dmu_dlnv_fixed_density_control'))} ± "
+                        f"{f4(nine.get('fig4_dmu_dlnv_fixed_density_control_se'), False)} without"
+                        if nine.get("fig4_dmu_dlnv_healing") is not None else "nine packings: not run yet")
     # The divergence of branches (the static holds of packings 1-3).
     div = load(os.path.join(HERE, "divergence.json"))
     dparts = []
