@@ -136,6 +136,9 @@ if [ "$mode" != --quick ]; then
     done
     mkdir -p $m/steps_nine; rm -f $m/steps_nine/summary.json
     $py $m/analyze_fig7.py --out $s9 --seeds 1,2,3,4,5,6,7,8,9 --summary $m/steps_nine/summary.json
+    # The summary's Figure 7 keys become the nine packings' (fig7_packings
+    # says how many; the full set alone leaves three).
+    $py $m/merge_fig7_nine.py
   fi
   $py $m/write_report.py
   exit 0

@@ -450,7 +450,9 @@ def steps_nine(r):
             f"{qs(c + '_up', 'evolution')} without; dµf/d ln V at a fixed mass from the evolution "
             f"{f4(dmu)} ± {f4(dmu_se, False)} with healing, {f4(dmc)} ± {f4(dmc_se, False)} without. Slip lengths with "
             f"healing: {slip(h + '_down')} (down) and {slip(h + '_up')} (up); without: {slip(c + '_down')} and "
-            f"{slip(c + '_up')}.")
+            f"{slip(c + '_up')}. After `--extended`, summary.json's `fig7_*` keys and the fixed-mass "
+            f"`fig4_dmu_dlnv_healing`, `fig4_dmu_dlnv_fixed_density_control` are these nine packings' "
+            f"(`fig7_packings`; merge_fig7_nine.py), the full set's three under `fig7_three_packings`.")
 
 
 def static_holds(by_packing):
@@ -524,8 +526,11 @@ def main():
     v["PK_H"], v["PK_H_SE"] = f3(s.get("fig3_peak_mu_f_healing")), f3(s.get("fig3_peak_mu_f_healing_se"))
     v["PK_C"], v["PK_C_SE"] = f3(s.get("fig3_peak_mu_f_control")), f3(s.get("fig3_peak_mu_f_control_se"))
     v["LOC_C"], v["LOC_H"] = f"{g('v0.001_b0', 'localization'):.2f}", f"{g('v0.001_b0.01', 'localization'):.2f}"
-    # The fixed-mass legs (Figure 7's steps down).
-    t7 = s.get("fig7_table", {})
+    # The fixed-mass legs (Figure 7's steps down), the full set's three
+    # packings (after --extended, summary.json's fig7 keys are the nine's and
+    # the three's are under fig7_three_packings).
+    s3 = s.get("fig7_three_packings") or s
+    t7 = s3.get("fig7_table", {})
     q = lambda k, f: t7.get(k, {}).get(f, nan)  # noqa: E731
     qs = lambda k, f, sign=True: f"{f3(q(k, f), sign)} ± {f3(q(k, f + '_se'))}"  # noqa: E731
     fdh, fdc = "fixed_density_b0.01_down", "fixed_density_b0_down"
@@ -533,9 +538,9 @@ def main():
     v["FD_SL_H"] = f"{100 * q(fdh, 'sliding_late'):.1f} ± {100 * q(fdh, 'sliding_late_se'):.1f}"
     v["FD_SL_C"] = f"{100 * q(fdc, 'sliding_late'):.1f} ± {100 * q(fdc, 'sliding_late_se'):.1f}"
     v["FD_MU_H"], v["FD_MU_C"] = qs(fdh, "mu_late", False), qs(fdc, "mu_late", False)
-    v["FD_DMU_H"] = f"{f4(s.get('fig4_dmu_dlnv_healing'))} ± {f4(s.get('fig4_dmu_dlnv_healing_se'), False)}"
-    v["FD_DMU_C"] = (f"{f4(s.get('fig4_dmu_dlnv_fixed_density_control'))} ± "
-                     f"{f4(s.get('fig4_dmu_dlnv_fixed_density_control_se'), False)}")
+    v["FD_DMU_H"] = f"{f4(s3.get('fig4_dmu_dlnv_healing'))} ± {f4(s3.get('fig4_dmu_dlnv_healing_se'), False)}"
+    v["FD_DMU_C"] = (f"{f4(s3.get('fig4_dmu_dlnv_fixed_density_control'))} ± "
+                     f"{f4(s3.get('fig4_dmu_dlnv_fixed_density_control_se'), False)}")
     # Holds.
     d = s.get("fig6_detail", {})
     beta_rows = []
