@@ -403,9 +403,10 @@ def steps_verdict(q, n=3):
     det = [f"{x:.4f} ± {se:.4f} strain on the step {d}" for d, x, se in sl if np.isfinite(x) and np.isfinite(se)]
     und = [d for d, x, se in sl if not (np.isfinite(x) and np.isfinite(se))]
     slip_text = ("The slip length with healing is " + " and ".join(det) if det else "")
-    if det:
-        longest = max(x for _, x, se in sl if np.isfinite(x) and np.isfinite(se))
-        slip_text += f", at least {0.06 / longest:.0f}× shorter than the paper's ~6–8 %"
+    paper = {"down": 0.075, "up": 0.06}  # the paper's transients: 7-8 % down, ~6 % up
+    ratios = [f"{paper[d] / x:.0f}× ({d})" for d, x, se in sl if np.isfinite(x) and np.isfinite(se)]
+    if ratios:
+        slip_text += ", shorter than the paper's ~6 % (up) and 7–8 % (down) by " + " and ".join(ratios)
     if und:
         slip_text += ("; " if det else "The slip length with healing is ") + "not determined on the step " + " and ".join(und)
     return text + ("The direct effects have the paper's signs but appear without healing too (inertia), so **the "
