@@ -123,6 +123,9 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
   std::vector<ContractViolation> out;
   std::set<std::pair<std::string, std::string>> reported;  // (engine, resource)
   Scene& s = sim.scene;
+  // The state's hashes after the last engine that ran: the next engine's
+  // "before" (an engine that does not run this step changes nothing).
+  Hashes current = hash_state(s);
   for (std::int64_t n = 0; n < steps && !sim.finished(); ++n) {
     for (auto& e : sim.engines) {
       if (e.dead || s.step % e.every != 0) continue;
@@ -134,11 +137,12 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
       // erase_opened): whoever writes contact.state resets the checkpointed
       // contact columns of the rows that opened, plugin columns included.
       const bool opens = may.count("contact.state") > 0;
-      const Hashes before = hash_state(s);
+      const Hashes before = std::move(current);
       std::optional<Table> contacts_before;
       if (opens) contacts_before = s.contacts;
       e.engine->step(s);
-      const Hashes after = hash_state(s);
+      current = hash_state(s);
+      const Hashes& after = current;
       for (const auto& [key, h] : after) {
         const auto it = before.find(key);
         if (it != before.end() && it->second == h) continue;
