@@ -145,6 +145,10 @@ void VerletCollider::load_state(const StateStore& st) {
   ref_walls_ = st.real("ref_walls");
   built_ = st.ints("built").at(0) != 0;
   rebuilds_ = st.has("rebuilds") ? st.ints("rebuilds").at(0) : 0;
+  // The count is published as a double, exact up to 2^53: a larger or negative
+  // one is a corrupt file, and refusing it keeps ++rebuilds_ from overflowing.
+  if (rebuilds_ < 0 || rebuilds_ > (std::int64_t{1} << 53))
+    throw Error("verlet_collider: rebuild count " + std::to_string(rebuilds_) + " is outside [0, 2^53]");
   // needs_rebuild() reads ref_x and ref_y side by side, ref_walls in pairs.
   if (ref_x_.size() != ref_y_.size() || ref_walls_.size() % 2 != 0)
     throw Error("verlet_collider: reference positions of inconsistent lengths (ref_x " + std::to_string(ref_x_.size()) +
