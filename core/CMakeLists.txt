@@ -42,7 +42,7 @@ target_compile_options(gouge_core PRIVATE ${GOUGE_WARNINGS})
 set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                                             EXPORT_NAME gouge_core)
 
-add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp)
+add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp runner/describe_json.cpp runner/check_json.cpp)
 target_link_libraries(gouge PRIVATE gouge_core)
 target_sources(gouge PRIVATE runner/sweep.cpp)
 target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})

@@ -1,8 +1,16 @@
 // The `gouge` command line: subcommands and their shared helpers.
 #pragma once
 
+#include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "gouge/component.hpp"
+
+namespace gouge {
+class Simulation;
+}
 
 namespace gouge::cli {
 
@@ -29,5 +37,16 @@ int cmd_run(const Args& a);
 int cmd_check(const Args& a);
 int cmd_plugins(const Args& a);
 int cmd_describe(const Args& a);
+int cmd_describe_json(const Args& a);  // describe_json.cpp
+
+// The engine of component c as `gouge describe` shows its contract (from its
+// example, or its defaults with placeholders); `how` says which.
+std::unique_ptr<Component> build_for_contract(const ComponentSpec& c, Scene& scratch, std::string& how);
+
+// `gouge check --json`: the loaded scene as JSON (check_json.cpp).
+void print_setup_json(std::ostream& out, const Simulation& sim);
+
+// A string as the inside of a JSON string literal.
+std::string json_escape(const std::string& s);
 
 }  // namespace gouge::cli

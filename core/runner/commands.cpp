@@ -88,6 +88,11 @@ void print_setup(std::ostream& os, const Simulation& sim) {
 int cmd_check(const Args& a) {
   PluginManager pm;
   Simulation sim(a.positional[0], load_options(a), pm);
+  if (a.json) {
+    if (a.contracts > 0) throw Error("--json prints the scene; run --contracts without it");
+    print_setup_json(std::cout, sim);
+    return kOk;
+  }
   print_setup(std::cout, sim);
   std::cout << "scene OK\n";
   if (a.contracts <= 0) return kOk;
@@ -156,7 +161,6 @@ int cmd_run(const Args& a) {
   return kFailed;
 }
 
-namespace {
 std::string json_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -177,7 +181,6 @@ std::string json_escape(const std::string& s) {
   }
   return o;
 }
-}  // namespace
 
 int cmd_plugins(const Args& a) {
   PluginManager pm;
@@ -257,6 +260,7 @@ void print_params(std::ostream& os, const ParamList& params, const std::string& 
 }  // namespace
 
 int cmd_describe(const Args& a) {
+  if (a.json) return cmd_describe_json(a);
   const std::string& name = a.positional[0];
   if (name == "scene") {
     std::cout << "scene file: top-level keys\n";
@@ -270,14 +274,14 @@ int cmd_describe(const Args& a) {
     any = true;
     std::cout << to_string(c.kind) << " '" << c.name << "' from plugin '" << c.plugin << "'\n  " << c.summary << "\nparameters:\n";
     print_params(std::cout, *c.params, "  ");
+    if (!c.example.empty()) std::cout << "example:\n  - {type: " << c.name << ", " << c.example.substr(1) << "\n";
     if (c.kind == ComponentKind::Engine) {
       try {
         Scene scratch;
-        ConfigNode empty = ConfigNode::map(SourceLoc{"describe", 0, 0});
-        Params p = parse_params(empty, *c.params, "engine '" + c.name + "'", kEngineReservedKeys);
-        auto obj = c.create(p, scratch);
+        std::string how;
+        auto obj = build_for_contract(c, scratch, how);
         if (auto* e = dynamic_cast<Engine*>(obj.get())) {
-          std::cout << "contract (with default parameters):\n";
+          std::cout << "contract (" << how << "):\n";
           print_contract(std::cout, *e, "  ");
         }
       } catch (const std::exception&) {

@@ -21,9 +21,11 @@ const char* kUsage =
     "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--no-clobber] [--quiet]\n"
     "  gouge check SCENE.yaml [--set key.path=value ...] [--contracts STEPS]   (STEPS steps, each engine's writes\n"
     "                                    checked against its contract; no output written)\n"
+    "  gouge check SCENE.yaml --json     (the loaded scene: engines, contracts, series, derived numbers)\n"
     "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
+    "  gouge describe [NAME] --json   (every component's parameters and contract, or NAME's)\n"
     "  gouge --version | --help\n"
     "\n"
     "Plugins are found in $GOUGE_PLUGIN_PATH, then next to the gouge binary (../lib/gouge/plugins).\n"
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
     }
     if (a.command == "plugins") return cmd_plugins(a);
     if (a.command == "describe") {
-      if (a.positional.size() != 1) usage_error("'describe' takes one name");
+      if (a.positional.size() > 1 || (a.positional.empty() && !a.json))
+        usage_error("'describe' takes one name (or, with --json, none: everything)");
       return cmd_describe(a);
     }
     usage_error("unknown command '" + a.command + "'");

@@ -23,6 +23,7 @@ class ContactHealing final : public Engine {
   enum class Form { Log, Log1p };
   enum class Reset { Sliding, SlipDistance, Never };
   static const ParamList& params();
+  static const char* example() { return "{mu0: 0.3, b: 0.01}"; }
   ContactHealing(const Params& p, Scene& s);
   Contract contract() const override;
   void setup(Scene& s) override;
@@ -48,6 +49,7 @@ class ContactHealing final : public Engine {
 class StaticDynamicFriction final : public Engine {
  public:
   static const ParamList& params();
+  static const char* example() { return "{mu_static: 0.3, mu_dynamic: 0.25}"; }
   StaticDynamicFriction(const Params& p, Scene& s);
   Contract contract() const override {
     return {{"contact.mu", Access::Provide}, {"contact.mu_slide", Access::Provide}};

@@ -30,6 +30,7 @@ namespace gouge::cundall {
 class CundallStrack final : public Engine {
  public:
   static const ParamList& params();
+  static const char* example() { return "{kn: 4e11 N/m, friction: 0.3}"; }
   CundallStrack(const Params& p, Scene& s);
   Contract contract() const override;
   void setup(Scene& s) override;

@@ -27,6 +27,7 @@ double solve_slip_rate(const rsf::Law& law, double t_old, double t_trial, double
 class RateStateContacts final : public Engine {
  public:
   static const ParamList& params();
+  static const char* example() { return "{kn: 4e11 N/m, mu0: 0.3, a: 0.01, b: 0.015, v0: 0.1 um/s, dc: 10 nm}"; }
   RateStateContacts(const Params& p, Scene& s);
   Contract contract() const override;
   void setup(Scene& s) override;

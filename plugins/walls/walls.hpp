@@ -30,6 +30,9 @@ class WallRow final : public Generator {
 class WallController final : public Engine {
  public:
   static const ParamList& params();
+  static const char* example() {
+    return "{normal_stress: 40 MPa, max_normal_velocity: 1 um/s, program: [{velocity: 0.1 um/s, strain: 1.5}]}";
+  }
   WallController(const Params& p, Scene& s);
   Contract contract() const override;
   void setup(Scene& s) override;

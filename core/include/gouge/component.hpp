@@ -47,6 +47,11 @@ struct ComponentSpec {
   const ParamList* params = nullptr;
   ComponentFactory create = nullptr;
   std::string plugin;  // filled by the loader
+  // One item's keys as YAML flow text ("{kn: 1e5 N/m, friction: 0.5}"), from
+  // T::example() if T has one: what `gouge describe` shows, and what it
+  // builds the engine from to print its contract when the defaults alone
+  // are not a valid item.
+  std::string example;
 };
 
 class ComponentRegistry {
@@ -61,6 +66,7 @@ class ComponentRegistry {
     s.summary = std::move(summary);
     s.params = &params_of<T>(s.name);
     s.create = [](const Params& p, Scene& sc) -> std::unique_ptr<Component> { return std::make_unique<T>(p, sc); };
+    s.example = example_of<T>();
     specs_.push_back(std::move(s));
   }
   template <class T>
@@ -84,6 +90,7 @@ class ComponentRegistry {
     s.create = [](const Params& p, Scene& sc) -> std::unique_ptr<Component> {
       return std::make_unique<T>(p, static_cast<const Scene&>(sc));
     };
+    s.example = example_of<T>();
     specs_.push_back(std::move(s));
   }
 
@@ -101,10 +108,12 @@ class ComponentRegistry {
       throw Error("component '" + name + "': " + e.what());
     }
   }
+  template <class T>
+  static std::string example_of() {
+    if constexpr (requires { T::example(); }) return T::example();
+    else return {};
+  }
 
- public:
-
- private:
   std::vector<ComponentSpec> specs_;
 };
 

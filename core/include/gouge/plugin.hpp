@@ -21,7 +21,8 @@ namespace gouge {
 // 6: Writer gained files() and check_resume().
 // 7: PublishedQuantity gained `compute` (Scene::publish_computed, quantity_value);
 //    Access gained Provide.
-inline constexpr std::uint32_t kPluginAbiVersion = 7;
+// 8: ComponentSpec gained `example`.
+inline constexpr std::uint32_t kPluginAbiVersion = 8;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x
