@@ -42,6 +42,10 @@ add_test(NAME out_of_tree_plugin
 # Every in-tree scene's engines write only what their contracts declare (P10).
 add_test(NAME contract_check_scenes
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/contract_check_scenes.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
+# docs/plugins.md's generated parts (parameter tables, contracts, which scene
+# uses what) match the code (scripts/gen_docs.py --check).
+add_test(NAME docs_generated
+         COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/scripts/gen_docs.py" --check --gouge "$<TARGET_FILE:gouge>")
 # The out-of-tree contact law (P10): built against the installed headers, run
 # on the sheared layer beside the built-in law (energy, mu_f, speed).
 add_test(NAME hertz_mindlin_example
