@@ -66,6 +66,91 @@ struct PairInputs {
   typename L::M wall;
 };
 
+// The law's parts as policy types (in the spirit of MercuryDPM's
+// Species<Normal, Tangential>): law_batch<Pairs, Stiffness, Dashpot,
+// Friction> is the law made of one choice of each, chosen at run time by
+// pick() below. A new variant of a part is one more type with the same
+// static members, and one more choice in step().
+
+// Pairs: where a pair's inputs come from.
+struct DiskPairs {  // no flat walls: straight from the particle columns
+  static constexpr bool walls = false;
+};
+struct WithFlatWalls {  // gathered per batch, a wall pair made to look like a disk pair
+  static constexpr bool walls = true;
+};
+
+// Stiffness: kn of a contact that forms now (YADE's Ip2 runs once), in
+// contact::Stiffness::normal's operations.
+struct ConstantKn {
+  template <class L>
+  static typename L::V onset_kn(const contact::Stiffness& K, const PairInputs<L>&) {
+    return L::set(K.kn);
+  }
+};
+struct YoungKn {  // kn = 2 E r1 r2/(r1 + r2); a wall: 2 E r
+  template <class L>
+  static typename L::V onset_kn(const contact::Stiffness& K, const PairInputs<L>& q) {
+    const typename L::V E2 = L::set(2.0 * K.E);
+    return L::select(q.wall, E2 * q.r1, E2 * q.r1 * q.r2 / q.R);
+  }
+};
+
+// Dashpot: the viscous part of the normal force.
+struct NoDashpot {
+  static constexpr bool needs_mass = false;
+  template <class L>
+  static void apply(const contact::PairBatch&, std::size_t, const contact::Stiffness&, typename L::V,
+                    typename L::V, typename L::V&, typename L::V&) {}
+};
+struct LinearDashpot {
+  static constexpr bool needs_mass = true;
+  // fn -= cn vn with cn = 2β sqrt(m kn), not clipped at zero (as LAMMPS
+  // gran/hooke): the force may turn slightly attractive as the contact
+  // opens, which is what makes the restitution coefficient come out as
+  // specified. `visc` is the energy it dissipates this step.
+  template <class L>
+  static void apply(const contact::PairBatch& b, std::size_t i, const contact::Stiffness& K, typename L::V kn,
+                    typename L::V vdt, typename L::V& fn, typename L::V& visc) {
+    const typename L::V vn_plain = L::load(b.g_vn_plain + i);
+    const typename L::V cn = L::set(2.0 * K.beta) * L::sqrt(L::load(b.mred + i) * kn);
+    visc = cn * vn_plain * vn_plain * vdt;
+    fn -= cn * vn_plain;
+  }
+};
+
+// Friction: the Coulomb cap on the trial shear force (compared squared, as
+// YADE does), whether the contact slides, and whether it is at the limit
+// (the measurements' `sliding`).
+template <class L>
+struct Cap {
+  typename L::V cap;
+  typename L::M slides, at_limit;
+};
+struct Coulomb {
+  template <class L>
+  static Cap<L> cap(typename L::V cap_static, typename L::M over_static, typename L::V trial2, typename L::V,
+                    typename L::V, const BatchInputs&, std::size_t) {
+    // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
+    constexpr double at_cap = (1.0 - 1e-6) * (1.0 - 1e-6);
+    const typename L::M at_limit = L::or_(
+        over_static, L::and_(L::gt(cap_static, L::set(0.0)), L::ge(trial2, L::set(at_cap) * cap_static * cap_static)));
+    return {cap_static, over_static, at_limit};
+  }
+};
+struct StaticDynamicCoulomb {
+  // Slip starts above the static cap and continues at the dynamic one
+  // (mu_slide, no cohesion while sliding) until the contact sticks.
+  template <class L>
+  static Cap<L> cap(typename L::V cap_static, typename L::M over_static, typename L::V trial2, typename L::V fn_pos,
+                    typename L::V sliding_old, const BatchInputs& in, std::size_t k) {
+    const typename L::M dynamic = L::or_(L::ne(sliding_old, L::set(0.0)), over_static);
+    const typename L::V cap = L::select(dynamic, fn_pos * L::load(in.mu_slide + k), cap_static);
+    const typename L::M slides = L::and_(dynamic, L::gt(trial2, cap * cap));
+    return {cap, slides, slides};
+  }
+};
+
 // From the batch's gathered arrays (scenes with flat walls).
 template <class L, bool Damped>
 inline PairInputs<L> from_batch(const contact::PairBatch& b, std::size_t i) {
@@ -113,51 +198,36 @@ inline PairInputs<L> from_particles(const contact::ParticleView& P, const contac
 // on latency; two shorter chains let it overlap several rows. Stage one
 // leaves its results in the batch's arrays (L1-resident).
 
-// Stage one, L::width rows from contact k = k0 + i: the geometry (YADE's
-// Ig2, one division for the normal and α), whether the pair touches, and
-// the relative velocity at the contact.
-template <class L, bool Young, bool Damped>
+// Stage one, L::width rows from contact k = k0 + i: the geometry
+// (contact::pair_geometry, the one implementation the scalar laws use too),
+// whether the pair touches, the stiffness of a contact that forms now.
+template <class L, class Stiffness, class Dashpot>
 inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const PairInputs<L>& q,
                           const contact::Stiffness& K, contact::PairBatch& b) {
   using V = typename L::V;
   using M = typename L::M;
   const std::size_t k = k0 + i;
-  const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5);
-  const V dx = q.dx, dy = q.dy, R = q.R, r1 = q.r1, r2 = q.r2;
-  const M wall = q.wall;
+  const V zero = L::set(0.0);
   const M was_real = L::ne(L::load_i32(c.real + k), zero);
-  const V d2 = dx * dx + dy * dy;
-  const V d = L::sqrt(d2);
-  const V inv_d = one / d;
-  const V nx = L::select(wall, q.wnx, dx * inv_d);
-  const V ny = L::select(wall, q.wny, dy * inv_d);
-  const V delta = L::select(wall, R - q.h, R - d);
-  const V alpha = L::select(wall, one, R * inv_d);
+  const contact::PairGeometry<L> g =
+      contact::pair_geometry<L>(q.dx, q.dy, q.R, q.r1, q.r2, q.h, q.wnx, q.wny, q.dvx, q.dvy, q.rw, q.wall);
   // A pair becomes a contact when (r1 + r2)² - |d|² >= 0 (a wall: δ >= 0)
   // and stops being one when δ < 0.
-  const M touching = L::ge(delta, zero);
-  const M forms = L::select_m(wall, touching, L::ge(R * R - d2, zero));
+  const M touching = L::ge(g.delta, zero);
+  const M forms = L::select_m(q.wall, touching, L::ge(q.R * q.R - g.d2, zero));
   const M touch = L::select_m(was_real, touching, forms);
-  // Stiffness of a contact that forms now (YADE's Ip2 runs once):
-  // contact::Stiffness::normal in lanes, the same operations.
-  V kn_new = L::set(K.kn);
-  if constexpr (Young) {
-    const V E2 = L::set(2.0 * K.E);
-    kn_new = L::select(wall, E2 * r1, E2 * r1 * r2 / R);
-  }
-  // α (v2 - v1) + (r1 ω1 + r2 ω2)(n_y, -n_x) (YADE's avoidGranularRatcheting).
-  L::store(b.g_vrx + i, alpha * q.dvx + q.rw * ny);
-  L::store(b.g_vry + i, alpha * q.dvy - q.rw * nx);
-  if constexpr (Damped) {
-    L::store(b.g_vn_plain + i, q.dvx * nx + q.dvy * ny);
+  L::store(b.g_vrx + i, g.vrx);
+  L::store(b.g_vry + i, g.vry);
+  if constexpr (Dashpot::needs_mass) {
+    L::store(b.g_vn_plain + i, g.vn_plain);
     L::store(b.mred + i, q.mred);
   }
-  L::store(b.g_nx + i, nx);
-  L::store(b.g_ny + i, ny);
-  L::store(b.g_delta + i, delta);
-  L::store(b.g_arm1 + i, r1 - half * delta);
-  L::store(b.g_arm2 + i, L::select(wall, zero, r2 - half * delta));
-  L::store(b.g_kn_new + i, kn_new);
+  L::store(b.g_nx + i, g.nx);
+  L::store(b.g_ny + i, g.ny);
+  L::store(b.g_delta + i, g.delta);
+  L::store(b.g_arm1 + i, g.arm1);
+  L::store(b.g_arm2 + i, g.arm2);
+  L::store(b.g_kn_new + i, Stiffness::template onset_kn<L>(K, q));
   L::store_mask(b.g_touch + i, touch);
   L::store_mask(b.g_was_real + i, was_real);
 }
@@ -165,9 +235,8 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
 // Stage two, the same rows: the law proper, branch-free, in the same
 // operations (the same bits) as the one-contact reference form,
 // reference_law.hpp (tests/test_law_reference.cpp compares them on sheared
-// layers), whatever the width. Damped: viscous normal dashpot; StaticDynamic:
-// slip continues at mu_slide until the contact sticks.
-template <class L, bool Damped, bool StaticDynamic>
+// layers), whatever the width.
+template <class L, class Dashpot, class Friction>
 inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
                      const contact::Stiffness& K, double dt, contact::PairBatch& b) {
   using V = typename L::V;
@@ -196,40 +265,19 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   sy -= ks * (vry - vn * ny) * vdt;
   V fn = kn * delta;
   V visc = zero;
-  if constexpr (Damped) {
-    // Linear dashpot, not clipped at zero (as LAMMPS gran/hooke): the force
-    // may turn slightly attractive as the contact opens, which is what makes
-    // the restitution coefficient come out as specified.
-    const V vn_plain = L::load(b.g_vn_plain + i);
-    const V cn = L::set(2.0 * K.beta) * L::sqrt(L::load(b.mred + i) * kn);
-    visc = cn * vn_plain * vn_plain * vdt;
-    fn -= cn * vn_plain;
-  }
-  // Coulomb: compared squared, as YADE does.
+  Dashpot::template apply<L>(b, i, K, kn, vdt, fn, visc);
   const V fn_pos = L::select(L::lt(fn, zero), zero, fn);
   const V cap_static = fn_pos * mu + coh;
   const V trial2 = sx * sx + sy * sy;
   const M over_static = L::gt(trial2, cap_static * cap_static);
-  V cap = cap_static;
-  M slides = over_static;
-  if constexpr (StaticDynamic) {
-    // Slip starts above the static cap and continues at the dynamic one (no
-    // cohesion while sliding) until the contact sticks.
-    const M dynamic = L::or_(L::ne(sliding_old, zero), over_static);
-    cap = L::select(dynamic, fn_pos * L::load(in.mu_slide + k), cap_static);
-    slides = L::and_(dynamic, L::gt(trial2, cap * cap));
-  }
+  const Cap<L> f = Friction::template cap<L>(cap_static, over_static, trial2, fn_pos, sliding_old, in, k);
+  const V cap = f.cap;
+  const M slides = f.slides, at_limit = f.at_limit;
   const V trial = L::sqrt(trial2);
   const V ratio = L::select(slides, cap / trial, one);
   sx *= ratio;
   sy *= ratio;
   const V slip = L::select(slides, (trial - cap) / ks, zero);
-  M at_limit = slides;
-  if constexpr (!StaticDynamic) {
-    // At the cap to within 1e-6 counts as sliding (the measurements' criterion).
-    constexpr double at_cap = (1.0 - 1e-6) * (1.0 - 1e-6);
-    at_limit = L::or_(slides, L::and_(L::gt(cap, zero), L::ge(trial2, L::set(at_cap) * cap * cap)));
-  }
   // Energies: the onset ½ kn δ², the dashpot's, YADE's plastic slip·cap.
   L::store(b.e_onset + i, L::select(is_new, half * kn * delta * delta, zero));
   L::store(b.e_viscous + i, L::select(touch, visc, zero));
@@ -257,37 +305,45 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
 }
 
 // The law on the n rows of a batch: two at a time, then the odd one.
-template <bool Walls, bool Young, bool Damped, bool StaticDynamic>
+template <class Pairs, class Stiffness, class Dashpot, class Friction>
 void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c, std::size_t k0, std::size_t n,
                contact::PairBatch& b, const BatchInputs& in, const contact::Stiffness& K, double dt) {
   using lanes::P2;
   using lanes::S;
-  if constexpr (Walls) contact::gather(P, c, k0, n, Damped, b);
+  constexpr bool walls = Pairs::walls, mass = Dashpot::needs_mass;
+  if constexpr (walls) contact::gather(P, c, k0, n, mass, b);
   std::size_t i = 0;
   for (; i + P2::width <= n; i += P2::width) {
-    const PairInputs<P2> q = Walls ? from_batch<P2, Damped>(b, i) : from_particles<P2, Damped>(P, c, k0 + i);
-    geometry_rows<P2, Young, Damped>(c, k0, i, q, K, b);
+    const PairInputs<P2> q = walls ? from_batch<P2, mass>(b, i) : from_particles<P2, mass>(P, c, k0 + i);
+    geometry_rows<P2, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
   for (; i < n; ++i) {
-    const PairInputs<S> q = Walls ? from_batch<S, Damped>(b, i) : from_particles<S, Damped>(P, c, k0 + i);
-    geometry_rows<S, Young, Damped>(c, k0, i, q, K, b);
+    const PairInputs<S> q = walls ? from_batch<S, mass>(b, i) : from_particles<S, mass>(P, c, k0 + i);
+    geometry_rows<S, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
-  for (i = 0; i + P2::width <= n; i += P2::width) law_rows<P2, Damped, StaticDynamic>(c, k0, i, in, K, dt, b);
-  for (; i < n; ++i) law_rows<S, Damped, StaticDynamic>(c, k0, i, in, K, dt, b);
+  for (i = 0; i + P2::width <= n; i += P2::width) law_rows<P2, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  for (; i < n; ++i) law_rows<S, Dashpot, Friction>(c, k0, i, in, K, dt, b);
 }
 
 using LawBatch = void (*)(const contact::ParticleView&, const contact::ColumnPointers&, std::size_t, std::size_t,
                           contact::PairBatch&, const BatchInputs&, const contact::Stiffness&, double);
 
-// The instantiation of law_batch for run-time flags: pick<>(w, y, d, s) is
-// law_batch<w, y, d, s> with each flag made a template argument in turn
-// (2^4 instantiations, generated rather than written out).
-template <bool... Chosen, class... Rest>
-LawBatch pick(bool first, Rest... rest) {
-  if constexpr (sizeof...(Rest) == 0)
-    return first ? &law_batch<Chosen..., true> : &law_batch<Chosen..., false>;
-  else
-    return first ? pick<Chosen..., true>(rest...) : pick<Chosen..., false>(rest...);
+// A run-time choice between two policies of one part: B when `second`.
+template <class A, class B>
+struct Either {
+  bool second;
+};
+
+// law_batch of one policy per part, each chosen at run time:
+// pick<>(Either<A1, B1>{x}, Either<A2, B2>{y}, ...) instantiates every
+// combination (here 2^4) and returns the chosen one.
+template <class... Chosen>
+LawBatch pick() {
+  return &law_batch<Chosen...>;
+}
+template <class... Chosen, class A, class B, class... Rest>
+LawBatch pick(Either<A, B> part, Rest... rest) {
+  return part.second ? pick<Chosen..., B>(rest...) : pick<Chosen..., A>(rest...);
 }
 
 }  // namespace
@@ -306,7 +362,8 @@ void CundallStrack::step(Scene& s) {
   const double mu_c = yade_tan_ ? std::tan(std::atan(mu_)) : mu_;
   const bool yade_tan = yade_tan_;
   const bool damped = K.beta > 0.0;
-  const LawBatch law = pick<>(!s.flat_walls.empty(), K.young, damped, mu_slide_col != nullptr);
+  const LawBatch law = pick<>(Either<DiskPairs, WithFlatWalls>{!s.flat_walls.empty()}, Either<ConstantKn, YoungKn>{K.young},
+                              Either<NoDashpot, LinearDashpot>{damped}, Either<Coulomb, StaticDynamicCoulomb>{mu_slide_col != nullptr});
   // µ per contact: the friction plugin's column (through tan(atan µ) for
   // YADE's rounding, into a scratch column), or the law's constant.
   const double* mu_rows = mu_col;
