@@ -4,7 +4,7 @@
 standard errors), dilatancy, sliding fraction and run time, then ensemble
 statistics per code and the comparison of the two codes.
 
-    compare_ensemble.py out/validation/yade/ensemble [TAG]
+    compare_ensemble.py out/validation/yade/ensemble [TAG] [--tol T]
 Reads seed<S>_mu<µ>_roll<r>.gouge.h5 and .yade.h5; a seed counts when both
 files exist and are closed (root attr `status` starting with `finished`).
 Writes validation/yade/ensemble[_TAG]_table.md and ensemble[_TAG].png (one
@@ -17,7 +17,9 @@ errors. The honest error of an ensemble mean is therefore the spread between
 packings, std / sqrt(n) over the n per-packing means. The codes agree when
 the difference of ensemble means is within max(0.02, 2 × combined SE), the
 criterion of the single-packing comparison (compare_layers.py). The paired
-comparison takes gouge − YADE packing by packing.
+comparison takes gouge − YADE packing by packing. With --tol T (issue P5b:
+0.015) the codes agree when the difference is within T itself, and the line
+says whether the ensemble resolves T (2 × combined SE below T) or not.
 """
 import glob
 import os
@@ -106,12 +108,20 @@ def ensemble(seeds):
     return e
 
 
+FIXED_TOL = float(sys.argv[sys.argv.index("--tol") + 1]) if "--tol" in sys.argv else None
+
+
 def verdict(diff, se, what, tolerance=True):
     """A line comparing `diff` with its combined standard error `se`
     (µf: against the tolerance; dilatancy, in %: the number of SE only)."""
     n_se = abs(diff) / se if se > 0 else float("nan")
     if not tolerance:
         return f"{what}: difference {100*diff:+.3f} %, combined SE {100*se:.3f} % ({n_se:.1f} SE)"
+    if FIXED_TOL is not None:
+        ok = "✓ within" if abs(diff) <= FIXED_TOL else "✗ outside"
+        res = ("resolves it" if 2 * se < FIXED_TOL else "does not resolve it") if np.isfinite(se) else "needs 2 packings"
+        return (f"{what}: difference {diff:+.3f}, combined SE {se:.3f} ({n_se:.1f} SE): {ok} {FIXED_TOL:g}; "
+                f"2 SE = {2 * se:.3f}, so the ensemble {res}")
     tol = max(0.02, 2 * se) if np.isfinite(se) else float("nan")
     ok = "✓ agree" if abs(diff) <= tol else ("✗ differ" if np.isfinite(tol) else "? (needs 2 packings)")
     return f"{what}: difference {diff:+.3f}, combined SE {se:.3f} ({n_se:.1f} SE), tolerance max(0.02, 2 SE) = {tol:.3f}: {ok}"
@@ -199,7 +209,8 @@ def figure(case, seeds, e, path):
 
 def main():
     d = sys.argv[1]
-    tag = "_" + sys.argv[2] if len(sys.argv) > 2 else ""
+    args = [a for i, a in enumerate(sys.argv) if a != "--tol" and (i == 0 or sys.argv[i - 1] != "--tol")]
+    tag = "_" + args[2] if len(args) > 2 else ""
     runs = find_runs(d)
     if not runs:
         print(f"compare_ensemble: no complete seed pair in {d}")

@@ -15,6 +15,9 @@ SEEDS=${SEEDS:-"2026 2027 2028 2029"}
 MU=${MU:-0.8}
 ROLL=${ROLL:-0}
 STRAIN=${STRAIN:-1.0}
+finished() {  # finished FILE: the run's output is closed with status "finished..."
+  [ -s "$1" ] && /usr/bin/python3 -c "import h5py,sys; s=h5py.File(sys.argv[1],'r').attrs.get('status',b''); s=s.decode() if isinstance(s,bytes) else str(s); sys.exit(0 if s.startswith('finished') else 1)" "$1" 2>/dev/null
+}
 for seed in $SEEDS; do
   pack="$PWD/$out/pack$seed.packing.txt"
   if [ "$seed" = 2026 ]; then
@@ -29,7 +32,9 @@ for seed in $SEEDS; do
       sets=(--set particles.text_file.file="$pack"
             --set engines.cundall_strack.friction="$mu" --set engines.newton.rolling="$roll"
             --set "engines.wall.program=[{velocity: 0.1 um/s, strain: $STRAIN}]")
-      [ -s "$out/$name.yade.h5" ] && [ -s "$out/$name.gouge.h5" ] && continue
+      # Resumable: a case is skipped only when both runs finished (a run
+      # killed half-way is run again).
+      finished "$out/$name.yade.h5" && finished "$out/$name.gouge.h5" && continue
       bash validation/yade/run_case.sh "$out" "$name" "${sets[@]}"
     done
   done

@@ -13,13 +13,18 @@
 #     with state.mass and state.inertia set to gouge's disk values;
 #   - constant kn: each body gets its own FrictMat with young = kn/r, so
 #     Ip2_FrictMat_FrictMat_FrictPhys's 2 ka kb/(ka + kb) with ka = E r gives kn
-#     for every pair; poisson = ks/kn; frictionAngle = atan(µ);
+#     for every pair; gouge's `young` E: young = E for every body (YADE's own
+#     size-dependent stiffness); poisson = ks/kn; frictionAngle = atan(µ);
 #   - Cundall local damping = newton.damping (rotations fixed or free);
 #   - periodic along x (the cell is periodic in all axes in YADE: y and z are
 #     made much longer than the layer);
 #   - rough walls as clumps of their disks: the base fixed, the top with the
 #     shear velocity along x and, in gouge's normal_control: force mode, free
-#     along y under a ForceEngine load with the clump's mass set to wall_mass.
+#     along y under a ForceEngine load with the clump's mass set to wall_mass;
+#     under gouge's servo, its normal velocity set every step by a PyRunner
+#     that computes gouge's servo law (servo() below);
+#   - --per-step also records every body's force and torque and every real
+#     contact's normal and shear force, for compare_parity.py.
 import sys
 import math
 
@@ -75,8 +80,8 @@ def untranslatable(by_type, P, groups, bench):
     if law is None:
         out.append("no cundall_strack contact law")
     else:
-        if "kn" not in law:
-            out.append("cundall_strack.young: only a constant kn is translated")
+        if "kn" not in law and "young" not in law:
+            out.append("cundall_strack: neither kn nor young is given")
         if "restitution" in law:
             out.append("cundall_strack.restitution (viscous damping): not translated")
     rolling = float(newton.get("rolling", 1))
@@ -98,9 +103,7 @@ def untranslatable(by_type, P, groups, bench):
             if others:
                 out.append("body_force.group = %s: YADE's gravity would also act on %d free particles outside it" % (g, len(others)))
     if wallc is not None:
-        if text(wallc.get("normal_control", "servo")) != "force" and not bench:
-            out.append("wall_controller.normal_control = servo: only a free wall under a force (normal_control: force) is translated")
-        if float(wallc.get("wall_damping", 0)) != float(newton.get("damping", 0)):
+        if text(wallc.get("normal_control", "servo")) == "force" and float(wallc.get("wall_damping", 0)) != float(newton.get("damping", 0)):
             out.append("wall_controller.wall_damping = %g: YADE damps the wall clump with newton.damping (%g)"
                        % (float(wallc["wall_damping"]), float(newton.get("damping", 0))))
         prog = wallc.get("program", [])
@@ -112,10 +115,12 @@ def untranslatable(by_type, P, groups, bench):
 problems = untranslatable(by_type, P, groups, bench is not None)
 if problems:
     sys.exit("yade_scene.py: %s cannot be run identically in YADE:\n  " % export + "\n  ".join(problems))
-if by_type.get("wall_controller") and text(by_type["wall_controller"].get("normal_control", "servo")) != "force":
+if bench and by_type.get("wall_controller") and text(by_type["wall_controller"].get("normal_control", "servo")) != "force":
     print("yade_scene.py: note: --bench runs the servo-controlled wall at a fixed height (timing only)")
 law = by_type["cundall_strack"]
-kn = float(law["kn"])
+# Constant kn: young = kn/r per body; gouge's young: YADE's own E per body.
+kn = float(law["kn"]) if "kn" in law else None
+young_all = float(law["young"]) if "young" in law else None
 ks_ratio = float(law["ks_ratio"])
 mu = float(law["friction"])
 newton = by_type["newton"]
@@ -145,8 +150,10 @@ if period_x > 0:
 ids = []
 for i in range(n):
     r = float(P["radius"][i])
-    # One material per body: ka = E r = kn for every pair.
-    young = kn / r
+    # One material per body: ka = E r = kn for every pair (constant kn), or
+    # the scene's E, whose pair stiffness 2 Ea ra Eb rb/(Ea ra + Eb rb) is
+    # gouge's 2 E r1 r2/(r1 + r2).
+    young = kn / r if kn is not None else young_all
     if perturb:
         young = float(np.nextafter(young, np.inf))
     mat = O.materials.append(FrictMat(young=young, poisson=ks_ratio, frictionAngle=math.atan(mu), density=1000))
@@ -205,12 +212,43 @@ if wallc is not None:
         load = sigma * period_x * thickness_t
         force_engine = [ForceEngine(ids=[top], force=Vector3(0, -direction * load, 0))]
     else:
-        O.bodies[top].state.blockedDOFs = "xyzXYZ"  # servo: not reproduced here; the wall only shears
+        # The servo: both DOFs imposed, the normal velocity set every step by
+        # servo() below (gouge's law); with --bench the wall only shears.
+        O.bodies[top].state.blockedDOFs = "xyzXYZ"
     O.bodies[top].state.vel = Vector3(v_shear, 0, 0)
     # YADE copies a clump's velocity to its members only at the end of a
     # step: give the members the wall velocity at t = 0 too.
     for m in wall_members[wall_name]:
         O.bodies[m].state.vel = Vector3(v_shear, 0, 0)
+
+# gouge's servo (wall_controller.cpp, without a dashpot: restitution is
+# refused above), run where gouge runs it, after the law and before the
+# integrator: N = direction * (the y force on the wall's disks), K = the sum
+# of kn over the real contacts joining the wall to the layer, and the wall's
+# normal velocity v = clamp(gain (N - σn L t)/(K dt), ±vmax), -vmax when the
+# wall touches nothing. Only the order of the two sums differs from gouge's.
+servo_engine = []
+if wallc is not None and mode != "force" and bench is None:
+    servo_gain = float(wallc["servo_gain"])
+    servo_vmax = float(wallc["max_normal_velocity"])
+    servo_target = sigma * period_x * thickness_t
+    servo_members = set(wall_members[wall_name])
+
+    def servo():
+        fy = 0.0
+        for m in wall_members[wall_name]:
+            fy += O.forces.f(m)[1]
+        N = direction * fy
+        K = 0.0
+        for m in wall_members[wall_name]:
+            for it in O.bodies[m].intrs():
+                if it.isReal and ((it.id1 in servo_members) != (it.id2 in servo_members)):
+                    K += it.phys.kn
+        v = servo_gain * (N - servo_target) / (K * O.dt) if K > 0 else -servo_vmax
+        v = min(max(v, -servo_vmax), servo_vmax)
+        O.bodies[top].state.vel = Vector3(v_shear, direction * v, 0)
+
+    servo_engine = [PyRunner(command="servo()", iterPeriod=1, initRun=True)]
 
 collider = InsertionSortCollider([Bo1_Sphere_Aabb()])
 if skin is not None:
@@ -219,7 +257,7 @@ O.engines = [
     ForceResetter(),
     collider,
     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
-] + force_engine + [NewtonIntegrator(damping=damping, gravity=(gravity[0], gravity[1], 0))]
+] + force_engine + servo_engine + [NewtonIntegrator(damping=damping, gravity=(gravity[0], gravity[1], 0))]
 O.dt = dt
 
 # ---- measurements, with gouge's definitions ---------------------------------
@@ -244,7 +282,10 @@ if wallc is not None:
     h0 = direction * (mean_y(wall_name) - mean_y(base_name)) - mean_r(wall_name) - mean_r(base_name)
     x0 = float(np.mean([O.bodies[m].state.pos[0] for m in wall_members[wall_name]]))
 
-per = {k: [] for k in ["x", "y", "vx", "vy", "omega"]} if per_step else None
+per = {k: [] for k in ["x", "y", "vx", "vy", "omega", "fx", "fy", "torque"]} if per_step else None
+# Per step, the real contacts: the pair of body ids (the gouge uids), the
+# normal and the shear force magnitudes, flat, with each step's first row.
+per_contacts = {k: [] for k in ["start", "id1", "id2", "fn", "fs"]} if per_step else None
 
 def record(step, time):
     rows["time"].append(time)
@@ -291,7 +332,11 @@ def record(step, time):
         ke += 0.5 * s.mass * s.vel.squaredNorm() + 0.5 * s.inertia[2] * s.angVel[2] ** 2
     rows["kinetic_energy"].append(ke)
 
-def record_state():
+# Which bodies gouge's body_force acts on (its group, or every particle).
+bf_group = text(by_type["body_force"].get("group", "")) if "body_force" in by_type else ""
+gravity_on = {b: (1.0 if bf_group in ("", group_of[i]) else 0.0) for i, b in enumerate(ids)}
+
+def record_state(initial=False):
     for k in per:
         per[k].append([])
     for b in ids:
@@ -301,6 +346,21 @@ def record_state():
         per["vx"][-1].append(s.vel[0])
         per["vy"][-1].append(s.vel[1])
         per["omega"][-1].append(s.angVel[2])
+        # gouge's force column holds the body force too; YADE's gravity is an
+        # acceleration of the integrator, not in O.forces: added here.
+        F, T = O.forces.f(b), O.forces.t(b)
+        g = 0.0 if initial else gravity_on[b]  # no force is computed before the first step
+        per["fx"][-1].append(F[0] + s.mass * gravity[0] * g)
+        per["fy"][-1].append(F[1] + s.mass * gravity[1] * g)
+        per["torque"][-1].append(T[2])
+    per_contacts["start"].append(len(per_contacts["id1"]))
+    for it in O.interactions:
+        if not it.isReal or it.id1 >= n or it.id2 >= n:
+            continue
+        per_contacts["id1"].append(min(it.id1, it.id2))
+        per_contacts["id2"].append(max(it.id1, it.id2))
+        per_contacts["fn"].append(it.phys.normalForce.norm())
+        per_contacts["fs"].append(it.phys.shearForce.norm())
 
 if steps is None:
     # The wall program's strain, as gouge measures it (h0 at the start).
@@ -343,7 +403,7 @@ if per_step:
 O.engines = O.engines + runners
 record(step=0, time=0.0)
 if per_step:
-    record_state()
+    record_state(initial=True)
 t0 = _time.time()
 O.run(steps, True)
 if int(rows["step"][-1]) != O.iter:
@@ -363,4 +423,7 @@ with h5py.File(out, "w") as g:
         st = g.create_group("per_step")
         for k, v in per.items():
             st[k] = np.array(v, dtype=float)
+        sc = st.create_group("contacts")
+        for k, v in per_contacts.items():
+            sc[k] = np.array(v, dtype=np.int64 if k in ("start", "id1", "id2") else float)
 print("yade_scene: %d steps in %.1f s (%d bodies, %d threads) -> %s" % (steps, wall_seconds, len(ids), O.numThreads, out))

@@ -14,4 +14,4 @@ engines:
   - type: newton
     damping: 0
 run: {steps: 2000}
-output: {every: 1, snapshot_every: 1, snapshot_contacts: false}
+output: {every: 1, snapshot_every: 1, snapshot_contacts: true}
