@@ -1,9 +1,13 @@
-// newton's damping_frame: Cundall local damping opposes a particle's
+// newton's damping_frame and rolling restriction. damping_frame: Cundall local damping opposes a particle's
 // velocity (YADE) or, with shear_flow, its velocity relative to the mean
 // shear flow between two wall groups. A particle moving with the flow and
 // pushed against it is damped the opposite way in the two frames, by exactly
 // a (1 ± λ) in the first step.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
 
 #include "gouge/h5.hpp"
 #include "gouge/run_loop.hpp"
@@ -51,3 +55,77 @@ TEST(DampingFrame, AbsoluteAmplifiesADeceleratingForceAndShearFlowDampsIt) {
 }
 
 }  // namespace
+
+// newton's rolling restriction (Morgan's % rolling, Figure 1), step by step
+// against its definition, with the torque the contact law really gave. A
+// disk free to rotate only (x, y blocked) touches a kinematic disk sliding
+// over it, whose shear force spins it up; per step, with a = T/J:
+//   damping: ω' = ω + Δt a (1 - λ sgn(a (ω + Δt a / 2))), λ = 1 - rolling;
+//   scaling: ω' = rolling (ω + Δt a), without rotational damping;
+//   rolling 0: ω' = 0;
+// and a disk outside rolling_group rotates freely, ω' = ω + Δt a.
+namespace {
+struct Spin {
+  std::vector<double> omega, torque;
+  double inertia = 0;
+};
+
+Spin spin_up(const std::vector<std::string>& sets) {
+  test::TempDir dir;
+  std::string scene = dir.write("s.yaml", R"(plugins: [integrator, collider, cundall_strack]
+time: {dt: 1 us}
+particles:
+  - {type: inline, group: gouge, density: 1000 kg/m^3, unit: mm, xyr: [[0, 0, 1]], blocked_dofs: xy}
+  - {type: inline, group: top_wall, density: 1000 kg/m^3, unit: mm, xyr: [[0, 1.99, 1]], velocity: [0.1 m/s, 0 m/s], blocked_dofs: xyZ}
+engines:
+  - type: force_resetter
+  - type: verlet_collider
+  - {type: cundall_strack, kn: 1e5 N/m, friction: 0.5}
+  - {type: newton, rolling_group: gouge}
+run: {steps: 40}
+output: {every: 1, snapshot_every: 1, snapshot_contacts: false}
+)");
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = dir.file("o.h5");
+  lo.overrides = sets;
+  Simulation sim(scene, lo, pm);
+  RunOutcome r = run_simulation(sim, {});
+  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  Spin s;
+  h5::Id f = h5::open_file(dir.file("o.h5"), false);
+  for (int k = 0; k <= 40; ++k) {
+    h5::Id g = h5::open_group(h5::open_group(h5::open_group(f, "snapshots"), std::to_string(k)), "particles");
+    s.omega.push_back(h5::read_array<double>(g, "omega")[0]);
+    s.torque.push_back(h5::read_array<double>(g, "torque")[0]);
+    s.inertia = h5::read_array<double>(g, "inertia")[0];
+  }
+  return s;
+}
+
+double sgn(double x) { return (x > 0) - (x < 0); }
+}  // namespace
+
+TEST(Rolling, EachMethodUpdatesTheSpinByItsDefinition) {
+  const double dt = 1e-6;
+  const Spin d = spin_up({"engines.newton.rolling=0.4"});  // rolling_method damping
+  const Spin c = spin_up({"engines.newton.rolling=0.4", "engines.newton.rolling_method=scaling"});
+  const Spin z = spin_up({"engines.newton.rolling=0"});
+  const Spin o = spin_up({"engines.newton.rolling=0.4", "engines.newton.rolling_group=top_wall"});
+  ASSERT_NE(d.torque[40], 0.0);  // the contact does spin it up
+  for (int k = 1; k <= 40; ++k) {
+    const double ad = d.torque[k] / d.inertia;
+    const double lambda = 1.0 - 0.4;
+    EXPECT_NEAR(d.omega[k], d.omega[k - 1] + dt * ad * (1 - lambda * sgn(ad * (d.omega[k - 1] + 0.5 * dt * ad))),
+                1e-12 * std::fabs(d.omega[40])) << "damping, step " << k;
+    const double ac = c.torque[k] / c.inertia;
+    EXPECT_NEAR(c.omega[k], 0.4 * (c.omega[k - 1] + dt * ac), 1e-12 * std::fabs(c.omega[40])) << "scaling, step " << k;
+    EXPECT_EQ(z.omega[k], 0.0) << "rolling 0, step " << k;
+    const double ao = o.torque[k] / o.inertia;
+    EXPECT_NEAR(o.omega[k], o.omega[k - 1] + dt * ao, 1e-12 * std::fabs(o.omega[40])) << "outside the group, step " << k;
+  }
+  // The three restrictions give three different spins.
+  EXPECT_GT(std::fabs(o.omega[40]), std::fabs(d.omega[40]));
+  EXPECT_GT(std::fabs(d.omega[40]), 0.0);
+  EXPECT_GT(std::fabs(c.omega[40]), 0.0);
+}
