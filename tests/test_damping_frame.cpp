@@ -17,6 +17,18 @@
 namespace {
 using namespace gouge;
 
+// Runs the scene with the --set overrides to its end; its output, open.
+h5::Id run_to_end(test::TempDir& dir, const std::string& scene, const std::vector<std::string>& sets) {
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = dir.file("o.h5");
+  lo.overrides = sets;
+  Simulation sim(scene, lo, pm);
+  RunOutcome r = run_simulation(sim, {});
+  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  return h5::open_file(dir.file("o.h5"), false);
+}
+
 // Walls are single blocked disks: the base at y = 0 at rest, the moving wall
 // at y = 10 mm at 1 m/s. The free disk at y = 5 mm moves with the flow,
 // 0.5 m/s, and a force pulls it back (a = -F/m). No contacts.
@@ -35,14 +47,7 @@ engines:
 run: {steps: 1}
 output: {every: 1, measure: [{type: probe, particle: 2}]}
 )");
-  PluginManager pm;
-  LoadOptions lo;
-  lo.output = dir.file("o.h5");
-  lo.overrides = {"engines.newton.damping_frame=" + frame};
-  Simulation sim(scene, lo, pm);
-  RunOutcome r = run_simulation(sim, {});
-  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
-  h5::Id f = h5::open_file(dir.file("o.h5"), false);
+  h5::Id f = run_to_end(dir, scene, {"engines.newton.damping_frame=" + frame});
   return h5::read_array<double>(h5::open_group(f, "series"), "p2_vx").back();
 }
 
@@ -85,15 +90,8 @@ engines:
 run: {steps: 40}
 output: {every: 1, snapshot_every: 1, snapshot_contacts: false}
 )");
-  PluginManager pm;
-  LoadOptions lo;
-  lo.output = dir.file("o.h5");
-  lo.overrides = sets;
-  Simulation sim(scene, lo, pm);
-  RunOutcome r = run_simulation(sim, {});
-  EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
   Spin s;
-  h5::Id f = h5::open_file(dir.file("o.h5"), false);
+  h5::Id f = run_to_end(dir, scene, sets);
   for (int k = 0; k <= 40; ++k) {
     h5::Id g = h5::open_group(h5::open_group(h5::open_group(f, "snapshots"), std::to_string(k)), "particles");
     s.omega.push_back(h5::read_array<double>(g, "omega")[0]);
