@@ -83,7 +83,7 @@ TEST(Runner, CheckPrintsTheResolvedEngineListAndDerivedNumbers) {
 // The contract check (gouge check --contracts): an engine that changes the
 // velocities without declaring it is named with the resource and the column;
 // the same engine without the undeclared write passes.
-TEST(Runner, ContractCheckCatchesAnUndeclaredWrite) {
+TEST(Runner, ContractCheckCatchesAnUndeclaredWriteAndRead) {
   test::TempDir dir;
   const std::string scene = dir.write("c.yaml", R"(plugins: [integrator, body_force, good_test]
 time: {dt: 1 ms}
@@ -101,7 +101,7 @@ run: {steps: 100}
   ::setenv("GOUGE_PLUGIN_PATH", GOUGE_TEST_BAD_PLUGIN_DIR, 1);
   std::string out;
   EXPECT_EQ(test::run_gouge({"check", scene, "--contracts", "5"}, out, dir.file("l1")), 1) << out;
-  EXPECT_NE(out.find("contracts: 5 steps checked, 1 undeclared write"), std::string::npos) << out;
+  EXPECT_NE(out.find("contracts: 5 steps checked, 1 undeclared write, 0 undeclared reads"), std::string::npos) << out;
   EXPECT_NE(out.find("engine 'call_counter' changed column vx of particles (resource particle.velocity)"),
             std::string::npos)
       << out;
@@ -109,7 +109,17 @@ run: {steps: 100}
                             out, dir.file("l2")),
             0)
       << out;
-  EXPECT_NE(out.find("0 undeclared writes"), std::string::npos) << out;
+  EXPECT_NE(out.find("0 undeclared writes, 0 undeclared reads"), std::string::npos) << out;
+  // A read of particle.position it does not declare: found by nudging x.
+  EXPECT_EQ(test::run_gouge({"check", scene, "--contracts", "5", "--set", "engines.call_counter.undeclared_write=false",
+                             "--set", "engines.call_counter.undeclared_read=true"},
+                            out, dir.file("l4")),
+            1)
+      << out;
+  EXPECT_NE(out.find("0 undeclared writes, 1 undeclared read"), std::string::npos) << out;
+  EXPECT_NE(out.find("engine 'call_counter' reads particle.position (nudging it changed column vx of particles)"),
+            std::string::npos)
+      << out;
   EXPECT_EQ(test::run_gouge({"run", scene, "--contracts", "5"}, out, dir.file("l3")), 2) << out;
   ::unsetenv("GOUGE_PLUGIN_PATH");
 }

@@ -1,4 +1,5 @@
 // The subcommands of `gouge`.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -98,11 +99,18 @@ int cmd_check(const Args& a) {
   if (a.contracts <= 0) return kOk;
   const std::int64_t step0 = sim.scene.step;
   const auto bad = check_contracts(sim, a.contracts);
-  std::cout << "contracts: " << sim.scene.step - step0 << " steps checked, " << bad.size() << " undeclared write"
-            << (bad.size() == 1 ? "" : "s") << "\n";
-  for (const auto& v : bad)
-    std::cout << "  step " << v.step << ": engine '" << v.engine << "' changed " << v.what << " (resource " << v.resource
-              << ") without declaring a write of " << v.resource << " in its contract\n";
+  const auto n_reads = static_cast<std::size_t>(std::count_if(bad.begin(), bad.end(), [](const auto& v) { return v.read; }));
+  const std::size_t n_writes = bad.size() - n_reads;
+  std::cout << "contracts: " << sim.scene.step - step0 << " steps checked, " << n_writes << " undeclared write"
+            << (n_writes == 1 ? "" : "s") << ", " << n_reads << " undeclared read" << (n_reads == 1 ? "" : "s") << "\n";
+  for (const auto& v : bad) {
+    if (v.read)
+      std::cout << "  step " << v.step << ": engine '" << v.engine << "' reads " << v.resource << " (nudging it changed "
+                << v.what << ") without declaring it in its contract\n";
+    else
+      std::cout << "  step " << v.step << ": engine '" << v.engine << "' changed " << v.what << " (resource "
+                << v.resource << ") without declaring a write of " << v.resource << " in its contract\n";
+  }
   return bad.empty() ? kOk : kFailed;
 }
 

@@ -1,13 +1,17 @@
 #include "gouge/contract_check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <map>
 #include <optional>
 #include <set>
 #include <utility>
 #include <variant>
 
+#include "gouge/checkpoint.hpp"
 #include "gouge/engine.hpp"
 
 namespace gouge {
@@ -117,9 +121,114 @@ std::string column_name(const std::string& what) {
   return what.substr(a + 1, b - a - 1);
 }
 
+// ---- undeclared reads ----------------------------------------------------
+// A read changes nothing a hash can see, so it is found by its effect: the
+// engine runs again from the same state (the scene copied, the engine's own
+// state through save_state/load_state) with one resource it does not
+// declare nudged, and whatever it produces is compared with its real step.
+// Columns that are structure rather than state (the pairs' ids and images,
+// uid, group, dofs) are never nudged.
+
+bool structural(const Table& t, const std::string& c) {
+  if (t.name() == "particles") return c == "uid" || c == "group" || c == "dofs";
+  return c == "id1" || c == "id2" || c == "shift_x" || c == "shift_y";
+}
+
+// The resources a nudge can probe: every non-structural column's, and the
+// flat walls'.
+std::set<std::string> probed_resources(const Scene& s) {
+  std::set<std::string> out;
+  for (const Table* t : {&s.particles, &s.contacts})
+    for (std::size_t i = 0; i < t->column_count(); ++i)
+      if (!structural(*t, t->spec(i).name)) out.insert(resource_of(*t, t->spec(i).name));
+  if (!s.flat_walls.empty()) out.insert({"flat_wall.position", "flat_wall.force"});
+  return out;
+}
+
+// Changes every value of resource r: a real by 1e-9 of the column's largest
+// magnitude (1e-12 if it is all zero), a column of 0/1 flags by flipping it;
+// other integer columns are left alone. Returns false if nothing changed.
+bool nudge(Scene& s, const std::string& r) {
+  bool any = false;
+  for (Table* t : {&s.particles, &s.contacts})
+    for (std::size_t i = 0; i < t->column_count(); ++i) {
+      const std::string& name = t->spec(i).name;
+      if (structural(*t, name) || resource_of(*t, name) != r) continue;
+      std::visit(
+          [&](auto& v) {
+            using T = typename std::decay_t<decltype(v)>::value_type;
+            if (v.empty()) return;
+            if constexpr (std::is_floating_point_v<T>) {
+              double scale = 0;
+              for (const T x : v) scale = std::max(scale, std::fabs(static_cast<double>(x)));
+              const T d = static_cast<T>(scale > 0 ? 1e-9 * scale : 1e-12);
+              for (T& x : v) x += d;
+              any = true;
+            } else {
+              for (const T x : v)
+                if (x != 0 && x != 1) return;
+              for (T& x : v) x = static_cast<T>(1 - x);
+              any = true;
+            }
+          },
+          t->storage(i));
+    }
+  for (auto& w : s.flat_walls) {
+    double* v = r == "flat_wall.position" ? w.point : (r == "flat_wall.force" ? w.force : nullptr);
+    if (!v) continue;
+    v[0] += 1e-12 + 1e-9 * std::fabs(v[0]);
+    v[1] += 1e-12 + 1e-9 * std::fabs(v[1]);
+    any = true;
+  }
+  return any;
+}
+
+// The state's hashes, and the published quantities' values (an engine's
+// results may be a quantity only).
+Hashes hash_results(const Scene& s) {
+  Hashes h = hash_state(s);
+  std::vector<double> q;
+  for (const auto& x : s.quantities) q.push_back(x.value);
+  h[{"quantities", "the published quantities"}] = hash_column(Table::Storage{q}, {});
+  return h;
+}
+
+// The resources whose nudge changes what engine e produces from state s0
+// (e's own state st0), against `real` (its results unnudged), other than the
+// nudged resource's own columns. The scene is left as e left it after the
+// last probe.
+std::vector<std::pair<std::string, std::string>> undeclared_reads(Scene& s, const Scene& s0, Engine& e,
+                                                                   const StateStore& st0, const Hashes& real,
+                                                                   const std::set<std::string>& declared) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& r : probed_resources(s0)) {
+    if (declared.count(r)) continue;
+    s = s0;
+    e.load_state(st0);
+    if (!nudge(s, r)) continue;
+    std::string changed;
+    try {
+      e.step(s);
+      const Hashes h = hash_results(s);
+      for (const auto& [key, value] : real) {
+        if (key.first == r) continue;
+        const auto it = h.find(key);
+        if (it == h.end() || it->second != value) {
+          changed = key.second;
+          break;
+        }
+      }
+    } catch (const std::exception& ex) {
+      changed = std::string("whether it throws (") + ex.what() + ")";
+    }
+    if (!changed.empty()) out.emplace_back(r, changed);
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t steps) {
+std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t steps, bool reads) {
   std::vector<ContractViolation> out;
   std::set<std::pair<std::string, std::string>> reported;  // (engine, resource)
   Scene& s = sim.scene;
@@ -140,9 +249,27 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
       const Hashes before = std::move(current);
       std::optional<Table> contacts_before;
       if (opens) contacts_before = s.contacts;
+      // The real step from a saved state, then the probes for undeclared
+      // reads from the same state, then the real step's state again.
+      const Scene s0 = s;
+      StateStore st0;
+      e.engine->save_state(st0);
       e.engine->step(s);
       current = hash_state(s);
       const Hashes& after = current;
+      if (reads) {
+        std::set<std::string> declared;
+        for (const auto& u : e.engine->contract()) declared.insert(u.resource);
+        const Hashes real = hash_results(s);
+        const Scene s1 = s;
+        StateStore st1;
+        e.engine->save_state(st1);
+        for (const auto& [resource, what] : undeclared_reads(s, s0, *e.engine, st0, real, declared))
+          if (reported.insert({e.label + " reads", resource}).second)
+            out.push_back({s0.step, e.label, resource, what, true});
+        s = s1;
+        e.engine->load_state(st1);
+      }
       for (const auto& [key, h] : after) {
         const auto it = before.find(key);
         if (it != before.end() && it->second == h) continue;
@@ -154,7 +281,7 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
             only_opened_rows_changed(*contacts_before, s.contacts, column_name(key.second)))
           continue;
         if (!reported.insert({e.label, resource}).second) continue;
-        out.push_back({s.step, e.label, resource, key.second});
+        out.push_back({s.step, e.label, resource, key.second, false});
       }
     }
     s.time += s.dt;
