@@ -28,6 +28,7 @@ add_library(gouge_core SHARED
   src/run_loop.cpp
   src/memory.cpp
   src/reduce.cpp
+  src/vtk.cpp
 )
 add_dependencies(gouge_core gouge_git_commit)
 target_include_directories(gouge_core PUBLIC
@@ -42,7 +43,8 @@ target_compile_options(gouge_core PRIVATE ${GOUGE_WARNINGS})
 set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                                             EXPORT_NAME gouge_core)
 
-add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp runner/describe_json.cpp runner/check_json.cpp)
+add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp runner/describe_json.cpp runner/check_json.cpp
+                     runner/export_vtk.cpp)
 target_link_libraries(gouge PRIVATE gouge_core)
 target_sources(gouge PRIVATE runner/sweep.cpp)
 target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})

@@ -42,6 +42,10 @@ add_test(NAME out_of_tree_plugin
 # Every in-tree scene's engines write only what their contracts declare (P10).
 add_test(NAME contract_check_scenes
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/contract_check_scenes.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
+# ParaView output (P9): the vtk_snapshots writer and `gouge export-vtk` give
+# the same files, which VTK reads back as the HDF5 snapshots say.
+add_test(NAME vtk_output
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/vtk_output_test.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
 # docs/plugins.md's generated parts (parameter tables, contracts, which scene
 # uses what) match the code (scripts/gen_docs.py --check).
 add_test(NAME docs_generated

@@ -26,6 +26,7 @@ struct Args {
   bool quiet = false;
   bool no_clobber = false;
   long long contracts = 0;  // check: steps to run with the contract check (0: none)
+  long long every = 0;      // export-vtk: every K-th snapshot (0: all)
 };
 
 // Exit codes.
@@ -38,6 +39,7 @@ int cmd_check(const Args& a);
 int cmd_plugins(const Args& a);
 int cmd_describe(const Args& a);
 int cmd_describe_json(const Args& a);  // describe_json.cpp
+int cmd_export_vtk(const Args& a);     // export_vtk.cpp
 
 // The engine of component c as `gouge describe` shows its contract (from its
 // example, or its defaults with placeholders); `how` says which.

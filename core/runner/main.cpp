@@ -23,6 +23,8 @@ const char* kUsage =
     "                                    checked against its contract; no output written)\n"
     "  gouge check SCENE.yaml --json     (the loaded scene: engines, contracts, series, derived numbers)\n"
     "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
+    "  gouge export-vtk OUT.h5 [-o DIR] [--every K]   (the run's snapshots as ParaView files: DIR/particles.pvd,\n"
+    "                                    contacts.pvd; default DIR: OUT_vtk)\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
     "  gouge describe [NAME] --json   (every component's parameters and contract, or NAME's)\n"
@@ -89,6 +91,12 @@ int main(int argc, char** argv) {
       long long n = std::strtoll(v.c_str(), &end, 10);
       if (*end || n < 1 || n > 100000000) usage_error("--contracts needs a number of steps from 1 to 1e8, got '" + v + "'");
       a.contracts = n;
+    } else if (s == "--every") {
+      std::string v = value("--every");
+      char* end = nullptr;
+      long long n = std::strtoll(v.c_str(), &end, 10);
+      if (*end || n < 1) usage_error("--every needs a whole number of snapshots >= 1, got '" + v + "'");
+      a.every = n;
     } else if (s == "--json") a.json = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "--no-clobber") a.no_clobber = true;
@@ -104,6 +112,10 @@ int main(int argc, char** argv) {
       return a.command == "run" ? cmd_run(a) : cmd_check(a);
     }
     if (a.command == "plugins") return cmd_plugins(a);
+    if (a.command == "export-vtk") {
+      if (a.positional.size() != 1) usage_error("'export-vtk' takes exactly one output file");
+      return cmd_export_vtk(a);
+    }
     if (a.command == "describe") {
       if (a.positional.size() > 1 || (a.positional.empty() && !a.json))
         usage_error("'describe' takes one name (or, with --json, none: everything)");

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# ParaView output (issue P9): a sheared periodic assembly run with the
+# vtk_snapshots writer, the same run's HDF5 converted by `gouge export-vtk`
+# (the two must be byte-identical), and both read back with VTK's own
+# reader (Debian's python3-vtk9) and checked against the HDF5 snapshots by
+# tests/vtk_check.py.
+set -euo pipefail
+src=$1 gouge=$2
+/usr/bin/python3 -c "import vtk" 2>/dev/null || { echo "python3-vtk9 is not installed (bash scripts/setup.sh installs it)"; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$src"
+"$gouge" run validation/yade/parity/sheared_small.yaml --quiet -o "$work/run.h5" --set run.steps=3000 \
+  --set output.snapshot_every=500 --set output.snapshot_contacts=true \
+  --set 'plugins=[integrator, collider, cundall_strack, walls, packing, vtk_writer]' \
+  --set 'output.writers=[{type: vtk_snapshots}]'
+"$gouge" export-vtk "$work/run.h5" -o "$work/converted" --quiet
+n=0
+for f in "$work"/run_vtk/*.vtp "$work"/run_vtk/*.pvd; do
+  cmp -s "$f" "$work/converted/$(basename "$f")" || { echo "export-vtk differs from the writer: $(basename "$f")"; exit 1; }
+  n=$((n + 1))
+done
+[ "$n" -eq 16 ] || { echo "expected 16 files (7 snapshots of particles and contacts, 2 collections), got $n"; exit 1; }
+/usr/bin/python3 tests/vtk_check.py "$work/run.h5" "$work/run_vtk"
+# --every 3: snapshots 0, 3, 6 (and the last).
+"$gouge" export-vtk "$work/run.h5" -o "$work/every3" --every 3 --quiet
+[ "$(grep -c DataSet "$work/every3/particles.pvd")" -eq 3 ] || { cat "$work/every3/particles.pvd"; exit 1; }
+echo "vtk output ok"
