@@ -44,14 +44,18 @@ set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
                                             EXPORT_NAME gouge_core)
 
 add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp runner/describe_json.cpp runner/check_json.cpp
-                     runner/export_vtk.cpp)
+                     runner/export_vtk.cpp runner/plot.cpp)
 target_link_libraries(gouge PRIVATE gouge_core)
 target_sources(gouge PRIVATE runner/sweep.cpp)
 target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})
+target_compile_definitions(gouge PRIVATE GOUGE_SOURCE_PYTHON_DIR="${CMAKE_SOURCE_DIR}/python")
 
 install(TARGETS gouge_core EXPORT gougeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The Python package (python/gouge), for `gouge plot` and PYTHONPATH users.
+install(DIRECTORY "${CMAKE_SOURCE_DIR}/python/gouge" DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge/python
+        PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY include/gouge DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/gouge/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gouge)

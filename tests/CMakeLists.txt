@@ -46,6 +46,11 @@ add_test(NAME contract_check_scenes
 # the same files, which VTK reads back as the HDF5 snapshots say.
 add_test(NAME vtk_output
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/vtk_output_test.sh" "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
+# The Python package (P9) on a real run, and `gouge plot` through the runner.
+add_test(NAME python_package
+         COMMAND /usr/bin/python3 -m unittest discover -s "${CMAKE_SOURCE_DIR}/python/tests" -v)
+set_tests_properties(python_package PROPERTIES
+                     ENVIRONMENT "GOUGE_BIN=$<TARGET_FILE:gouge>;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 # docs/plugins.md's generated parts (parameter tables, contracts, which scene
 # uses what) match the code (scripts/gen_docs.py --check).
 add_test(NAME docs_generated

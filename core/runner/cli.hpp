@@ -40,6 +40,7 @@ int cmd_plugins(const Args& a);
 int cmd_describe(const Args& a);
 int cmd_describe_json(const Args& a);  // describe_json.cpp
 int cmd_export_vtk(const Args& a);     // export_vtk.cpp
+int cmd_plot(int argc, char** argv);   // plot.cpp: the arguments after `plot`
 
 // The engine of component c as `gouge describe` shows its contract (from its
 // example, or its defaults with placeholders); `how` says which.

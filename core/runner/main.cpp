@@ -25,6 +25,8 @@ const char* kUsage =
     "  gouge sweep SWEEP.yaml [-j N] [--mpi] [--slurm [FILE]] [--case K] [--list] [--dry-run]   (docs/sweeps.md)\n"
     "  gouge export-vtk OUT.h5 [-o DIR] [--every K]   (the run's snapshots as ParaView files: DIR/particles.pvd,\n"
     "                                    contacts.pvd; default DIR: OUT_vtk)\n"
+    "  gouge plot OUT.h5 [MORE.h5 ...] [SERIES ...] [--against shear_strain|time|step] [-o FILE.png]\n"
+    "  gouge plot --particles OUT.h5 [--snapshot K] [--color vx|theta|group] [-o FILE.png]\n"
     "  gouge plugins [--json]\n"
     "  gouge describe NAME       (an engine, measurement, writer, generator, plugin, or 'scene')\n"
     "  gouge describe [NAME] --json   (every component's parameters and contract, or NAME's)\n"
@@ -59,6 +61,15 @@ int main(int argc, char** argv) {
   a.command = argv[1];
   // `sweep` parses its own options (there -j is the number of cases at once).
   if (a.command == "sweep") return cmd_sweep(argc - 2, argv + 2);
+  // `plot` is the Python package's command: its options are its own.
+  if (a.command == "plot") {
+    try {
+      return cmd_plot(argc - 2, argv + 2);
+    } catch (const gouge::Error& e) {
+      std::fprintf(stderr, "gouge: error: %s\n", e.what());
+      return kFailed;
+    }
+  }
   if (a.command == "--help" || a.command == "-h" || a.command == "help") {
     std::fputs(kUsage, stdout);
     return kOk;
