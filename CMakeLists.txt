@@ -84,3 +84,24 @@ write_basic_package_version_file("${GOUGE_PACKAGE_STAGING}/gougeConfigVersion.cm
 install(FILES "${GOUGE_PACKAGE_STAGING}/gougeConfig.cmake" "${GOUGE_PACKAGE_STAGING}/gougeConfigVersion.cmake"
               cmake/GougePlugin.cmake
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/gouge")
+
+# ---- a Debian package (cpack -G DEB in the build tree; tests/deb_package.sh) ----
+# The runner, the core library, the plugins, the headers, the CMake package,
+# the Python package (share/gouge/python), the scenes (share/gouge/scenes)
+# and the docs (share/doc/gouge), under /usr.
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge/scenes)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME gouge)
+set(CPACK_PACKAGE_VENDOR "gouge")
+set(CPACK_PACKAGE_CONTACT "gouge developers <gouge@invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "2D discrete element framework for sheared granular fault gouge")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries' packages from dpkg-shlibdeps; the Python side by name.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-h5py, python3-numpy, python3-matplotlib")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "paraview, yade, libeigen3-dev, libhdf5-dev, cmake")
+include(CPack)

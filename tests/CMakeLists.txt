@@ -51,6 +51,9 @@ add_test(NAME python_package
          COMMAND /usr/bin/python3 -m unittest discover -s "${CMAKE_SOURCE_DIR}/python/tests" -v)
 set_tests_properties(python_package PROPERTIES
                      ENVIRONMENT "GOUGE_BIN=$<TARGET_FILE:gouge>;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+# The Debian package (P9): built by cpack, unpacked, run from its files alone.
+add_test(NAME deb_package
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/deb_package.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
 # docs/plugins.md's generated parts (parameter tables, contracts, which scene
 # uses what) match the code (scripts/gen_docs.py --check).
 add_test(NAME docs_generated
