@@ -3,6 +3,8 @@
 // readers (h5dump, h5py) of the output.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <filesystem>
 
 #include <csignal>
@@ -263,3 +265,30 @@ TEST(Runner, OutputIsReadableByH5dumpAndH5py) {
 }
 
 }  // namespace
+
+// --json-progress: one JSON object per progress line on stderr, the last one
+// final at fraction 1, even with --quiet (scripts read it).
+TEST(Runner, JsonProgressLinesEndWithTheFinalOne) {
+  test::TempDir dir;
+  const std::string scene = dir.write("f.yaml", R"(plugins: [integrator, body_force]
+time: {dt: 1 ms}
+particles:
+  - {type: inline, density: 1000 kg/m^3, xyr: [[0, 0, 0.01]]}
+engines:
+  - type: force_resetter
+  - {type: body_force, acceleration: [0 m/s^2, -9.81 m/s^2]}
+  - type: newton
+run: {steps: 500}
+)");
+  std::string out;
+  ASSERT_EQ(test::run_gouge({"run", scene, "-o", dir.file("o.h5"), "--quiet", "--json-progress"}, out, dir.file("log")), 0)
+      << out;
+  std::vector<std::string> lines;
+  std::istringstream in(out);
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("{\"progress\": ", 0) == 0) lines.push_back(l);
+  ASSERT_GE(lines.size(), 2u) << out;
+  EXPECT_NE(lines.back().find("\"step\": 500,"), std::string::npos) << lines.back();
+  EXPECT_NE(lines.back().find("\"final\": true"), std::string::npos) << lines.back();
+  EXPECT_NE(lines.back().find("\"progress\": 1,"), std::string::npos) << lines.back();
+}

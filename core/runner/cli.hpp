@@ -24,6 +24,7 @@ struct Args {
   std::vector<std::string> sets;
   bool json = false;
   bool quiet = false;
+  bool json_progress = false;  // run: progress as JSON lines on stderr
   bool no_clobber = false;
   long long contracts = 0;  // check: steps to run with the contract check (0: none)
   long long every = 0;      // export-vtk: every K-th snapshot (0: all)

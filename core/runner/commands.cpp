@@ -124,7 +124,7 @@ int cmd_run(const Args& a) {
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  ProgressDisplay progress(a.quiet);
+  ProgressDisplay progress(a.quiet, a.json_progress);
   RunLoopOptions opt;
   opt.resume = a.resume;
   opt.from = a.from;

@@ -19,6 +19,7 @@ namespace {
 const char* kUsage =
     "usage:\n"
     "  gouge run SCENE.yaml [-o OUT.h5] [--threads N] [--set key.path=value ...] [--resume CHECKPOINT | --from CHECKPOINT] [--no-clobber] [--quiet]\n"
+    "            [--json-progress]   (progress as one JSON object per line on stderr, for scripts)\n"
     "  gouge check SCENE.yaml [--set key.path=value ...] [--contracts STEPS]   (STEPS steps, each engine's writes\n"
     "                                    checked against its contract; no output written)\n"
     "  gouge check SCENE.yaml --json     (the loaded scene: engines, contracts, series, derived numbers)\n"
@@ -109,6 +110,7 @@ int main(int argc, char** argv) {
       if (*end || n < 1) usage_error("--every needs a whole number of snapshots >= 1, got '" + v + "'");
       a.every = n;
     } else if (s == "--json") a.json = true;
+    else if (s == "--json-progress") a.json_progress = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s == "--no-clobber") a.no_clobber = true;
     else if (s.size() > 1 && s[0] == '-') usage_error("unknown option '" + s + "'");

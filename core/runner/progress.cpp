@@ -8,7 +8,7 @@
 
 namespace gouge::cli {
 
-ProgressDisplay::ProgressDisplay(bool quiet) : tty_(isatty(STDERR_FILENO) == 1), quiet_(quiet) {}
+ProgressDisplay::ProgressDisplay(bool quiet, bool json) : tty_(isatty(STDERR_FILENO) == 1), quiet_(quiet), json_(json) {}
 
 std::string format_duration(double s) {
   if (s < 0 || !std::isfinite(s)) return "?";
@@ -21,6 +21,23 @@ std::string format_duration(double s) {
 }
 
 void ProgressDisplay::operator()(const Progress& p) {
+  if (json_) {
+    // Numbers only (a non-finite ETA is null): one object per line on stderr.
+    auto num = [](double v) {
+      char b[32];
+      if (!std::isfinite(v)) return std::string("null");
+      std::snprintf(b, sizeof b, "%.17g", v);
+      return std::string(b);
+    };
+    std::fprintf(stderr,
+                 "{\"progress\": %s, \"step\": %lld, \"time\": %s, \"wall_seconds\": %s, \"eta_seconds\": %s, "
+                 "\"final\": %s%s}\n",
+                 num(p.fraction).c_str(), static_cast<long long>(p.step), num(p.time).c_str(),
+                 num(p.wall_seconds).c_str(), num(p.eta_seconds).c_str(), p.final ? "true" : "false",
+                 p.live_name.empty() ? "" : (", \"" + p.live_name + "\": " + num(p.live_value)).c_str());
+    std::fflush(stderr);
+    return;
+  }
   if (quiet_) return;
   std::string live = p.live_name.empty() ? "" : "  " + p.live_name + " " + std::to_string(p.live_value);
   if (!p.live_name.empty()) {

@@ -1,4 +1,5 @@
-// Progress display: a live bar on a terminal, a periodic plain line otherwise.
+// Progress display: a live bar on a terminal, a periodic plain line
+// otherwise, or (--json-progress, for scripts) one JSON object per line.
 #pragma once
 
 #include "gouge/run_loop.hpp"
@@ -7,13 +8,14 @@ namespace gouge::cli {
 
 class ProgressDisplay {
  public:
-  explicit ProgressDisplay(bool quiet);
+  explicit ProgressDisplay(bool quiet, bool json = false);
   void operator()(const Progress& p);
-  double interval() const { return tty_ ? 0.25 : 10.0; }
+  double interval() const { return tty_ && !json_ ? 0.25 : 10.0; }
 
  private:
   bool tty_;
   bool quiet_;
+  bool json_;
 };
 
 std::string format_duration(double seconds);
