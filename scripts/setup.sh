@@ -13,7 +13,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libyaml-cpp-dev
   googletest libgtest-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib
-  python3-vtk9   # reads the ParaView output back in its test (tests/vtk_check.py)
+  python3-vtk9 xvfb   # read and render the ParaView output in its test (tests/vtk_check.py, vtk_render.py)
   yade    # the cross-check code (validation/yade/, and its CI subset)
   lammps openmpi-bin   # the benchmark's second reference code (validation/bench/)
 )
