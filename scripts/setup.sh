@@ -14,6 +14,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib
   python3-vtk9 xvfb   # read and render the ParaView output in its test (tests/vtk_check.py, vtk_render.py)
+  python3-sphinx python3-myst-parser   # the HTML reference (scripts/build_docs.sh)
   yade    # the cross-check code (validation/yade/, and its CI subset)
   lammps openmpi-bin   # the benchmark's second reference code (validation/bench/)
 )

@@ -51,6 +51,8 @@ add_test(NAME python_package
          COMMAND /usr/bin/python3 -m unittest discover -s "${CMAKE_SOURCE_DIR}/python/tests" -v)
 set_tests_properties(python_package PROPERTIES
                      ENVIRONMENT "GOUGE_BIN=$<TARGET_FILE:gouge>;PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+# The HTML reference builds without a warning (a broken link or heading fails it).
+add_test(NAME docs_html COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/build_docs.sh" "${CMAKE_BINARY_DIR}/html")
 # Every relative link of the Markdown docs names a file and heading that exist.
 add_test(NAME docs_links COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/scripts/check_links.py")
 # The Debian package (P9): built by cpack, unpacked, run from its files alone.
