@@ -54,8 +54,11 @@ install(TARGETS gouge_core EXPORT gougeTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gouge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The Python package (python/gouge), for `gouge plot` and PYTHONPATH users.
+# The Python package (python/gouge): for `gouge plot` beside the runner, and
+# where Debian's python3 imports from (under /usr: /usr/lib/python3/dist-packages).
 install(DIRECTORY "${CMAKE_SOURCE_DIR}/python/gouge" DESTINATION ${CMAKE_INSTALL_DATADIR}/gouge/python
+        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY "${CMAKE_SOURCE_DIR}/python/gouge" DESTINATION lib/python3/dist-packages
         PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY include/gouge DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/gouge/version.hpp" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gouge)

@@ -3,7 +3,7 @@
 # it is unpacked into an empty directory (dpkg-deb -x, standing in for a
 # clean machine's /usr), and the unpacked files alone run: `gouge plugins`
 # finds the packaged plugins, a packaged scene runs, `gouge plot` uses the
-# packaged Python package, and the out-of-tree example plugin builds against
+# packaged Python package and python3 imports it, and the out-of-tree example plugin builds against
 # the packaged headers and CMake package and runs.
 set -euo pipefail
 src=$1 build=$2
@@ -29,6 +29,13 @@ grep -q "$usr/lib/gouge/plugins" <<< "$listing" || { echo "$listing"; echo "not 
 env -u GOUGE_PLUGIN_PATH "$usr/bin/gouge" run "$usr/share/gouge/scenes/falling_disks.yaml" -o "$work/f.h5" --quiet
 env -u PYTHONPATH "$usr/bin/gouge" plot "$work/f.h5" kinetic_energy --against time -o "$work/f.png" >/dev/null
 test -s "$work/f.png"
+# The three lines of docs/python.md, with the package where the .deb puts it
+# on Debian's python3 path (/usr/lib/python3/dist-packages).
+PYTHONPATH="$usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import gouge
+run = gouge.open('$work/f.h5')
+assert run.status == 'finished' and len(run.series['kinetic_energy']) > 10, run
+assert gouge.__file__.startswith('$usr/lib/python3/dist-packages/'), gouge.__file__"
 cxx=$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build/CMakeCache.txt")
 cmake -S "$src/docs/examples/anchor_spring_plugin" -B "$work/example" -DCMAKE_PREFIX_PATH="$usr" \
   ${cxx:+-DCMAKE_CXX_COMPILER="$cxx"} >/dev/null
