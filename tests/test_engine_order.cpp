@@ -228,3 +228,20 @@ run: {steps: 10}
 }
 
 }  // namespace
+
+// An engine whose writes no other engine reads has no effect: a warning
+// naming it (not an error: a measurement may read what it writes). Core
+// resources always have an effect; a reader removes the warning.
+TEST(EngineOrder, AnEngineWhoseWritesNobodyReadsIsWarnedAbout) {
+  std::vector<EngineSlot> v;
+  v.push_back(slot("reset", kReset, 1));
+  v.push_back(slot("ager", {{"contact.age", Access::Write}}, 2));
+  v.push_back(slot("newton", kIntegrate, 3));
+  const auto w = engines_without_effect(v);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("'ager' has no effect on the simulation: no other engine reads what it writes (contact.age)"),
+            std::string::npos)
+      << w[0];
+  v.push_back(slot("user", {{"contact.age", Access::Read}}, 4));
+  EXPECT_TRUE(engines_without_effect(v).empty());
+}

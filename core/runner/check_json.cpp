@@ -67,6 +67,8 @@ void print_setup_json(std::ostream& out, const Simulation& sim) {
   for (std::size_t i = 0; i < r.items.size(); ++i)
     os << (i ? ", " : "") << "{\"name\": " << q(r.items[i].name) << ", \"value\": " << number(r.items[i].value)
        << ", \"unit\": " << q(r.items[i].unit) << ", \"note\": " << q(r.items[i].note) << "}";
+  os << "], \"warnings\": [";
+  for (std::size_t i = 0; i < sim.warnings.size(); ++i) os << (i ? ", " : "") << q(sim.warnings[i]);
   os << "], \"output\": " << q(sim.output.file) << "}\n";
   out << os.str();
 }

@@ -82,6 +82,7 @@ void print_setup(std::ostream& os, const Simulation& sim) {
   if (sim.run.end_time) os << "time " << format_in(*sim.run.end_time, "s") << " ";
   os << "threads " << sim.run.threads << "\n";
   os << "output     " << sim.output.file << " (checkpoint " << sim.output.checkpoint << ")\n";
+  for (const auto& w : sim.warnings) os << "warning: " << w << "\n";
 }
 
 }  // namespace
@@ -121,6 +122,8 @@ int cmd_run(const Args& a) {
     std::cout << "gouge " << GOUGE_VERSION << " (commit " << gouge::git_commit() << ")\n";
     print_setup(std::cout, sim);
     std::cout.flush();
+  } else {
+    for (const auto& w : sim.warnings) std::fprintf(stderr, "gouge: warning: %s\n", w.c_str());
   }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -153,4 +153,29 @@ void validate_engine_order(const std::vector<EngineSlot>& engines) {
   }
 }
 
+std::vector<std::string> engines_without_effect(const std::vector<EngineSlot>& engines) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < engines.size(); ++i) {
+    if (engines[i].dead) continue;
+    std::vector<std::string> written;
+    bool effect = false;
+    for (const auto& u : engines[i].engine->contract()) {
+      if (!modifies(u.access)) continue;
+      if (res::is_core(u.resource)) effect = true;
+      written.push_back(u.resource);
+      for (std::size_t j = 0; j < engines.size() && !effect; ++j) {
+        if (j == i || engines[j].dead) continue;
+        for (const auto& r : engines[j].engine->contract())
+          if (r.resource == u.resource && reads(r.access)) effect = true;
+      }
+    }
+    if (effect || written.empty()) continue;
+    std::string list;
+    for (std::size_t k = 0; k < written.size(); ++k) list += (k ? ", " : "") + written[k];
+    out.push_back(who(engines[i]) + " has no effect on the simulation: no other engine reads what it writes (" + list +
+                  "); a measurement or writer may, or the engine that would use it is missing");
+  }
+  return out;
+}
+
 }  // namespace gouge

@@ -520,6 +520,7 @@ void Simulation::make_engines(PluginManager& plugins) {
   }
   if (engines.empty()) throw InputError(source.root.loc(), "engines", "the engine list is empty");
   validate_engine_order(engines);
+  warnings = engines_without_effect(engines);
   for (auto& e : engines) located(e.loc, e.label, "engine '" + e.label + "'", [&] { e.engine->setup(scene); });
   if (!run.steps && !run.end_time) {
     bool can_stop = false;

@@ -107,4 +107,13 @@ struct EngineSlot {
 // engine's location naming both engines and how to fix it.
 void validate_engine_order(const std::vector<EngineSlot>& engines);
 
+// Engines without an effect on the scene: every resource an engine writes
+// (writes, adds to, resets) is a plugin resource that no other engine reads
+// (the core resources, positions, velocities and forces, always have an
+// effect). One warning each, naming the engine and what nothing reads; a
+// measurement or writer may still read it, so it is not an error. (An
+// engine that provides a resource for others that no engine reads is
+// refused by validate_engine_order.)
+std::vector<std::string> engines_without_effect(const std::vector<EngineSlot>& engines);
+
 }  // namespace gouge

@@ -71,6 +71,9 @@ class Simulation {
   std::string resolved_yaml;  // the merged scene after --set, as YAML
   Params core;                // the top-level parameters
   std::vector<std::string> plugin_names;
+  // What the scene loads with but probably not as meant (an engine without
+  // effect, engines_without_effect()); `gouge check` and `gouge run` print them.
+  std::vector<std::string> warnings;
   std::vector<GeneratorSlot> generators;
   std::vector<EngineSlot> engines;
   std::vector<MeasurementSlot> measurements;
