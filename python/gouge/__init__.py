@@ -8,8 +8,8 @@
 Pure Python over h5py and numpy (pandas optional: run.frame()). Plots:
 `python3 -m gouge.plot OUT.h5 friction` or `gouge plot ...`.
 """
-from .output import Run, Snapshot, open  # noqa: F401  (gouge.open shadows the builtin inside the package only)
+from .output import Run, Snapshot, datasets, file_attrs, open  # noqa: F401  (gouge.open shadows the builtin inside the package only)
 from .stats import block_mean, mean_se  # noqa: F401
 from .sweep import finished, sweep_index  # noqa: F401
 
-__all__ = ["open", "Run", "Snapshot", "block_mean", "mean_se", "sweep_index", "finished"]
+__all__ = ["open", "Run", "Snapshot", "datasets", "file_attrs", "block_mean", "mean_se", "sweep_index", "finished"]

@@ -127,13 +127,7 @@ class Run:
 
     def datasets(self):
         """Every dataset by its path in the file (for bit-for-bit comparisons)."""
-        out = {}
-        with self._file() as f:
-            def visit(name, obj):
-                if isinstance(obj, h5py.Dataset):
-                    out[name] = obj[()]
-            f.visititems(visit)
-        return out
+        return datasets(self.path)
 
     def __repr__(self):
         return f"gouge.Run({self.path!r}, status={self.status!r})"
@@ -144,3 +138,21 @@ def open(path):  # noqa: A001  (gouge.open, as h5py.File or builtins.open)
     if not builtins.isinstance(path, (str, bytes, os.PathLike)):
         raise TypeError("gouge.open takes a path")
     return Run(path)
+
+
+def datasets(path):
+    """Every dataset of any HDF5 file (an output, a checkpoint) by its path
+    in the file, for bit-for-bit comparisons."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset):
+                out[name] = obj[()]
+        f.visititems(visit)
+    return out
+
+
+def file_attrs(path):
+    """The root attributes of any HDF5 file (an output, a checkpoint)."""
+    with h5py.File(path, "r") as f:
+        return _attrs(f)

@@ -18,12 +18,13 @@ def series(path):
 
 
 def attrs(path):
-    return gouge.open(path).attrs
+    """The root attributes of a file (an output or a checkpoint)."""
+    return gouge.file_attrs(path)
 
 
 def datasets(path):
-    """Every dataset of a file, by its path in the file (for bit-for-bit comparisons)."""
-    return gouge.open(path).datasets()
+    """Every dataset of a file (an output or a checkpoint), by its path in the file."""
+    return gouge.datasets(path)
 
 
 def snapshot(path, index=-1):
