@@ -84,6 +84,15 @@ def find_runs(d):
                 print(f"skipping seed {seed} {case}: " + ", ".join(f"{c} {w}" for c, w in why.items() if w))
                 continue
             runs.setdefault(case, {})[seed] = {c: summary(p) for c, p in paths.items()}
+            # More gouge realizations of the packing, when they are there:
+            # NAME.gouge_<tag>.h5 (run_realizations.sh: unsorted rows; or an
+            # older build): the same scene, another summation order.
+            extra = {}
+            for q in sorted(glob.glob(os.path.join(d, f"seed{seed}_{case}.gouge_*.h5"))):
+                tag = os.path.basename(q)[len(f"seed{seed}_{case}.gouge_"):-3]
+                if not tag.endswith(".ckpt") and complete(q) is None:
+                    extra[tag] = summary(q)
+            runs[case][seed]["realizations"] = extra
     return runs
 
 
@@ -159,6 +168,22 @@ def table(case, seeds, e):
     se_dil = np.hypot(g["dilatancy"][1], y["dilatancy"][1])
     lines.append("- " + verdict(g["mu"][0] - y["mu"][0], se_mu, "µf, ensemble means"))
     lines.append("- " + verdict(e["paired_mu"][0], e["paired_mu"][1], "µf, paired (gouge − YADE per packing)"))
+    controlled = [x for x in seeds if seeds[x].get("realizations")]
+    if controlled:
+        # gouge's realizations of each packing (its run, and the same scene
+        # with another summation order): what runs of one scene that differ
+        # only by round-off differ by, set beside the codes' difference.
+        tags = sorted({t for x in controlled for t in seeds[x]["realizations"]})
+        mus = {x: [seeds[x]["gouge"]["mu"][0]] + [r["mu"][0] for r in seeds[x]["realizations"].values()] for x in controlled}
+        within = [np.var(v, ddof=1) for v in mus.values() if len(v) > 1]
+        spread = float(np.sqrt(np.mean(within))) if within else float("nan")
+        lines.append(f"- gouge realizations ({len(controlled)} packings; the run, and the same scene with "
+                     + ", ".join(tags) + "): µf per packing " + "; ".join(
+                         f"{x}: " + " / ".join(f"{m:.3f}" for m in mus[x]) + f" (YADE {seeds[x]['yade']['mu'][0]:.3f})"
+                         for x in controlled)
+                     + f"; spread within a packing (pooled std) {spread:.3f}")
+        both = [float(np.mean(mus[x])) - seeds[x]["yade"]["mu"][0] for x in controlled]
+        lines.append("- " + verdict(*mean_se(both), "µf, paired, the mean of gouge's realizations − YADE"))
     lines.append("- " + verdict(g["dilatancy"][0] - y["dilatancy"][0], se_dil, "dilatancy, ensemble means", tolerance=False))
     lines.append("- " + verdict(e["paired_dilatancy"][0], e["paired_dilatancy"][1], "dilatancy, paired", tolerance=False))
     return lines
