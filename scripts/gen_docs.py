@@ -14,7 +14,7 @@ A generated part sits between two markers,
     ...
     <!-- end generated -->
 
-(kinds: `params NAME`, `contract NAME`, `inventory`); the prose around them
+(kinds: `params NAME`, `contract NAME`, `series NAME`, `inventory`); the prose around them
 is written by hand. Usage:
 
     /usr/bin/python3 scripts/gen_docs.py [--gouge build/bin/gouge]          # rewrite the doc
@@ -103,21 +103,43 @@ def contract_block(name):
     return f"Contract ({how}): " + "; ".join(parts) + ".\n"
 
 
+_checked = None
+
+
+def checked_scenes():
+    """{scene path: `gouge check --json` of it} for every scene that loads on its own."""
+    global _checked
+    if _checked is None:
+        _checked = {}
+        scenes = sorted(glob.glob(os.path.join(root, "scenes", "**", "*.yaml"), recursive=True))
+        scenes += sorted(glob.glob(os.path.join(root, "docs", "examples", "*", "scene.yaml")))
+        for path in scenes:
+            rel = os.path.relpath(path, root)
+            r = subprocess.run([gouge, "check", rel, "--json"], cwd=root, capture_output=True, text=True)
+            if r.returncode == 0:
+                _checked[rel] = json.loads(r.stdout)
+    return _checked
+
+
+def series_block(name):
+    """The series a measurement produces, as a scene in scenes/ that uses it
+    makes them (their names may depend on its parameters: a prefix, the
+    number of bins)."""
+    for rel, s in checked_scenes().items():
+        for m in s["measurements"]:
+            if m["type"] == name:
+                rows = [f"| `{x['name']}` | {x['unit'] or ''} | {cell(x['doc'])} |" for x in m["series"]]
+                return "\n".join([f"Series (as {rel} makes them):", "", "| series | unit | meaning |", "|---|---|---|"]
+                                 + rows) + "\n"
+    return "Series: no scene in scenes/ uses it; `gouge check` on a scene that does lists them.\n"
+
+
 def inventory_block():
-    scenes = sorted(glob.glob(os.path.join(root, "scenes", "**", "*.yaml"), recursive=True))
-    scenes += sorted(glob.glob(os.path.join(root, "docs", "examples", "*", "scene.yaml")))
     used = {}
     rows = []
-    for path in scenes:
-        rel = os.path.relpath(path, root)
-        text = open(path).read()
-        # Scenes that are only included by others (no particles of their own
-        # to check on their own) and sweep files are skipped by `gouge check`
-        # failing; they are listed through the scenes that include them.
-        r = subprocess.run([gouge, "check", rel, "--json"], cwd=root, capture_output=True, text=True)
-        if r.returncode != 0 or "sweep:" in text.split("\n", 1)[0]:
-            continue
-        s = json.loads(r.stdout)
+    # Scenes that do not load on their own (the examples without their
+    # out-of-tree plugin built) are left out.
+    for rel, s in checked_scenes().items():
         kinds = {"generators": "particles", "engines": "engines", "measurements": "measurements", "writers": "writers"}
         row = {}
         for key in kinds:
@@ -144,6 +166,8 @@ def generate(kind, name):
         return contract_block(name)
     if kind == "inventory":
         return inventory_block()
+    if kind == "series":
+        return series_block(name)
     sys.exit(f"gen_docs: unknown generated part '{kind}'")
 
 

@@ -57,7 +57,9 @@ void print_setup_json(std::ostream& out, const Simulation& sim) {
     const MeasurementSlot& m = sim.measurements[i];
     os << (i ? ", " : "") << "{\"type\": " << q(m.type) << ", \"label\": " << q(m.label) << ", \"plugin\": " << q(m.plugin)
        << ", \"series\": [";
-    for (std::size_t k = 0; k < m.series.size(); ++k) os << (k ? ", " : "") << q(m.series[k].name);
+    for (std::size_t k = 0; k < m.series.size(); ++k)
+      os << (k ? ", " : "") << "{\"name\": " << q(m.series[k].name) << ", \"unit\": " << q(m.series[k].unit)
+         << ", \"doc\": " << q(m.series[k].doc) << "}";
     os << "]}";
   }
   os << "], \"writers\": ";

@@ -12,6 +12,7 @@
 #include "gouge/component.hpp"
 #include "gouge/config.hpp"
 #include "gouge/engine.hpp"
+#include "gouge/measurement.hpp"
 #include "gouge/error.hpp"
 #include "gouge/plugin_loader.hpp"
 #include "gouge/scene.hpp"
@@ -141,11 +142,39 @@ void contract_json(std::ostream& os, const ComponentSpec& c) {
   }
 }
 
+// A measurement's series, from a measurement built as for a contract (its
+// example, or defaults with placeholders) on the scratch scene and set up
+// there; null when it needs a scene (columns, particles) to say.
+void series_json(std::ostream& os, const ComponentSpec& c) {
+  if (c.kind != ComponentKind::Measurement) return;
+  try {
+    Scene scratch;
+    scratch.cell.period[0] = 1.0;
+    for (const auto& d : *c.params)
+      if (d.type == ParamType::String && d.deflt && !d.deflt->empty()) scratch.add_group(*d.deflt);
+    const ConfigNode given = c.example.empty() ? placeholders(*c.params, false)
+                                               : parse_yaml(c.example, "the example of " + c.name);
+    auto obj = c.create(parse_params(given, *c.params, "measurement '" + c.name + "'", {"type", "label"}), scratch);
+    auto* m = dynamic_cast<Measurement*>(obj.get());
+    if (!m) throw Error("not a measurement");
+    m->setup(scratch);
+    const auto series = m->series();
+    os << ", \"series\": [";
+    for (std::size_t i = 0; i < series.size(); ++i)
+      os << (i ? ", " : "") << "{\"name\": " << quoted(series[i].name) << ", \"unit\": " << quoted(series[i].unit)
+         << ", \"doc\": " << quoted(series[i].doc) << "}";
+    os << "]";
+  } catch (const std::exception& ex) {
+    os << ", \"series\": null, \"series_note\": " << quoted(std::string("needs a scene to say: ") + ex.what());
+  }
+}
+
 void component_json(std::ostream& os, const ComponentSpec& c) {
   os << "{\"kind\": " << quoted(to_string(c.kind)) << ", \"name\": " << quoted(c.name) << ", \"plugin\": " << quoted(c.plugin)
      << ", \"summary\": " << quoted(c.summary) << ", \"example\": " << quoted(c.example) << ", \"params\": ";
   params_json(os, *c.params);
   contract_json(os, c);
+  series_json(os, c);
   os << "}";
 }
 
