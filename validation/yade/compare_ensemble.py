@@ -87,12 +87,14 @@ def find_runs(d):
             # More gouge realizations of the packing, when they are there:
             # NAME.gouge_<tag>.h5 (run_realizations.sh: unsorted rows; or an
             # older build): the same scene, another summation order.
-            extra = {}
-            for q in sorted(glob.glob(os.path.join(d, f"seed{seed}_{case}.gouge_*.h5"))):
-                tag = os.path.basename(q)[len(f"seed{seed}_{case}.gouge_"):-3]
-                if not tag.endswith(".ckpt") and complete(q) is None:
-                    extra[tag] = summary(q)
-            runs[case][seed]["realizations"] = extra
+            # And YADE's: NAME.yade_<tag>.h5 (yade_scene.py --perturb: E one ulp higher).
+            for code in CODES:
+                extra = {}
+                for q in sorted(glob.glob(os.path.join(d, f"seed{seed}_{case}.{code}_*.h5"))):
+                    tag = os.path.basename(q)[len(f"seed{seed}_{case}.{code}_"):-3]
+                    if not tag.endswith(".ckpt") and complete(q) is None:
+                        extra[tag] = summary(q)
+                runs[case][seed][code + "_realizations"] = extra
     return runs
 
 
@@ -168,22 +170,24 @@ def table(case, seeds, e):
     se_dil = np.hypot(g["dilatancy"][1], y["dilatancy"][1])
     lines.append("- " + verdict(g["mu"][0] - y["mu"][0], se_mu, "µf, ensemble means"))
     lines.append("- " + verdict(e["paired_mu"][0], e["paired_mu"][1], "µf, paired (gouge − YADE per packing)"))
-    controlled = [x for x in seeds if seeds[x].get("realizations")]
+    controlled = [x for x in seeds if seeds[x].get("gouge_realizations") or seeds[x].get("yade_realizations")]
     if controlled:
-        # gouge's realizations of each packing (its run, and the same scene
-        # with another summation order): what runs of one scene that differ
-        # only by round-off differ by, set beside the codes' difference.
-        tags = sorted({t for x in controlled for t in seeds[x]["realizations"]})
-        mus = {x: [seeds[x]["gouge"]["mu"][0]] + [r["mu"][0] for r in seeds[x]["realizations"].values()] for x in controlled}
-        within = [np.var(v, ddof=1) for v in mus.values() if len(v) > 1]
-        spread = float(np.sqrt(np.mean(within))) if within else float("nan")
-        lines.append(f"- gouge realizations ({len(controlled)} packings; the run, and the same scene with "
-                     + ", ".join(tags) + "): µf per packing " + "; ".join(
-                         f"{x}: " + " / ".join(f"{m:.3f}" for m in mus[x]) + f" (YADE {seeds[x]['yade']['mu'][0]:.3f})"
-                         for x in controlled)
-                     + f"; spread within a packing (pooled std) {spread:.3f}")
-        both = [float(np.mean(mus[x])) - seeds[x]["yade"]["mu"][0] for x in controlled]
-        lines.append("- " + verdict(*mean_se(both), "µf, paired, the mean of gouge's realizations − YADE"))
+        # Each code's realizations of each packing (its run, and the same
+        # scene with another summation order or E one ulp higher): what runs
+        # of one scene that differ only by round-off differ by, set beside
+        # the codes' difference.
+        mus = {c: {x: [seeds[x][c]["mu"][0]] + [r["mu"][0] for r in seeds[x][c + "_realizations"].values()]
+                   for x in controlled} for c in CODES}
+        for c in CODES:
+            tags = sorted({t for x in controlled for t in seeds[x][c + "_realizations"]})
+            within = [np.var(v, ddof=1) for v in mus[c].values() if len(v) > 1]
+            spread = float(np.sqrt(np.mean(within))) if within else float("nan")
+            lines.append(f"- {LABEL[c]} realizations ({len(controlled)} packings; the run"
+                         + (", and the same scene with " + ", ".join(tags) if tags else " only") + "): µf per packing "
+                         + "; ".join(f"{x}: " + " / ".join(f"{m:.3f}" for m in mus[c][x]) for x in controlled)
+                         + f"; spread within a packing (pooled std) {spread:.3f}")
+        both = [float(np.mean(mus["gouge"][x])) - float(np.mean(mus["yade"][x])) for x in controlled]
+        lines.append("- " + verdict(*mean_se(both), "µf, paired, the mean of gouge's realizations − the mean of YADE's"))
     lines.append("- " + verdict(g["dilatancy"][0] - y["dilatancy"][0], se_dil, "dilatancy, ensemble means", tolerance=False))
     lines.append("- " + verdict(e["paired_dilatancy"][0], e["paired_dilatancy"][1], "dilatancy, paired", tolerance=False))
     return lines

@@ -5,6 +5,8 @@
 # (scenes/consolidate.yaml) with a different random_disks seed; seed 2026 is
 # the packing of scenes/packings/layer_2000.txt, taken as it is.
 #   SEEDS="2026 2027 2028 2029" MU=0.8 ROLL=0 bash validation/yade/run_ensemble.sh
+#   SEEDS="2026 2027 2028 2029 2030" MU=0.3 ROLL="0 1" TOL=0.015 TAG=mu03 \
+#     OUT=out/validation/yade/ensemble_mu03 bash validation/yade/run_ensemble.sh   (issue P5b)
 # Per packing: ~1 min of consolidation, then gouge and YADE side by side on
 # the two cores (~7 min at µp 0.8, dominated by YADE).
 set -euo pipefail
@@ -39,4 +41,4 @@ for seed in $SEEDS; do
     done
   done
 done
-/usr/bin/python3 validation/yade/compare_ensemble.py "$out"
+/usr/bin/python3 validation/yade/compare_ensemble.py "$out" ${TAG:-} ${TOL:+--tol "$TOL"}
