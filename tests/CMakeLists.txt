@@ -103,7 +103,7 @@ add_test(NAME yade_parity
 foreach(part basic resume mpi slurm errors)
   add_test(NAME sweep_${part}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh" ${part} "${CMAKE_SOURCE_DIR}" "$<TARGET_FILE:gouge>")
-  # sweep_resume runs real cases under kill and resume: ~60 s in Release,
+  # sweep_resume runs real cases under kill and resume: ~17 s in Release,
   # 157 s under ASan on the loaded 2-core machine; the timeout only guards a hang.
   set_tests_properties(sweep_${part} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420)
 endforeach()
