@@ -83,6 +83,15 @@ ConfigNode placeholder(const ParamDecl& d, bool with_optional) {
   }
 }
 
+// The scene a component is built on to describe it: no particles, periodic
+// along x, with every group a string parameter names by default (a wall
+// controller and the layer measurements need both).
+void prepare_scratch(const ComponentSpec& c, Scene& scratch) {
+  scratch.cell.period[0] = 1.0;
+  for (const auto& d : *c.params)
+    if (d.type == ParamType::String && d.deflt && !d.deflt->empty()) scratch.add_group(*d.deflt);
+}
+
 }  // namespace
 
 // The engine built as `gouge describe` shows its contract: from the
@@ -90,14 +99,9 @@ ConfigNode placeholder(const ParamDecl& d, bool with_optional) {
 // placeholder values for the required parameters (a contract depends on
 // which options are given, not on their values) and, when the engine needs
 // an optional one too (the servo's velocity cap), for the optional ones.
-//
-// The scratch scene has no particles; it is periodic along x and has every
-// group a string parameter names by default (a wall controller needs both).
 std::unique_ptr<Component> build_for_contract(const ComponentSpec& c, Scene& scratch, std::string& how) {
   const std::string context = "engine '" + c.name + "'";
-  scratch.cell.period[0] = 1.0;
-  for (const auto& d : *c.params)
-    if (d.type == ParamType::String && d.deflt && !d.deflt->empty()) scratch.add_group(*d.deflt);
+  prepare_scratch(c, scratch);
   if (!c.example.empty()) {
     how = "example";
     return c.create(parse_params(parse_yaml(c.example, "the example of " + context), *c.params, context, kEngineReservedKeys),
@@ -149,9 +153,7 @@ void series_json(std::ostream& os, const ComponentSpec& c) {
   if (c.kind != ComponentKind::Measurement) return;
   try {
     Scene scratch;
-    scratch.cell.period[0] = 1.0;
-    for (const auto& d : *c.params)
-      if (d.type == ParamType::String && d.deflt && !d.deflt->empty()) scratch.add_group(*d.deflt);
+    prepare_scratch(c, scratch);
     const ConfigNode given = c.example.empty() ? placeholders(*c.params, false)
                                                : parse_yaml(c.example, "the example of " + c.name);
     auto obj = c.create(parse_params(given, *c.params, "measurement '" + c.name + "'", {"type", "label"}), scratch);
