@@ -62,8 +62,11 @@ struct PairGeometry {
   typename L::V vn_plain;    // (v2 - v1)·n, for viscous damping
 };
 
+// Always inlined: a scalar law's geometry() must fold `wall` away at compile
+// time (called out of line it made the Hertz-Mindlin example's step 1.14x
+// the built-in law's instead of 1.04-1.09x).
 template <class L>
-inline PairGeometry<L> pair_geometry(typename L::V dx, typename L::V dy, typename L::V R, typename L::V r1,
+[[gnu::always_inline]] inline PairGeometry<L> pair_geometry(typename L::V dx, typename L::V dy, typename L::V R, typename L::V r1,
                                      typename L::V r2, typename L::V h, typename L::V wnx, typename L::V wny,
                                      typename L::V dvx, typename L::V dvy, typename L::V rw, typename L::M wall) {
   using V = typename L::V;
