@@ -56,13 +56,17 @@ int cmd_export_vtk(const Args& a) {
     s.period[0] = period[0];
     s.period[1] = period[1];
     s.group_names = groups;
+    // Every K-th snapshot and the last; the first is read in any case, as
+    // the displacement's reference.
+    const bool skip = k % every != 0 && n + 1 != indices.size();
+    if (skip && n != 0) continue;
     s.x = h5::read_array<double>(p, "x");
     s.y = h5::read_array<double>(p, "y");
     if (n == 0) {
       ref_x = s.x;
       ref_y = s.y;
     }
-    if (k % every != 0 && n + 1 != indices.size()) continue;
+    if (skip) continue;
     if (s.x.size() != ref_x.size())
       throw Error("'" + path + "': snapshot " + std::to_string(k) + " has another number of particles than the first");
     s.ref_x = ref_x;

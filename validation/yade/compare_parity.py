@@ -109,7 +109,6 @@ if Gc is not None and Yc is not None:
             w[t] = max(w[t], abs(fn - yn) / fn_scale, abs(fs - ys) / fs_scale)
     parts["contacts"] = w
 worst = np.max(np.array(list(parts.values())), axis=0)
-over = np.nonzero(worst > tol)[0]
 
 
 def horizon(w):
@@ -118,7 +117,7 @@ def horizon(w):
 
 
 result = {"scene": gpath, "steps": int(steps - 1), "max_rel_diff": float(worst.max()),
-          "horizon": int(over[0]) if len(over) else None, "tolerance": tol,
+          "horizon": horizon(worst), "tolerance": tol,
           "compared": sorted(parts), "gouge_seconds": gw, "yade_seconds": yw}
 for k, w in parts.items():
     result[k] = {"max_rel_diff": float(w.max()), "horizon": horizon(w)}
