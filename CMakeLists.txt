@@ -40,6 +40,19 @@ endif()
 # sqrt() without the errno check (a branch and a call in every contact): the
 # results are the same IEEE values, only errno is no longer set.
 add_compile_options(-fno-math-errno)
+# Never fuse a multiply and an add into one rounding: every SIMD width of
+# gouge/lanes.hpp, and the scalar code, then give the same bits.
+add_compile_options(-ffp-contract=off)
+
+# The SIMD width of the kernels (core/include/gouge/lanes.hpp): sse2 (two
+# lanes, any x86-64), avx2 (four; -march=x86-64-v3), avx512 (eight;
+# -march=x86-64-v4), or auto: the widest the build machine runs, as GROMACS's
+# GMX_SIMD=AUTO does. Results have the same bits in every width. A binary
+# built for avx2 or avx512 refuses to start on a CPU without it; build a
+# package meant for other machines with -DGOUGE_SIMD=sse2.
+set(GOUGE_SIMD "auto" CACHE STRING "SIMD width of the kernels: auto, sse2, avx2, avx512")
+set_property(CACHE GOUGE_SIMD PROPERTY STRINGS auto sse2 avx2 avx512)
+include(cmake/GougeSimd.cmake)
 
 # Sanitizers (issue P8; scripts/sanitize.sh): e.g. -DGOUGE_SANITIZE=address,undefined.
 # Every error halts (no recovery), so a test that trips one fails.

@@ -40,6 +40,10 @@ target_link_libraries(gouge_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
   PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(gouge_core PRIVATE ${GOUGE_WARNINGS})
+# A plugin built against gouge (in the tree or with find_package(gouge))
+# compiles the installed headers' kernels (gouge/lanes.hpp) for the same
+# instruction set, and with the same rounding, as gouge itself.
+target_compile_options(gouge_core INTERFACE ${GOUGE_SIMD_FLAGS} -ffp-contract=off)
 set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
                                             EXPORT_NAME gouge_core)
 

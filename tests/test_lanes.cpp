@@ -1,7 +1,8 @@
-// The two-lane arithmetic of core/include/gouge/lanes.hpp against the
-// one-lane (plain double) form, bit for bit: the batched contact law relies
-// on a contact giving the same bits whether it falls in a two-row step or in
-// a batch's odd last row.
+// The multi-lane arithmetic of core/include/gouge/lanes.hpp (P2, and P4 and
+// P8 where the build targets AVX2 or AVX-512) against the one-lane (plain
+// double) form, bit for bit: the batched contact law relies on a contact
+// giving the same bits whether it falls in a wide step or in a batch's last
+// rows, and a run on the same bits whatever the build's SIMD width.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +15,6 @@
 #include "gouge/lanes.hpp"
 
 namespace {
-using gouge::lanes::P2;
 using gouge::lanes::S;
 
 std::uint64_t bits(double x) {
@@ -33,43 +33,74 @@ std::vector<double> samples() {
   return v;
 }
 
-double lane(P2::V v, int l) {
-  double out[2];
-  P2::store(out, v);
+template <class L>
+double lane(typename L::V v, int l) {
+  double out[L::width];
+  L::store(out, v);
   return out[l];
 }
 
-TEST(Lanes, TwoLaneArithmeticHasTheScalarBits) {
+template <class L>
+class Lanes : public ::testing::Test {};
+using Widths = ::testing::Types<gouge::lanes::P2
+#if defined(__AVX2__)
+                                ,
+                                gouge::lanes::P4
+#endif
+#if defined(__AVX512F__)
+                                ,
+                                gouge::lanes::P8
+#endif
+                                >;
+TYPED_TEST_SUITE(Lanes, Widths);
+
+TEST(LanesBuild, TheWidestFormIsTheOneTheBuildTargets) {
+#if defined(__AVX512F__)
+  EXPECT_EQ(gouge::lanes::W::width, 8);
+#elif defined(__AVX2__)
+  EXPECT_EQ(gouge::lanes::W::width, 4);
+#else
+  EXPECT_EQ(gouge::lanes::W::width, 2);
+#endif
+}
+
+TYPED_TEST(Lanes, ArithmeticHasTheScalarBits) {
+  using P2 = TypeParam;
+  constexpr int w = P2::width;
   const std::vector<double> v = samples();
-  const std::size_t n = v.size() - 3;
-  for (std::size_t i = 0; i < n; i += 2) {
-    const double a[2] = {v[i], v[i + 1]}, b[2] = {v[i + 2], v[i + 3]};
-    const P2::V A = P2::load(a), B = P2::load(b);
-    const P2::V sum = A + B, diff = A - B, prod = A * B, quot = A / B, neg = -A;
-    const P2::V root = P2::sqrt(P2::V(std::fabs(a[0])) * A * A);  // non-negative arguments
-    const P2::V sel = P2::select(P2::gt(A, B), A, B), sel_ge = P2::select(P2::ge(A, B), A, B);
-    const P2::V sel_lt = P2::select(P2::lt(A, B), A, B), sel_ne = P2::select(P2::ne(A, B), A, B);
-    for (int l = 0; l < 2; ++l) {
+  const std::size_t n = v.size() - 2 * w;
+  for (std::size_t i = 0; i < n; i += w) {
+    double a[w], b[w];
+    for (int l = 0; l < w; ++l) a[l] = v[i + l], b[l] = v[i + w + l];
+    const typename P2::V A = P2::load(a), B = P2::load(b);
+    const typename P2::V sum = A + B, diff = A - B, prod = A * B, quot = A / B, neg = -A;
+    const typename P2::V root = P2::sqrt(typename P2::V(std::fabs(a[0])) * A * A);  // non-negative arguments
+    const typename P2::V sel = P2::select(P2::gt(A, B), A, B), sel_ge = P2::select(P2::ge(A, B), A, B);
+    const typename P2::V sel_lt = P2::select(P2::lt(A, B), A, B), sel_ne = P2::select(P2::ne(A, B), A, B);
+    for (int l = 0; l < w; ++l) {
       const double x = a[l], y = b[l];
-      EXPECT_EQ(bits(lane(sum, l)), bits(x + y));
-      EXPECT_EQ(bits(lane(diff, l)), bits(x - y));
-      EXPECT_EQ(bits(lane(prod, l)), bits(x * y));
-      EXPECT_EQ(bits(lane(quot, l)), bits(x / y));
-      EXPECT_EQ(bits(lane(neg, l)), bits(-x));
-      EXPECT_EQ(bits(lane(root, l)), bits(S::sqrt(std::fabs(a[0]) * x * x)));
-      EXPECT_EQ(bits(lane(sel, l)), bits(S::select(S::gt(x, y), x, y)));
-      EXPECT_EQ(bits(lane(sel_ge, l)), bits(S::select(S::ge(x, y), x, y)));
-      EXPECT_EQ(bits(lane(sel_lt, l)), bits(S::select(S::lt(x, y), x, y)));
-      EXPECT_EQ(bits(lane(sel_ne, l)), bits(S::select(S::ne(x, y), x, y)));
+      EXPECT_EQ(bits(lane<P2>(sum, l)), bits(x + y));
+      EXPECT_EQ(bits(lane<P2>(diff, l)), bits(x - y));
+      EXPECT_EQ(bits(lane<P2>(prod, l)), bits(x * y));
+      EXPECT_EQ(bits(lane<P2>(quot, l)), bits(x / y));
+      EXPECT_EQ(bits(lane<P2>(neg, l)), bits(-x));
+      EXPECT_EQ(bits(lane<P2>(root, l)), bits(S::sqrt(std::fabs(a[0]) * x * x)));
+      EXPECT_EQ(bits(lane<P2>(sel, l)), bits(S::select(S::gt(x, y), x, y)));
+      EXPECT_EQ(bits(lane<P2>(sel_ge, l)), bits(S::select(S::ge(x, y), x, y)));
+      EXPECT_EQ(bits(lane<P2>(sel_lt, l)), bits(S::select(S::lt(x, y), x, y)));
+      EXPECT_EQ(bits(lane<P2>(sel_ne, l)), bits(S::select(S::ne(x, y), x, y)));
     }
   }
 }
 
-TEST(Lanes, MasksCombineAsBooleans) {
-  const double a[2] = {1.0, -1.0}, b[2] = {0.0, 0.0};
-  const P2::V A = P2::load(a), B = P2::load(b), one = P2::set(1.0), zero = P2::set(0.0);
-  const P2::M pos = P2::gt(A, B), neg = P2::lt(A, B);
-  auto as_double = [&](P2::M m, int l) { return lane(P2::select(m, one, zero), l); };
+TYPED_TEST(Lanes, MasksCombineAsBooleans) {
+  using P2 = TypeParam;
+  constexpr int w = P2::width;
+  double a[w], b[w];
+  for (int l = 0; l < w; ++l) a[l] = l % 2 ? -1.0 : 1.0, b[l] = 0.0;
+  const typename P2::V A = P2::load(a), B = P2::load(b), one = P2::set(1.0), zero = P2::set(0.0);
+  const typename P2::M pos = P2::gt(A, B), neg = P2::lt(A, B);
+  auto as_double = [&](typename P2::M m, int l) { return lane<P2>(P2::select(m, one, zero), l); };
   EXPECT_EQ(as_double(pos, 0), 1.0);
   EXPECT_EQ(as_double(pos, 1), 0.0);
   EXPECT_EQ(as_double(P2::not_(pos), 0), 0.0);
@@ -78,22 +109,36 @@ TEST(Lanes, MasksCombineAsBooleans) {
   EXPECT_EQ(as_double(P2::or_(pos, neg), 1), 1.0);
   EXPECT_EQ(as_double(P2::select_m(pos, neg, pos), 0), 0.0);  // lane 0: pos is set, takes neg (0)
   EXPECT_EQ(as_double(P2::select_m(pos, neg, pos), 1), 0.0);  // lane 1: takes pos (0)
+  // A mask through memory, as the law's two stages pass it; and S's 1.0 reads as set.
+  double stored[w], ones[w];
+  P2::store_mask(stored, pos);
+  for (int l = 0; l < w; ++l) {
+    EXPECT_EQ(as_double(P2::load_mask(stored), l), l % 2 ? 0.0 : 1.0);
+    S::store_mask(ones + l, l % 2 == 0);
+  }
+  for (int l = 0; l < w; ++l) EXPECT_EQ(as_double(P2::load_mask(ones), l), l % 2 ? 0.0 : 1.0);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(S::load_mask(stored + l), l % 2 == 0);
 }
 
-TEST(Lanes, GatherAndIntegerColumnsRoundTrip) {
-  const double base[5] = {10.0, 11.0, 12.0, 13.0, 14.0};
-  const std::int32_t idx[2] = {3, 1};
-  const P2::V g = P2::gather(base, idx);
-  EXPECT_EQ(lane(g, 0), 13.0);
-  EXPECT_EQ(lane(g, 1), 11.0);
-  const std::int32_t flags[4] = {-1, 1, 0, 7};
-  std::int32_t out[4] = {5, 5, 5, 5};
-  P2::store_i32(out + 1, P2::load_i32(flags));  // writes two ints, no more
+TYPED_TEST(Lanes, GatherAndIntegerColumnsRoundTrip) {
+  using P2 = TypeParam;
+  constexpr int w = P2::width;
+  double base[2 * w];
+  std::int32_t idx[w], flags[w + 1], out[w + 2];
+  for (int l = 0; l < 2 * w; ++l) base[l] = 10.0 + l;
+  for (int l = 0; l < w; ++l) idx[l] = (3 * l + 1) % (2 * w), flags[l] = l - 1;
+  flags[w] = 7;
+  const typename P2::V g = P2::gather(base, idx);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(lane<P2>(g, l), 10.0 + idx[l]);
+  for (int l = 0; l < w + 2; ++l) out[l] = 5;
+  P2::store_i32(out + 1, P2::load_i32(flags));  // writes w ints, no more
   EXPECT_EQ(out[0], 5);
-  EXPECT_EQ(out[1], -1);
-  EXPECT_EQ(out[2], 1);
-  EXPECT_EQ(out[3], 5);
-  EXPECT_EQ(S::load_i32(flags + 3), 7.0);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(out[1 + l], l - 1);
+  EXPECT_EQ(out[w + 1], 5);
+  EXPECT_EQ(S::load_i32(flags + w), 7.0);
+  typename P2::V f;
+  P2::for_lanes(f, [&](int l) { return 0.5 * l; });
+  for (int l = 0; l < w; ++l) EXPECT_EQ(lane<P2>(f, l), 0.5 * l);
 }
 
 }  // namespace

@@ -30,6 +30,22 @@ struct Args {
   long long every = 0;      // export-vtk: every K-th snapshot (0: all)
 };
 
+// The instruction set this build targets (GOUGE_SIMD) that the CPU lacks,
+// or null.
+inline const char* missing_simd() {
+#if defined(__x86_64__) && (defined(__AVX2__) || defined(__AVX512F__))
+  __builtin_cpu_init();
+#if defined(__AVX512F__)
+  if (!__builtin_cpu_supports("avx512f") || !__builtin_cpu_supports("avx512dq") || !__builtin_cpu_supports("avx512vl") ||
+      !__builtin_cpu_supports("avx512bw"))
+    return "AVX-512 (F, DQ, VL, BW)";
+#endif
+  if (!__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma") || !__builtin_cpu_supports("bmi2"))
+    return "AVX2 (with FMA and BMI2)";
+#endif
+  return nullptr;
+}
+
 // Exit codes.
 inline constexpr int kOk = 0;
 inline constexpr int kFailed = 1;      // the run failed (e.g. a blow-up)

@@ -119,7 +119,7 @@ int cmd_run(const Args& a) {
   PluginManager pm;
   Simulation sim(a.positional[0], load_options(a), pm);
   if (!a.quiet) {
-    std::cout << "gouge " << GOUGE_VERSION << " (commit " << gouge::git_commit() << ")\n";
+    std::cout << "gouge " << GOUGE_VERSION << " (commit " << gouge::git_commit() << ", " << GOUGE_SIMD_NAME << ")\n";
     print_setup(std::cout, sim);
     std::cout.flush();
   } else {

@@ -56,6 +56,13 @@ int main(int argc, char** argv) {
   gouge::h5::no_close_at_exit();
   std::signal(SIGXFSZ, SIG_IGN);
 
+  // A build for AVX2 or AVX-512 (GOUGE_SIMD) on a CPU without it: say so
+  // rather than die of an illegal instruction in the first kernel.
+  if (const char* missing = gouge::cli::missing_simd()) {
+    std::fprintf(stderr, "gouge: this build targets %s (GOUGE_SIMD=%s) and this CPU lacks %s; rebuild with -DGOUGE_SIMD=sse2\n",
+                 GOUGE_SIMD_NAME, GOUGE_SIMD_NAME, missing);
+    return gouge::cli::kFailed;
+  }
   using namespace gouge::cli;
   Args a;
   if (argc < 2) usage_error("no command given");
@@ -76,7 +83,7 @@ int main(int argc, char** argv) {
     return kOk;
   }
   if (a.command == "--version") {
-    std::printf("gouge %s (commit %s)\n", GOUGE_VERSION, gouge::git_commit());
+    std::printf("gouge %s (commit %s, %s)\n", GOUGE_VERSION, gouge::git_commit(), GOUGE_SIMD_NAME);
     return kOk;
   }
   for (int i = 2; i < argc; ++i) {

@@ -147,6 +147,7 @@ void H5Output::write_header() {
   h5::attr(file_, "format_version", static_cast<std::int64_t>(1));
   h5::attr(file_, "gouge_version", std::string(GOUGE_VERSION));
   h5::attr(file_, "git_commit", std::string(gouge::git_commit()));
+  h5::attr(file_, "simd", std::string(GOUGE_SIMD_NAME));
   h5::attr(file_, "created", now_text());
   h5::attr(file_, "threads", static_cast<std::int64_t>(sim_.run.threads));
   h5::attr(file_, "scene_path", sim_.source.path);

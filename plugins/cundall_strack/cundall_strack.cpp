@@ -19,13 +19,18 @@ const ParamList& CundallStrack::params() {
     l.push_back(Param::boolean("yade_friction_angle",
                                "use tan(atan(µ)) as YADE's FrictMat does (differs from µ by an ulp for some µ)")
                     .def("false"));
+    l.push_back(Param::boolean("one_at_a_time",
+                               "compute one contact at a time instead of the build's SIMD width (GOUGE_SIMD): the "
+                               "same bits, slower; to check the wide kernel, and the baseline a plugin law written one "
+                               "contact at a time is timed against (tests/hertz_mindlin_example.sh)")
+                    .def("false"));
     return l;
   }();
   return p;
 }
 
 CundallStrack::CundallStrack(const Params& p, Scene& s)
-    : k_(p), mu_(p.real("friction")), yade_tan_(p.boolean("yade_friction_angle")) {
+    : k_(p), mu_(p.real("friction")), yade_tan_(p.boolean("yade_friction_angle")), one_lane_(p.boolean("one_at_a_time")) {
   c_.add(s.contacts);
   energy_.publish(s, p, k_, c_);
 }
@@ -304,24 +309,33 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   L::store(c.slip + k, L::select(touch, slip, slip_old));
 }
 
-// The law on the n rows of a batch: two at a time, then the odd one.
-template <class Pairs, class Stiffness, class Dashpot, class Friction>
+// Width: how many rows at a time.
+struct Wide {  // the build's widest lanes (GOUGE_SIMD)
+  using L = lanes::W;
+};
+struct OneLane {  // one at a time (the parameter one_at_a_time): the same bits
+  using L = lanes::S;
+};
+
+// The law on the n rows of a batch: W::width at a time, then the rest one at
+// a time.
+template <class Width, class Pairs, class Stiffness, class Dashpot, class Friction>
 void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c, std::size_t k0, std::size_t n,
                contact::PairBatch& b, const BatchInputs& in, const contact::Stiffness& K, double dt) {
-  using lanes::P2;
   using lanes::S;
+  using W = typename Width::L;
   constexpr bool walls = Pairs::walls, mass = Dashpot::needs_mass;
   if constexpr (walls) contact::gather(P, c, k0, n, mass, b);
   std::size_t i = 0;
-  for (; i + P2::width <= n; i += P2::width) {
-    const PairInputs<P2> q = walls ? from_batch<P2, mass>(b, i) : from_particles<P2, mass>(P, c, k0 + i);
-    geometry_rows<P2, Stiffness, Dashpot>(c, k0, i, q, K, b);
+  for (; i + W::width <= n; i += W::width) {
+    const PairInputs<W> q = walls ? from_batch<W, mass>(b, i) : from_particles<W, mass>(P, c, k0 + i);
+    geometry_rows<W, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
   for (; i < n; ++i) {
     const PairInputs<S> q = walls ? from_batch<S, mass>(b, i) : from_particles<S, mass>(P, c, k0 + i);
     geometry_rows<S, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
-  for (i = 0; i + P2::width <= n; i += P2::width) law_rows<P2, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  for (i = 0; i + W::width <= n; i += W::width) law_rows<W, Dashpot, Friction>(c, k0, i, in, K, dt, b);
   for (; i < n; ++i) law_rows<S, Dashpot, Friction>(c, k0, i, in, K, dt, b);
 }
 
@@ -336,7 +350,7 @@ struct Either {
 
 // law_batch of one policy per part, each chosen at run time:
 // pick<>(Either<A1, B1>{x}, Either<A2, B2>{y}, ...) instantiates every
-// combination (here 2^4) and returns the chosen one.
+// combination (here 2^5) and returns the chosen one.
 template <class... Chosen>
 LawBatch pick() {
   return &law_batch<Chosen...>;
@@ -362,7 +376,8 @@ void CundallStrack::step(Scene& s) {
   const double mu_c = yade_tan_ ? std::tan(std::atan(mu_)) : mu_;
   const bool yade_tan = yade_tan_;
   const bool damped = K.beta > 0.0;
-  const LawBatch law = pick<>(Either<DiskPairs, WithFlatWalls>{!s.flat_walls.empty()}, Either<ConstantKn, YoungKn>{K.young},
+  const LawBatch law = pick<>(Either<Wide, OneLane>{one_lane_}, Either<DiskPairs, WithFlatWalls>{!s.flat_walls.empty()},
+                              Either<ConstantKn, YoungKn>{K.young},
                               Either<NoDashpot, LinearDashpot>{damped}, Either<Coulomb, StaticDynamicCoulomb>{mu_slide_col != nullptr});
   // µ per contact: the friction plugin's column (through tan(atan µ) for
   // YADE's rounding, into a scratch column), or the law's constant.

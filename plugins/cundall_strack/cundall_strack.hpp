@@ -43,6 +43,7 @@ class CundallStrack final : public Engine {
   contact::Stiffness k_;
   double mu_ = 0;
   bool yade_tan_ = false;
+  bool one_lane_ = false;  // one_at_a_time
   contact::Columns c_;
   ColumnId<double> mu_col_, mu_slide_col_, cohesion_col_;  // optional, from friction plugins
   std::vector<std::size_t> history_columns_;               // erased when a contact opens

@@ -126,8 +126,8 @@ void Newton::update_flow(const Scene& s) {
 }
 
 void Newton::step(Scene& s) {
-  using lanes::P2;
   using lanes::S;
+  using lanes::W;
   auto& P = s.particles;
   const std::size_t n = P.size();
   const double dt = s.dt;
@@ -190,44 +190,45 @@ void Newton::step(Scene& s) {
     return e;
   };
 
-  // Two free particles (no blocked DOF, the absolute damping frame) that are
-  // both inside or both outside the rolling restriction (the bulk of a
-  // layer) take the two-lane path, with the rotation rule of `one`; the
-  // rest, one at a time. Each block sums its particles' energies in particle
+  // W::width free particles (no blocked DOF, the absolute damping frame)
+  // all inside or all outside the rolling restriction (the bulk of a layer)
+  // take the wide path (gouge/lanes.hpp), with the rotation rule of `one`;
+  // the rest, one at a time. Each block sums its particles' energies in particle
   // order, as one at a time would.
   const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
     double e[kSumBlock];
     std::size_t i = lo;
-    for (; i + 2 <= hi; i += 2) {
+    for (; i + W::width <= hi; i += W::width) {
       const bool r = restricted(i);
-      if ((dofs[i] | dofs[i + 1]) == 0 && r == restricted(i + 1) && !flow) {
-        const P2::V mass = P2::load(m + i), inertia = P2::load(I + i);
-        const P2::V inv_m = P2::set(1.0) / mass;
-        P2::V vxi = P2::load(vx + i), vyi = P2::load(vy + i), wi = P2::load(w + i);
-        P2::V ei = P2::set(0.0);
-        ei = ei + translate<P2>(P2::load(fx + i), mass, inv_m, P2::set(lt), vxi, dt);
-        ei = ei + translate<P2>(P2::load(fy + i), mass, inv_m, P2::set(lt), vyi, dt);
+      bool wide = !flow;
+      for (int l = 0; l < W::width; ++l) wide = wide && dofs[i + l] == 0 && restricted(i + l) == r;
+      if (wide) {
+        const W::V mass = W::load(m + i), inertia = W::load(I + i);
+        const W::V inv_m = W::set(1.0) / mass;
+        W::V vxi = W::load(vx + i), vyi = W::load(vy + i), wi = W::load(w + i);
+        W::V ei = W::set(0.0);
+        ei = ei + translate<W>(W::load(fx + i), mass, inv_m, W::set(lt), vxi, dt);
+        ei = ei + translate<W>(W::load(fy + i), mass, inv_m, W::set(lt), vyi, dt);
         if (r && f == 0.0) {
-          ei = ei + P2::set(0.5) * inertia * wi * wi;
-          wi = P2::set(0.0);
+          ei = ei + W::set(0.5) * inertia * wi * wi;
+          wi = W::set(0.0);
         } else if (r && scaling) {
-          P2::V w_free = wi;
-          ei = ei + translate<P2>(P2::load(tq + i), inertia, P2::set(1.0) / inertia, P2::set(lr), w_free, dt);
-          wi = P2::set(f) * w_free;
-          ei = ei + P2::set(0.5) * inertia * (w_free * w_free - wi * wi);
+          W::V w_free = wi;
+          ei = ei + translate<W>(W::load(tq + i), inertia, W::set(1.0) / inertia, W::set(lr), w_free, dt);
+          wi = W::set(f) * w_free;
+          ei = ei + W::set(0.5) * inertia * (w_free * w_free - wi * wi);
         } else {
-          ei = ei + translate<P2>(P2::load(tq + i), inertia, P2::set(1.0) / inertia, P2::set(r ? 1.0 - f : lr), wi, dt);
+          ei = ei + translate<W>(W::load(tq + i), inertia, W::set(1.0) / inertia, W::set(r ? 1.0 - f : lr), wi, dt);
         }
-        P2::store(vx + i, vxi);
-        P2::store(vy + i, vyi);
-        P2::store(w + i, wi);
-        P2::store(x + i, P2::load(x + i) + P2::set(dt) * vxi);
-        P2::store(y + i, P2::load(y + i) + P2::set(dt) * vyi);
-        P2::store(th + i, P2::load(th + i) + P2::set(dt) * wi);
-        P2::store(e + (i - lo), ei);
+        W::store(vx + i, vxi);
+        W::store(vy + i, vyi);
+        W::store(w + i, wi);
+        W::store(x + i, W::load(x + i) + W::set(dt) * vxi);
+        W::store(y + i, W::load(y + i) + W::set(dt) * vyi);
+        W::store(th + i, W::load(th + i) + W::set(dt) * wi);
+        W::store(e + (i - lo), ei);
       } else {
-        e[i - lo] = one(i);
-        e[i + 1 - lo] = one(i + 1);
+        for (int l = 0; l < W::width; ++l) e[i + l - lo] = one(i + l);
       }
     }
     for (; i < hi; ++i) e[i - lo] = one(i);

@@ -1,10 +1,14 @@
-// Two rows at once (two contacts in a law, two particles in the
-// integrator): a pair of doubles (an SSE2 register on x86-64) with the
-// arithmetic a kernel needs, and the same interface on one plain double, so
-// a kernel is written once as a template and runs two rows at a time with a
-// one-row tail. Every operation is the IEEE operation of the scalar
-// code, lane by lane (SSE2's add, mul, div and sqrt are correctly rounded as
-// the scalar ones are): the two forms give the same bits.
+// Several rows at once (contacts in a law, particles in the integrator):
+// a register of doubles with the arithmetic a kernel needs, and the same
+// interface on one plain double, so a kernel is written once as a template
+// and runs W::width rows at a time with a one-row tail. Widths: S (one
+// double), P2 (SSE2, two), P4 (AVX2, four), P8 (AVX-512, eight); W is the
+// widest this build targets (GOUGE_SIMD in CMakeLists.txt). Every operation
+// is the IEEE operation of the scalar code, lane by lane (add, mul, div and
+// sqrt are correctly rounded in every width, and the build forbids fusing a
+// multiply and an add: -ffp-contract=off), so every width gives the same
+// bits, and a result does not depend on which width a row fell in
+// (tests/test_lanes.cpp).
 //
 // Why by hand: GCC 12 will not if-convert a contact law this size (its jump
 // threading duplicates the paths first), so the straight-line loop stays
@@ -17,6 +21,9 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__AVX2__) || defined(__AVX512F__)
+#include <immintrin.h>
 #endif
 
 namespace gouge::lanes {
@@ -81,9 +88,10 @@ struct P2 {
     std::memcpy(p, &two, sizeof two);
   }
   static V set(double x) { return _mm_set1_pd(x); }
-  // A mask kept in memory as its bit pattern (all ones or all zeros per lane).
+  // A mask kept in memory as its bit pattern (all ones or all zeros per
+  // lane); read back, any nonzero lane is set (S's 1.0 too).
   static void store_mask(double* p, M m) { _mm_storeu_pd(p, m.m); }
-  static M load_mask(const double* p) { return {_mm_loadu_pd(p)}; }
+  static M load_mask(const double* p) { return {_mm_cmpneq_pd(_mm_loadu_pd(p), _mm_setzero_pd())}; }
   static V gather(const double* base, const std::int32_t* idx) { return _mm_set_pd(base[idx[1]], base[idx[0]]); }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm_set_pd(f(1), f(0)); }
@@ -100,6 +108,130 @@ struct P2 {
 };
 #else
 using P2 = S;  // no SSE2: one row at a time, same results
+#endif
+
+#if defined(__AVX2__)
+// ---- four lanes: AVX2 -------------------------------------------------------
+struct P4 {
+  struct V {
+    __m256d v;
+    V() = default;
+    V(__m256d x) : v(x) {}  // NOLINT: implicit by design
+    V(double x) : v(_mm256_set1_pd(x)) {}  // NOLINT
+    friend V operator+(V a, V b) { return _mm256_add_pd(a.v, b.v); }
+    friend V operator-(V a, V b) { return _mm256_sub_pd(a.v, b.v); }
+    friend V operator*(V a, V b) { return _mm256_mul_pd(a.v, b.v); }
+    friend V operator/(V a, V b) { return _mm256_div_pd(a.v, b.v); }
+    friend V operator-(V a) { return _mm256_xor_pd(a.v, _mm256_set1_pd(-0.0)); }
+    V& operator+=(V b) { return *this = *this + b; }
+    V& operator-=(V b) { return *this = *this - b; }
+    V& operator*=(V b) { return *this = *this * b; }
+  };
+  struct M {
+    __m256d m;
+  };
+  static constexpr int width = 4;
+  static V load(const double* p) { return _mm256_loadu_pd(p); }
+  static void store(double* p, V v) { _mm256_storeu_pd(p, v.v); }
+  static V load_i32(const std::int32_t* p) {
+    return _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+  }
+  static void store_i32(std::int32_t* p, V v) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvttpd_epi32(v.v));
+  }
+  static V set(double x) { return _mm256_set1_pd(x); }
+  static void store_mask(double* p, M m) { _mm256_storeu_pd(p, m.m); }
+  static M load_mask(const double* p) { return {_mm256_cmp_pd(_mm256_loadu_pd(p), _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
+  // The masked gather with every lane set: GCC 12's unmasked one warns of an
+  // uninitialized variable of its own (GCC bug 105593).
+  static V gather(const double* base, const std::int32_t* idx) {
+    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), all, 8);
+  }
+  template <class F>
+  static void for_lanes(V& v, F&& f) { v = _mm256_set_pd(f(3), f(2), f(1), f(0)); }
+  static V sqrt(V x) { return _mm256_sqrt_pd(x.v); }
+  static V select(M m, V a, V b) { return _mm256_blendv_pd(b.v, a.v, m.m); }
+  static M select_m(M m, M a, M b) { return {_mm256_blendv_pd(b.m, a.m, m.m)}; }
+  static M and_(M a, M b) { return {_mm256_and_pd(a.m, b.m)}; }
+  static M or_(M a, M b) { return {_mm256_or_pd(a.m, b.m)}; }
+  static M not_(M a) { return {_mm256_xor_pd(a.m, _mm256_castsi256_pd(_mm256_set1_epi32(-1)))}; }
+  static M gt(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+  static M ge(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
+  static M lt(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+  static M ne(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_NEQ_UQ)}; }
+};
+#endif
+
+#if defined(__AVX512F__)
+// ---- eight lanes: AVX-512 ---------------------------------------------------
+// Masks are the k registers; store_mask writes a lane's mask as all ones or
+// all zeros (P2's and P4's form), load_mask takes any nonzero lane as set.
+struct P8 {
+  struct V {
+    __m512d v;
+    V() = default;
+    V(__m512d x) : v(x) {}  // NOLINT: implicit by design
+    V(double x) : v(_mm512_set1_pd(x)) {}  // NOLINT
+    friend V operator+(V a, V b) { return _mm512_add_pd(a.v, b.v); }
+    friend V operator-(V a, V b) { return _mm512_sub_pd(a.v, b.v); }
+    friend V operator*(V a, V b) { return _mm512_mul_pd(a.v, b.v); }
+    friend V operator/(V a, V b) { return _mm512_div_pd(a.v, b.v); }
+    friend V operator-(V a) {
+      return _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)));
+    }
+    V& operator+=(V b) { return *this = *this + b; }
+    V& operator-=(V b) { return *this = *this - b; }
+    V& operator*=(V b) { return *this = *this * b; }
+  };
+  struct M {
+    __mmask8 m;
+  };
+  static constexpr int width = 8;
+  // The masked forms with every lane set: GCC 12's unmasked intrinsics warn
+  // of an uninitialized variable of their own (GCC bug 105593).
+  static constexpr __mmask8 kAll = 0xFF;
+  static V load(const double* p) { return _mm512_loadu_pd(p); }
+  static void store(double* p, V v) { _mm512_storeu_pd(p, v.v); }
+  static V load_i32(const std::int32_t* p) {
+    return _mm512_mask_cvtepi32_pd(_mm512_setzero_pd(), kAll, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+  }
+  static void store_i32(std::int32_t* p, V v) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm512_mask_cvttpd_epi32(_mm256_setzero_si256(), kAll, v.v));
+  }
+  static V set(double x) { return _mm512_set1_pd(x); }
+  static void store_mask(double* p, M m) {
+    _mm512_storeu_si512(p, _mm512_maskz_mov_epi64(m.m, _mm512_set1_epi64(-1)));
+  }
+  static M load_mask(const double* p) {
+    const __m512i b = _mm512_loadu_si512(p);
+    return {_mm512_test_epi64_mask(b, b)};
+  }
+  static V gather(const double* base, const std::int32_t* idx) {
+    return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), kAll, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+  }
+  template <class F>
+  static void for_lanes(V& v, F&& f) { v = _mm512_set_pd(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0)); }
+  static V sqrt(V x) { return _mm512_mask_sqrt_pd(_mm512_setzero_pd(), kAll, x.v); }
+  static V select(M m, V a, V b) { return _mm512_mask_blend_pd(m.m, b.v, a.v); }
+  static M select_m(M m, M a, M b) { return {static_cast<__mmask8>((m.m & a.m) | (~m.m & b.m))}; }
+  static M and_(M a, M b) { return {static_cast<__mmask8>(a.m & b.m)}; }
+  static M or_(M a, M b) { return {static_cast<__mmask8>(a.m | b.m)}; }
+  static M not_(M a) { return {static_cast<__mmask8>(~a.m)}; }
+  static M gt(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+  static M ge(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
+  static M lt(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+  static M ne(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
+};
+#endif
+
+// The widest form this build targets: what the kernels' main loops use.
+#if defined(__AVX512F__)
+using W = P8;
+#elif defined(__AVX2__)
+using W = P4;
+#else
+using W = P2;
 #endif
 
 }  // namespace gouge::lanes

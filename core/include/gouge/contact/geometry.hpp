@@ -3,7 +3,7 @@
 // with the contact frame, and a contact's forces and torques. One
 // implementation, pair_geometry<L>, written over gouge/lanes.hpp: the scalar
 // laws run it on one contact (geometry() below, L = lanes::S),
-// cundall_strack's batched loop on two at a time (L = lanes::P2), with the
+// cundall_strack's batched loop on several at a time (L = lanes::W), with the
 // same operations and so the same bits.
 #pragma once
 
