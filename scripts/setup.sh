@@ -13,6 +13,7 @@ packages=(
   libeigen3-dev libboost-dev libhdf5-dev hdf5-tools libyaml-cpp-dev
   googletest libgtest-dev libbenchmark-dev
   python3-h5py python3-numpy python3-matplotlib
+  time    # GNU time: the benchmark measures every code's peak memory with it (validation/bench/)
   python3-vtk9 xvfb   # read and render the ParaView output in its test (tests/vtk_check.py, vtk_render.py)
   python3-sphinx python3-myst-parser   # the HTML reference (scripts/build_docs.sh)
   yade    # the cross-check code (validation/yade/, and its CI subset)

@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # The benchmark harness end to end, small: a ~1e3-disk layer cut from a
-# briefly sheared 2000-disk layer, stepped 200 timed steps by gouge, YADE and
-# LAMMPS with 1 and 2 threads, once each. The table must have a row per code
-# and thread count and the ratios against both codes. This checks the
-# pipeline (the packing cut, gouge's resumed timing run, the YADE and LAMMPS
-# translators, the summary), not speed: timings belong to
-# validation/bench/run.sh on a quiet machine (docs/performance.md).
+# briefly sheared 2000-disk layer, warmed up by every code as the benchmark
+# does (20000 steps, once per code), then stepped 200 timed steps by gouge,
+# YADE and LAMMPS with 1 and 2 threads, once each. The table must have a row
+# per code and thread count, the ratios against both codes, and the fairness
+# check must have compared both codes' work with gouge's and passed (bench.py
+# exits 3 when a code's pairs or contacts per disk differ by more than 5 %).
+# This checks the pipeline (the packing cut, the warm-up states, gouge's
+# resumed timing run, the YADE and LAMMPS translators, the summary), not
+# speed: timings belong to validation/bench/run.sh on a quiet machine
+# (docs/performance.md).
 #   bench_smoke.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 src=$1
@@ -15,7 +19,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$build/bin/gouge" run "$src/validation/yade/layers/layer.yaml" --quiet -o "$tmp/source.h5" \
   --set engines.newton.rolling=1 --set "engines.wall.program=[{velocity: 0.1 um/s, strain: 0.01}]"
 GOUGE_BUILD_DIR="$build" /usr/bin/python3 "$src/validation/bench/bench.py" --sizes 1e3 --rounds 1 --threads 1,2 \
-  --work 1 --warm 50 --out "$tmp" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+  --work 1 --out "$tmp" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
 status=0
 for code in gouge yade lammps; do
   for t in 1 2; do
@@ -24,6 +28,12 @@ for code in gouge yade lammps; do
 done
 for other in yade lammps; do
   grep -Eq "gouge / $other = [0-9]" "$tmp/table.md" || { echo "bench_smoke: no gouge / $other ratio"; status=1; }
+done
+for other in yade lammps; do
+  for key in pairs contacts_start contacts; do
+    grep -Eq "^- 1e3 disks, 1 thread\(s\), $key: $other [0-9.]+, gouge [0-9.]+ .* ok$" "$tmp/table.md" ||
+      { echo "bench_smoke: no passed fairness line for $other, $key"; status=1; }
+  done
 done
 [ $status -eq 0 ] || cat "$tmp/log"
 exit $status

@@ -2,9 +2,13 @@
 # HDF5 series layout, so one comparison script reads both codes.
 #
 #   yade -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.h5 [--steps N] [--every K] [--per-step]
-#   yade -jT -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.json --bench W M
+#   yade -jT -n -x validation/yade/yade_scene.py EXPORT.h5 OUT.json --bench W M [--bench-state FILE]
 #     (validation/bench/: W untimed steps, then M timed ones; no measurement;
-#      OUT.json gets the stepping time, per-engine times and memory)
+#      OUT.json gets the stepping time, per-engine times, memory, and the
+#      pairs and touching contacts at the start and end of the timed steps.
+#      --bench-state: with W > 0, the state after the W steps is saved to
+#      FILE (O.save) and, with M = 0, that is all; with W = 0 the timed steps
+#      start from FILE (O.load): one warm-up per layer, as bench.py does)
 #
 # EXPORT.h5 is a gouge output of the scene run for 0 steps (validation/yade/run.sh
 # makes it): every parameter in SI under /parameters and the particles in
@@ -50,6 +54,7 @@ bench = None
 if "--bench" in args:
     i = args.index("--bench")
     bench = (int(args[i + 1]), int(args[i + 2]))
+bench_state = args[args.index("--bench-state") + 1] if "--bench-state" in args else None
 
 def text(v):
     return v.decode() if isinstance(v, bytes) else v
@@ -373,8 +378,18 @@ if bench is not None:
     import json
     import resource
     warm, timed = bench
+    if warm > 0:
+        O.run(warm, True)
+        if bench_state:
+            O.save(bench_state)
+        if timed == 0:
+            print("yade_scene: bench warmed %d steps into %s" % (warm, bench_state))
+            sys.exit(0)
+    elif bench_state:
+        O.load(bench_state)
     O.timingEnabled = True
-    O.run(warm, True)
+    contacts_start = sum(1 for it in O.interactions if it.isReal)
+    pairs_start = len(O.interactions)
     before = {e.label or type(e).__name__: e.execTime for e in O.engines}
     t0 = _time.time()
     O.run(timed, True)
@@ -384,6 +399,7 @@ if bench is not None:
         rss = int(f.read().split()[1]) * resource.getpagesize()
     result = {"code": "yade " + str(yade.config.version), "threads": O.numThreads, "particles": len(ids),
               "contacts": sum(1 for it in O.interactions if it.isReal), "pairs": len(O.interactions),
+              "contacts_start": contacts_start, "pairs_start": pairs_start,
               "steps": timed, "warmup_steps": warm, "seconds": seconds, "engines": engines, "rss_bytes": rss,
               "peak_rss_bytes": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}
     with open(out, "w") as f:
