@@ -12,6 +12,13 @@ runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 and time by engine of each build and B/A. Both builds must read the same
 checkpoint version. One-thread runs are pinned to --cpu (cores of a shared
 VM need not be equally fast). Run nothing else meanwhile.
+
+Before the speed-up, it says whether the two builds computed the same thing:
+the last A and B runs' snapshots and series compared bit for bit
+(same_bits.py), or the first dataset and element where they differ. A build
+that changes rounding on purpose is then reported as such, not as the same
+result faster. --warm sets the untimed steps (default 200; the benchmark's
+own runs warm up 20000, see bench.py).
 """
 import argparse
 import os
@@ -23,6 +30,7 @@ import sys
 import h5py
 
 import bench_layer
+import same_bits
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
@@ -33,6 +41,7 @@ ap.add_argument("--size", default="1e4")
 ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--threads", type=int, default=1)
 ap.add_argument("--steps", type=int, default=0)
+ap.add_argument("--warm", type=int, default=200)
 ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
@@ -55,24 +64,27 @@ layer = os.path.join(args.out, "layer_%s.h5" % args.size)
 count, _, sets = bench_layer.cut(source, n, layer)
 steps = args.steps or max(200, int(3e7 / count))
 warm = os.path.join(args.out, "warm_%s.h5" % args.size)
-run([os.path.join(args.a, "bin", "gouge"), "run", scene, "--quiet", "-o", warm, "--set", "run.steps=200"] + sets)
+run([os.path.join(args.a, "bin", "gouge"), "run", scene, "--quiet", "-o", warm, "--set", "run.steps=%d" % args.warm] + sets)
 warm_timing = dict(h5py.File(warm, "r")["timing"].attrs)
 
 times = {"A": [], "B": []}
 for r in range(args.rounds):
     for side in ("AB" if r % 2 == 0 else "BA"):
         build = args.a if side == "A" else args.b
-        out = os.path.join(args.out, "run.h5")
+        out = os.path.join(args.out, "run_%s.h5" % side)
         shutil.copyfile(warm, out)
         pin = ["taskset", "-c", args.cpu] if args.threads == 1 and args.cpu != "none" else []
         run(pin + [os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
-             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (200 + steps)] + sets)
+             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + steps)] + sets)
         t = dict(h5py.File(out, "r")["timing"].attrs)
         # Engine times accumulate across a resume: take off the warm-up's.
         times[side].append({k: float(v) - (float(warm_timing.get(k, 0.0)) if k != "stepping_seconds" else 0.0)
                              for k, v in t.items() if k.endswith("seconds")})
         print("round %d  %s  %.3f s" % (r, side, times[side][-1]["stepping_seconds"]),
               flush=True)
+diff = same_bits.first_difference(os.path.join(args.out, "run_A.h5"), os.path.join(args.out, "run_B.h5"))
+print("results: " + ("the same bits (snapshots and series of the last A and B runs)" if diff is None
+                     else "DIFFERENT: " + diff))
 print("%s disks, %d thread(s), %d steps, %d rounds (medians, s)" % (count, args.threads, steps, args.rounds))
 for k in sorted(times["A"][0]):
     a = statistics.median(x[k] for x in times["A"])
