@@ -58,6 +58,12 @@ namespace {
 // Per-contact inputs that are either a column (a friction plugin's) or one
 // value for every contact, as a pointer to the batch's rows.
 struct BatchInputs {
+  // Where each row's force and particle 2's torque go for the reduction
+  // (ForceReduction::split_apply).
+  const std::int32_t* pos2;
+  double *f2x, *f2y, *t2;
+  Table* contacts;                          // for erase_opened_rows
+  const std::vector<std::size_t>* history;  // the columns a contact forgets when it opens
   const double* mu;        // friction coefficient per contact, or null: mu_value
   double mu_value;         // (tan(atan µ) with yade_friction_angle)
   const double* mu_slide;  // static/dynamic only
@@ -242,7 +248,7 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
 // reference_law.hpp (tests/test_law_reference.cpp compares them on sheared
 // layers), whatever the width.
 template <class L, class Dashpot, class Friction>
-inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
+inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
                      const contact::Stiffness& K, double dt, contact::PairBatch& b) {
   using V = typename L::V;
   using M = typename L::M;
@@ -251,9 +257,11 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V nx = L::load(b.g_nx + i), ny = L::load(b.g_ny + i), delta = L::load(b.g_delta + i);
   const V vrx = L::load(b.g_vrx + i), vry = L::load(b.g_vry + i), kn_new = L::load(b.g_kn_new + i);
   const M touch = L::load_mask(b.g_touch + i), was_real = L::load_mask(b.g_was_real + i);
-  const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k), fn_old = L::load(c.fn + k);
+  // A pair not in contact holds its reset state (zeros: erase_opened), so
+  // fn and slip need not be read: a pair that does not touch stores 0.
+  const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k);
   const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
-  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k), slip_old = L::load(c.slip + k);
+  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k);
   const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
   const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
   const V sliding_old = L::load_i32(c.sliding + k);
@@ -291,22 +299,35 @@ inline void law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V fx = -fn * nx - sx, fy = -fn * ny - sy;
   const V cross = nx * fy - ny * fx;
   const V arm1 = L::load(b.g_arm1 + i), arm2 = L::load(b.g_arm2 + i);
-  L::store(c.fx + k, L::select(touch, fx, zero));
-  L::store(c.fy + k, L::select(touch, fy, zero));
+  const V fx_c = L::select(touch, fx, zero), fy_c = L::select(touch, fy, zero);
+  const V t2_c = L::select(touch, arm2 * cross, zero);
+  L::store(c.fx + k, fx_c);
+  L::store(c.fy + k, fy_c);
   L::store(c.t1 + k, L::select(touch, arm1 * cross, zero));
-  L::store(c.t2 + k, L::select(touch, arm2 * cross, zero));
+  L::store(c.t2 + k, t2_c);
+  L::scatter(in.f2x, in.pos2 + k, fx_c);
+  L::scatter(in.f2y, in.pos2 + k, fy_c);
+  L::scatter(in.t2, in.pos2 + k, t2_c);
   // The new state; a pair not in contact keeps its (reset) state, and one
-  // that opened is marked for erase_opened.
-  L::store_i32(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
+  // that opened is marked for erase_opened. `real`, kn and ks change only
+  // when a contact forms or opens (a few rows in a thousand per step): they
+  // are stored only then, so their cache lines are not written back every
+  // step. Returns whether a contact opened in these rows.
+  const M opened = L::and_(was_real, L::not_(touch));
+  if (L::any(L::or_(is_new, opened)))
+    L::store_i32(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
+  if (L::any(is_new)) {
+    L::store(c.kn + k, L::select(touch, kn, kn_old));
+    L::store(c.ks + k, L::select(touch, ks, ks_old));
+  }
   L::store_i32(c.sliding + k, L::select(touch, L::select(at_limit, one, zero), sliding_old));
-  L::store(c.kn + k, L::select(touch, kn, kn_old));
-  L::store(c.ks + k, L::select(touch, ks, ks_old));
   L::store(c.nx + k, L::select(touch, nx, nx_old));
   L::store(c.ny + k, L::select(touch, ny, ny_old));
-  L::store(c.fn + k, L::select(touch, fn, fn_old));
+  L::store(c.fn + k, L::select(touch, fn, zero));
   L::store(c.fsx + k, L::select(touch, sx, fsx_old));
   L::store(c.fsy + k, L::select(touch, sy, fsy_old));
-  L::store(c.slip + k, L::select(touch, slip, slip_old));
+  L::store(c.slip + k, L::select(touch, slip, zero));
+  return L::any(opened);
 }
 
 // Width: how many rows at a time.
@@ -335,8 +356,12 @@ void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c,
     const PairInputs<S> q = walls ? from_batch<S, mass>(b, i) : from_particles<S, mass>(P, c, k0 + i);
     geometry_rows<S, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
-  for (i = 0; i + W::width <= n; i += W::width) law_rows<W, Dashpot, Friction>(c, k0, i, in, K, dt, b);
-  for (; i < n; ++i) law_rows<S, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  bool opened = false;
+  for (i = 0; i + W::width <= n; i += W::width) opened |= law_rows<W, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  for (; i < n; ++i) opened |= law_rows<S, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  // The contacts that opened forget their history now, while the batch's
+  // rows are in cache (contact::erase_opened, on this batch's rows only).
+  if (opened) contact::erase_opened_rows(*in.contacts, c.real, *in.history, k0, k0 + n);
 }
 
 using LawBatch = void (*)(const contact::ParticleView&, const contact::ColumnPointers&, std::size_t, std::size_t,
@@ -387,7 +412,8 @@ void CundallStrack::step(Scene& s) {
     for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
     mu_rows = mu_tan_.data();
   }
-  const BatchInputs in{mu_rows, mu_c, mu_slide_col, coh_col};
+  const BatchInputs in{reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
+                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col};
 
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
                                                                                 contact::EnergySums& es) {
@@ -398,8 +424,7 @@ void CundallStrack::step(Scene& s) {
     es.onset += contact::lane_sum(b.e_onset, n);
   });
 
-  contact::erase_opened(C, c.real, history_columns_);
-  reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
+  reduction_.split_apply(s, c.fx, c.fy, c.t1);
   energy_.add(s, e);
 }
 

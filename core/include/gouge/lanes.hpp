@@ -53,6 +53,10 @@ struct S {
   static M ge(V a, V b) { return a >= b; }
   static M lt(V a, V b) { return a < b; }
   static M ne(V a, V b) { return a != b; }
+  static bool any(M m) { return m; }
+  static void scatter(double* base, const std::int32_t* idx, V v) { base[idx[0]] = v; }
+  // base[idx] where m is set, +0.0 elsewhere (masked lanes are not read).
+  static V gather_m(const double* base, const std::int32_t* idx, M m) { return m ? base[idx[0]] : 0.0; }
 };
 
 #if defined(__SSE2__)
@@ -105,6 +109,15 @@ struct P2 {
   static M ge(V a, V b) { return {_mm_cmpge_pd(a.v, b.v)}; }
   static M lt(V a, V b) { return {_mm_cmplt_pd(a.v, b.v)}; }
   static M ne(V a, V b) { return {_mm_cmpneq_pd(a.v, b.v)}; }
+  static bool any(M m) { return _mm_movemask_pd(m.m) != 0; }
+  static void scatter(double* base, const std::int32_t* idx, V v) {
+    _mm_storel_pd(base + idx[0], v.v);
+    _mm_storeh_pd(base + idx[1], v.v);
+  }
+  static V gather_m(const double* base, const std::int32_t* idx, M m) {
+    const int bits = _mm_movemask_pd(m.m);
+    return _mm_set_pd(bits & 2 ? base[idx[1]] : 0.0, bits & 1 ? base[idx[0]] : 0.0);
+  }
 };
 #else
 using P2 = S;  // no SSE2: one row at a time, same results
@@ -160,6 +173,15 @@ struct P4 {
   static M ge(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
   static M lt(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
   static M ne(V a, V b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_NEQ_UQ)}; }
+  static bool any(M m) { return _mm256_movemask_pd(m.m) != 0; }
+  static void scatter(double* base, const std::int32_t* idx, V v) {
+    alignas(32) double t[4];
+    _mm256_store_pd(t, v.v);
+    for (int l = 0; l < 4; ++l) base[idx[l]] = t[l];
+  }
+  static V gather_m(const double* base, const std::int32_t* idx, M m) {
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), m.m, 8);
+  }
 };
 #endif
 
@@ -222,6 +244,14 @@ struct P8 {
   static M ge(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
   static M lt(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
   static M ne(V a, V b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_NEQ_UQ)}; }
+  static bool any(M m) { return m.m != 0; }
+  // Lanes with equal indices: the highest lane's value is stored.
+  static void scatter(double* base, const std::int32_t* idx, V v) {
+    _mm512_i32scatter_pd(base, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), v.v, 8);
+  }
+  static V gather_m(const double* base, const std::int32_t* idx, M m) {
+    return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), m.m, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+  }
 };
 #endif
 

@@ -94,16 +94,22 @@ inline std::vector<std::size_t> history_columns(const Table& C) {
 }
 
 // Resets every history column of the pairs marked kOpened (a contact that
-// opened forgets everything, plugin history included). Rows are independent:
-// in parallel (serial, it would cap two threads' speed-up at 1e4 disks).
-inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
-  const std::size_t m = C.size();
-#pragma omp parallel for schedule(static) if (worth_threads(m))
-  for (std::size_t k = 0; k < m; ++k) {
+// opened forgets everything, plugin history included): erase_opened_rows on
+// rows [lo, hi) (cundall_strack calls it per batch, in its own loop), or
+// erase_opened on the whole table. Rows are independent: in parallel
+// (serial, it would cap two threads' speed-up at 1e4 disks).
+inline void erase_opened_rows(Table& C, std::int32_t* real, const std::vector<std::size_t>& history, std::size_t lo,
+                              std::size_t hi) {
+  for (std::size_t k = lo; k < hi; ++k) {
     if (real[k] != kOpened) continue;
     for (std::size_t col : history) C.reset_cell(col, k);
     real[k] = 0;
   }
+}
+inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
+  const std::size_t m = C.size();
+#pragma omp parallel for schedule(static) if (worth_threads(m))
+  for (std::size_t k = 0; k < m; ++k) erase_opened_rows(C, real, history, k, k + 1);
 }
 
 }  // namespace gouge::contact

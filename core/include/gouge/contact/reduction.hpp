@@ -2,9 +2,11 @@
 // independent), and the flat walls' forces.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
 #include "gouge/scene.hpp"
 
@@ -40,20 +42,59 @@ class ForceReduction {
       for (std::size_t k = 0; k < m; ++k)
         as1_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id1[k])]++)] = static_cast<std::int32_t>(k);
     }
-    as2_.assign(static_cast<std::size_t>(first2_[n]), 0);
+    const std::size_t m2 = static_cast<std::size_t>(first2_[n]);
+    as2_.assign(m2, 0);
+    // pos2_[k]: where row k's force goes in the id2-ordered arrays (a wall
+    // row: the spare slot at the end, never read).
+    pos2_.assign(m + (m % 16 ? 16 - m % 16 : 0), static_cast<std::int32_t>(m2));
+    f2x_.assign(m2 + 1, 0.0);
+    f2y_.assign(m2 + 1, 0.0);
+    t2_.assign(m2 + 1, 0.0);
     std::vector<std::int32_t> fill(first2_.begin(), first2_.end() - 1);
     walls_.clear();
     for (std::size_t k = 0; k < m; ++k) {
-      if (id2[k] >= 0)
-        as2_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id2[k])]++)] = static_cast<std::int32_t>(k);
-      else
+      if (id2[k] >= 0) {
+        const std::int32_t e = fill[static_cast<std::size_t>(id2[k])]++;
+        as2_[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(k);
+        pos2_[k] = e;
+      } else {
         walls_.push_back(static_cast<std::int32_t>(k));
+      }
     }
     generation_ = s.contacts_generation;
   }
 
+  // For a law that stores each contact's force twice (split_apply): row k's
+  // force on particle 1 at row k of its own columns, and again, with the
+  // torque on particle 2, at pos2()[k] of id2_force_x/y and id2_torque, so
+  // that the reduction reads both parts in order instead of gathering the
+  // second through an index (at 1e4 disks and up those gathers missed the
+  // cache and were a third of the step). Valid after refresh(); wall rows
+  // point at a spare slot.
+  const std::int32_t* pos2() const { return pos2_.data(); }
+  double* id2_force_x() { return f2x_.data(); }
+  double* id2_force_y() { return f2y_.data(); }
+  double* id2_torque() { return t2_.data(); }
+
+  // apply() for a law that filled the id2 arrays: the same sums in the same
+  // order, so the same bits.
+  void split_apply(Scene& s, const double* cfx, const double* cfy, const double* ct1) const {
+    if (sorted_by_id1_)
+      sum_streams(s, cfx, cfy, ct1);
+    else
+      sum(s, cfx, cfy, ct1, f2x_.data(), f2y_.data(), t2_.data(), nullptr);
+  }
+
   // Adds the contacts' forces and torques to the particles (and flat walls).
   void apply(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* ct2) const {
+    sum(s, cfx, cfy, ct1, cfx, cfy, ct2, as2_.data());
+  }
+
+ private:
+  // The id1 part from rows k of (cfx, cfy, ct1); the id2 part from rows
+  // a2[e] of (gx, gy, gt), or, with a2 null, from entries e themselves.
+  void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* gx, const double* gy,
+           const double* gt, const std::int32_t* a2) const {
     double* fx = s.particles.col(s.p.fx).data();
     double* fy = s.particles.col(s.p.fy).data();
     double* tq = s.particles.col(s.p.torque).data();
@@ -61,7 +102,6 @@ class ForceReduction {
     const std::int32_t* f1 = first1_.data();
     const std::int32_t* f2 = first2_.data();
     const std::int32_t* a1 = sorted_by_id1_ ? nullptr : as1_.data();
-    const std::int32_t* a2 = as2_.data();
 #pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
     for (std::size_t p = 0; p < n; ++p) {
       double sx = 0, sy = 0, st = 0;
@@ -72,15 +112,89 @@ class ForceReduction {
         st += ct1[k];
       }
       for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
-        const std::int32_t k = a2[e];
-        sx -= cfx[k];
-        sy -= cfy[k];
-        st += ct2[k];
+        const std::int32_t k = a2 ? a2[e] : e;
+        sx -= gx[k];
+        sy -= gy[k];
+        st += gt[k];
       }
       fx[p] += sx;
       fy[p] += sy;
       tq[p] += st;
     }
+    walls_sum(s, cfx, cfy);
+  }
+
+  // split_apply on a table sorted by id1: both parts of every particle's
+  // sum are runs of consecutive entries, summed for lanes::W particles at a
+  // time. Lane l adds its particle's run entry by entry, in order, as sum()
+  // does; a lane whose run is shorter than the longest of the group adds
+  // +0.0 (a sum that starts at +0.0 never is -0.0, so x + 0.0 is x: the
+  // same bits). One loop exit to mispredict per group and part, instead of
+  // two per particle (the branchy loops cost a third of the step at 1e4).
+  void sum_streams(Scene& s, const double* cfx, const double* cfy, const double* ct1) const {
+    using W = lanes::W;
+    using V = W::V;
+    constexpr int w = W::width;
+    double* fx = s.particles.col(s.p.fx).data();
+    double* fy = s.particles.col(s.p.fy).data();
+    double* tq = s.particles.col(s.p.torque).data();
+    const std::size_t n = s.size(), groups = n / w;
+    const std::int32_t* f1 = first1_.data();
+    const std::int32_t* f2 = first2_.data();
+    const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
+#pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::size_t p = g * w;
+      V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
+      auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, bool minus) {
+        std::int32_t idx[w], most = 0;
+        double len[w];
+        for (int l = 0; l < w; ++l) {
+          idx[l] = first[p + l];
+          len[l] = first[p + l + 1] - first[p + l];
+          most = std::max(most, first[p + l + 1] - first[p + l]);
+        }
+        const V count = W::load(len);
+        for (std::int32_t j = 0; j < most; ++j) {
+          const typename W::M m = W::lt(W::set(static_cast<double>(j)), count);
+          const V va = W::gather_m(a, idx, m), vb = W::gather_m(b, idx, m), vc = W::gather_m(c, idx, m);
+          if (minus) {
+            sx = sx - va;
+            sy = sy - vb;
+          } else {
+            sx = sx + va;
+            sy = sy + vb;
+          }
+          st = st + vc;
+          for (int l = 0; l < w; ++l) ++idx[l];
+        }
+      };
+      part(f1, cfx, cfy, ct1, false);
+      part(f2, gx, gy, gt, true);
+      W::store(fx + p, W::load(fx + p) + sx);
+      W::store(fy + p, W::load(fy + p) + sy);
+      W::store(tq + p, W::load(tq + p) + st);
+    }
+    for (std::size_t p = groups * w; p < n; ++p) {
+      double sx = 0, sy = 0, st = 0;
+      for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
+        sx += cfx[e];
+        sy += cfy[e];
+        st += ct1[e];
+      }
+      for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
+        sx -= gx[e];
+        sy -= gy[e];
+        st += gt[e];
+      }
+      fx[p] += sx;
+      fy[p] += sy;
+      tq[p] += st;
+    }
+    walls_sum(s, cfx, cfy);
+  }
+
+  void walls_sum(Scene& s, const double* cfx, const double* cfy) const {
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
     for (auto& W : s.flat_walls) W.force[0] = W.force[1] = 0.0;
     for (std::int32_t k : walls_) {
@@ -90,10 +204,10 @@ class ForceReduction {
     }
   }
 
- private:
   std::uint64_t generation_ = ~std::uint64_t{0};
   bool sorted_by_id1_ = true;
-  std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_;
+  std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_, pos2_;
+  std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
 };
 
 }  // namespace gouge::contact
