@@ -5,7 +5,7 @@
 namespace gouge {
 
 namespace {
-std::atomic<std::size_t> g_parallel_min_items{8192};
+std::atomic<std::size_t> g_parallel_min_items{1024};
 }  // namespace
 
 std::size_t parallel_min_items() { return g_parallel_min_items.load(std::memory_order_relaxed); }

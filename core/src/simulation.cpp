@@ -56,7 +56,7 @@ const ParamList& scene_params() {
               Param::integer("parallel_min_items",
                              "loops over fewer rows than this run on one thread (a parallel region costs a few µs; "
                              "results are identical either way)")
-                  .def("8192")
+                  .def("1024")
                   .at_least(0),
               Param::integer("guard_every",
                              "steps between stability checks (non-finite state, dt/dt_crit, overlaps, energy runaway)")

@@ -54,7 +54,7 @@ bool VerletCollider::needs_rebuild(const Scene& s) const {
   const double* rx = ref_x_.data();
   const double* ry = ref_y_.data();
   bool moved = false;  // an OR: the same answer for any thread count
-#pragma omp parallel for schedule(static) reduction(|| : moved) if (worth_threads(n))
+#pragma omp parallel for schedule(static) reduction(|| : moved) if (worth_threads_light(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = x[i] - rx[i], dy = y[i] - ry[i];
     moved = moved || dx * dx + dy * dy > lim2;

@@ -12,7 +12,7 @@ namespace gouge {
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
 
 // Whether a loop over `items` rows is worth a parallel region: below
-// `run.parallel_min_items` (default 8192) a region's start-up (a few µs)
+// `run.parallel_min_items` (default 1024) a region's start-up (~1 µs here)
 // costs more than a second thread saves (a 1e3-disk layer ran 0.82x as fast
 // on two threads as on one). Only where the work runs changes, never its
 // blocks or its order: the bits do not depend on it. Process-wide, like the
@@ -20,6 +20,9 @@ inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 par
 std::size_t parallel_min_items();
 void set_parallel_min_items(std::size_t items);
 inline bool worth_threads(std::size_t items) { return items >= parallel_min_items(); }
+// For a light loop (a load and a compare per item, say): eight times as many
+// items before a region pays.
+inline bool worth_threads_light(std::size_t items) { return items >= 8 * parallel_min_items(); }
 
 // Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
 // [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
