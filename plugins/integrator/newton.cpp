@@ -190,22 +190,34 @@ void Newton::step(Scene& s) {
     return e;
   };
 
-  // W::width free particles (no blocked DOF, the absolute damping frame)
-  // all inside or all outside the rolling restriction (the bulk of a layer)
-  // take the wide path (gouge/lanes.hpp), with the rotation rule of `one`;
-  // the rest, one at a time. Each block sums its particles' energies in particle
+  // Free particles (no blocked DOF, the absolute damping frame) take the
+  // wide path W::width at a time (gouge/lanes.hpp), with the rotation rule
+  // of `one`, when inside or outside the rolling restriction as their
+  // group's first is (the bulk of a layer); the rest of the group (a wall's
+  // disks, say) go one at a time. Each block sums its particles' energies in particle
   // order, as one at a time would.
   const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
     double e[kSumBlock];
     std::size_t i = lo;
     for (; i + W::width <= hi; i += W::width) {
+      // The group's lanes that take the wide path: free, and inside or
+      // outside the rolling restriction as its first lane is. The others keep
+      // their old state through the wide path's stores (selected back) and
+      // then go through `one`.
       const bool r = restricted(i);
-      bool wide = !flow;
-      for (int l = 0; l < W::width; ++l) wide = wide && dofs[i + l] == 0 && restricted(i + l) == r;
-      if (wide) {
+      double lane_free[W::width];
+      int n_free = 0;
+      for (int l = 0; l < W::width; ++l) {
+        const bool fr = !flow && dofs[i + l] == 0 && restricted(i + l) == r;
+        lane_free[l] = fr ? 1.0 : 0.0;
+        n_free += fr;
+      }
+      if (n_free > 0) {
+        const W::M free = W::load_mask(lane_free);
         const W::V mass = W::load(m + i), inertia = W::load(I + i);
         const W::V inv_m = W::set(1.0) / mass;
-        W::V vxi = W::load(vx + i), vyi = W::load(vy + i), wi = W::load(w + i);
+        const W::V vx0 = W::load(vx + i), vy0 = W::load(vy + i), w0 = W::load(w + i);
+        W::V vxi = vx0, vyi = vy0, wi = w0;
         W::V ei = W::set(0.0);
         ei = ei + translate<W>(W::load(fx + i), mass, inv_m, W::set(lt), vxi, dt);
         ei = ei + translate<W>(W::load(fy + i), mass, inv_m, W::set(lt), vyi, dt);
@@ -220,16 +232,18 @@ void Newton::step(Scene& s) {
         } else {
           ei = ei + translate<W>(W::load(tq + i), inertia, W::set(1.0) / inertia, W::set(r ? 1.0 - f : lr), wi, dt);
         }
-        W::store(vx + i, vxi);
-        W::store(vy + i, vyi);
-        W::store(w + i, wi);
-        W::store(x + i, W::load(x + i) + W::set(dt) * vxi);
-        W::store(y + i, W::load(y + i) + W::set(dt) * vyi);
-        W::store(th + i, W::load(th + i) + W::set(dt) * wi);
+        const W::V x_old = W::load(x + i), y_old = W::load(y + i), th_old = W::load(th + i);
+        W::store(vx + i, W::select(free, vxi, vx0));
+        W::store(vy + i, W::select(free, vyi, vy0));
+        W::store(w + i, W::select(free, wi, w0));
+        W::store(x + i, W::select(free, x_old + W::set(dt) * vxi, x_old));
+        W::store(y + i, W::select(free, y_old + W::set(dt) * vyi, y_old));
+        W::store(th + i, W::select(free, th_old + W::set(dt) * wi, th_old));
         W::store(e + (i - lo), ei);
-      } else {
-        for (int l = 0; l < W::width; ++l) e[i + l - lo] = one(i + l);
       }
+      if (n_free < W::width)
+        for (int l = 0; l < W::width; ++l)
+          if (lane_free[l] == 0.0) e[i + l - lo] = one(i + l);
     }
     for (; i < hi; ++i) e[i - lo] = one(i);
     double sum = 0.0;
