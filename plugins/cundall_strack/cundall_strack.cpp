@@ -286,11 +286,16 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const Cap<L> f = Friction::template cap<L>(cap_static, over_static, trial2, fn_pos, sliding_old, in, k);
   const V cap = f.cap;
   const M slides = f.slides, at_limit = f.at_limit;
-  const V trial = L::sqrt(trial2);
-  const V ratio = L::select(slides, cap / trial, one);
-  sx *= ratio;
-  sy *= ratio;
-  const V slip = L::select(slides, (trial - cap) / ks, zero);
+  // The square root and two divisions only where a lane slides (a fifth of
+  // the contacts; none in about two of five groups of eight rows).
+  V slip = zero;
+  if (L::any(slides)) {
+    const V trial = L::sqrt(trial2);
+    const V ratio = L::select(slides, cap / trial, one);
+    sx *= ratio;
+    sy *= ratio;
+    slip = L::select(slides, (trial - cap) / ks, zero);
+  }
   // Energies: the onset ½ kn δ², the dashpot's, YADE's plastic slip·cap.
   L::store(b.e_onset + i, L::select(is_new, half * kn * delta * delta, zero));
   L::store(b.e_viscous + i, L::select(touch, visc, zero));
