@@ -142,3 +142,39 @@ TYPED_TEST(Lanes, GatherAndIntegerColumnsRoundTrip) {
 }
 
 }  // namespace
+
+namespace {
+using gouge::lanes::S;
+
+TYPED_TEST(Lanes, AnyScatterAndMaskedGather) {
+  using L = TypeParam;
+  constexpr int w = L::width;
+  double a[w], base[2 * w + 1], out[2 * w + 1];
+  std::int32_t idx[w];
+  for (int l = 0; l < w; ++l) a[l] = l == w - 1 ? 1.0 : -1.0, idx[l] = 2 * l + 1;
+  for (int l = 0; l < 2 * w + 1; ++l) base[l] = 100.0 + l, out[l] = -7.0;
+  const typename L::V A = L::load(a), zero = L::set(0.0);
+  EXPECT_TRUE(L::any(L::gt(A, zero)));       // only the last lane
+  EXPECT_FALSE(L::any(L::gt(A, L::set(2.0))));
+  // Scatter writes exactly the indexed slots.
+  L::scatter(out, idx, A);
+  for (int l = 0; l < 2 * w + 1; ++l) EXPECT_EQ(out[l], l % 2 == 1 ? a[(l - 1) / 2] : -7.0);
+  // A masked gather reads the set lanes and gives +0.0 in the others
+  // (whose slot holds a nonzero value).
+  const typename L::M m = L::lt(A, zero);  // every lane but the last
+  std::int32_t far[w];
+  for (int l = 0; l < w; ++l) far[l] = l == w - 1 ? 2 * w : idx[l];
+  const typename L::V g = L::gather_m(base, far, m);
+  for (int l = 0; l < w; ++l) {
+    const double got = lane<L>(g, l);
+    if (l == w - 1) {
+      EXPECT_EQ(bits(got), bits(0.0));
+    } else {
+      EXPECT_EQ(got, base[idx[l]]);
+    }
+  }
+  EXPECT_EQ(S::gather_m(base, idx, false), 0.0);
+  EXPECT_EQ(S::gather_m(base, idx, true), base[idx[0]]);
+}
+
+}  // namespace
