@@ -59,7 +59,8 @@ namespace {
 // value for every contact, as a pointer to the batch's rows.
 struct BatchInputs {
   // Where each row's force and particle 2's torque go for the reduction
-  // (ForceReduction::split_apply).
+  // (ForceReduction::split_apply), when `split`.
+  bool split;
   const std::int32_t* pos2;
   double *f2x, *f2y, *t2;
   Table* contacts;                          // for erase_opened_rows
@@ -289,7 +290,7 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   // The square root and two divisions only where a lane slides (a fifth of
   // the contacts; none in about two of five groups of eight rows).
   V slip = zero;
-  if (L::any(slides)) {
+  {
     const V trial = L::sqrt(trial2);
     const V ratio = L::select(slides, cap / trial, one);
     sx *= ratio;
@@ -310,9 +311,11 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   L::store(c.fy + k, fy_c);
   L::store(c.t1 + k, L::select(touch, arm1 * cross, zero));
   L::store(c.t2 + k, t2_c);
-  L::scatter(in.f2x, in.pos2 + k, fx_c);
-  L::scatter(in.f2y, in.pos2 + k, fy_c);
-  L::scatter(in.t2, in.pos2 + k, t2_c);
+  if (in.split) {
+    L::scatter(in.f2x, in.pos2 + k, fx_c);
+    L::scatter(in.f2y, in.pos2 + k, fy_c);
+    L::scatter(in.t2, in.pos2 + k, t2_c);
+  }
   // The new state; a pair not in contact keeps its (reset) state, and one
   // that opened is marked for erase_opened. `real`, kn and ks change only
   // when a contact forms or opens (a few rows in a thousand per step): they
@@ -334,6 +337,12 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   L::store(c.slip + k, L::select(touch, slip, zero));
   return L::any(opened);
 }
+
+// Contact rows from which the reduction's id2 part is stored in order
+// (BatchInputs::split): 8192 rows of the law's columns are about 1 MB, half
+// this machine's L2 cache per core; measured: gathering is 12 % faster at
+// 1e3 disks (2400 rows), storing in order 1.47x faster at 1e4 (24000 rows).
+constexpr std::size_t kSplitRows = 8192;
 
 // Width: how many rows at a time.
 struct Wide {  // the build's widest lanes (GOUGE_SIMD)
@@ -417,7 +426,13 @@ void CundallStrack::step(Scene& s) {
     for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
     mu_rows = mu_tan_.data();
   }
-  const BatchInputs in{reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
+  // A table larger than a core's L2 cache (1e4 disks and up): the law also
+  // stores each row's force in the order the reduction reads it, because
+  // gathered through an index those loads miss the cache (a third of the
+  // step at 1e4 disks); a smaller one is gathered, which is cheaper than the
+  // extra scattered stores there. The same sums in the same order either way.
+  const bool split = m >= kSplitRows;
+  const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
                        &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col};
 
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
@@ -429,7 +444,10 @@ void CundallStrack::step(Scene& s) {
     es.onset += contact::lane_sum(b.e_onset, n);
   });
 
-  reduction_.split_apply(s, c.fx, c.fy, c.t1);
+  if (split)
+    reduction_.split_apply(s, c.fx, c.fy, c.t1);
+  else
+    reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
   energy_.add(s, e);
 }
 
