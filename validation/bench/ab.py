@@ -6,7 +6,7 @@ way every kernel change in docs/performance.md was decided.
 
 Builds are build directories (their bin/gouge). Cuts the layer of --size
 disks from out/bench/source.h5 (make it with validation/bench/run.sh), steps
-it 200 untimed steps with build A into a checkpoint both builds resume, then
+it --warm untimed steps with build A into a checkpoint both builds resume, then
 runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 (default: 3e7 particle-steps, at least 200). Prints the median stepping time
 and time by engine of each build and B/A. Both builds must read the same
@@ -17,8 +17,11 @@ Before the speed-up, it says whether the two builds computed the same thing:
 the last A and B runs' snapshots and series compared bit for bit
 (same_bits.py), or the first dataset and element where they differ. A build
 that changes rounding on purpose is then reported as such, not as the same
-result faster. --warm sets the untimed steps (default 200; the benchmark's
-own runs warm up 20000, see bench.py).
+result faster. --warm sets the untimed steps: 20000 by default, as bench.py,
+because the cut layer starts without its contact history and spends ~10^4
+steps unjammed (a third of its contacts): a change timed there is timed on
+a different load (two of this session's commit messages quote such A/B
+runs; docs/performance.md has them remeasured).
 """
 import argparse
 import os
@@ -41,7 +44,7 @@ ap.add_argument("--size", default="1e4")
 ap.add_argument("--rounds", type=int, default=5)
 ap.add_argument("--threads", type=int, default=1)
 ap.add_argument("--steps", type=int, default=0)
-ap.add_argument("--warm", type=int, default=200)
+ap.add_argument("--warm", type=int, default=20000)
 ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
