@@ -68,6 +68,8 @@ ap.add_argument("--cpu", default="0",
 ap.add_argument("--tolerance", type=float, default=0.05,
                 help="largest relative difference of pairs and contacts per disk between codes")
 ap.add_argument("--record", metavar="NAME", help="copy the results to validation/bench/results/NAME/")
+ap.add_argument("--summarize", metavar="RESULTS.jsonl",
+                help="no runs: the tables of a results file (a recorded run's), with this version's summary")
 args = ap.parse_args()
 sizes = [int(float(s)) for s in args.sizes.split(",")]
 codes = args.codes.split(",")
@@ -75,7 +77,7 @@ threads = [int(t) for t in args.threads.split(",")]
 out = os.path.abspath(args.out)
 os.makedirs(out, exist_ok=True)
 source = os.path.join(out, "source.h5")
-if not os.path.exists(source):
+if not args.summarize and not os.path.exists(source):
     sys.exit("bench.py: %s is missing; run validation/bench/run.sh" % source)
 
 
@@ -141,7 +143,7 @@ def describe():
 
 # ---- preparation ---------------------------------------------------------
 prep = {}
-for n in sizes:
+for n in ([] if args.summarize else sizes):
     t = tag(n)
     layer = os.path.join(out, "layer_%s.h5" % t)
     count, period, sets = bench_layer.cut(source, n, layer)
@@ -212,11 +214,20 @@ def run_lammps(n, th, k):
 runners = {"gouge": run_gouge, "yade": run_yade, "lammps": run_lammps}
 combos = [(c, th) for c in codes for th in threads]
 results_path = os.path.join(out, "results.jsonl")
-about = describe()
-results = []
-with open(results_path, "a") as log:
+if args.summarize:
+    lines_in = [json.loads(l) for l in open(args.summarize) if l.strip()]
+    about = next(l["run"] for l in lines_in if "run" in l)
+    results = [l for l in lines_in if "run" not in l]
+    sizes = sorted({r["size"] for r in results})
+    codes = [c for c in ("gouge", "yade", "lammps") if any(r["code_name"] == c for r in results)]
+    threads = sorted({r["threads"] for r in results})
+    combos = [(c, th) for c in codes for th in threads]
+else:
+    about = describe()
+    results = []
+with open(os.devnull if args.summarize else results_path, "a") as log:
     log.write(json.dumps({"run": about}) + "\n")
-    rounds = max(args.rounds, args.big_rounds)
+    rounds = 0 if args.summarize else max(args.rounds, args.big_rounds)
     for k in range(rounds):
         for n in sizes:
             if k >= (args.big_rounds if n >= 1000000 else args.rounds):
@@ -267,14 +278,22 @@ for n in sizes:
         lines.append("| %d | %s | %d | %.3g | %.1f | %s | %s, %s | %.0f | %.0f | %d |" % (
             rows[0]["particles"], code, th, ps, 1e9 / ps, fmt(w["pairs"]), fmt(w["contacts_start"]), fmt(w["contacts"]),
             (med(rows, "peak_rss_bytes") or 0) / rows[0]["particles"], own / rows[0]["particles"], len(rows)))
-lines += ["", "Ratios of medians (particle-steps/s):", ""]
+lines += ["", "Ratios of medians (particle-steps/s), and in brackets the median over rounds of the ratio within each"
+          " round (the codes of one round ran minutes apart, so a slow phase of the shared machine hits both):", ""]
 for n in sizes:
     for th in threads:
         g = summary.get((n, "gouge", th))
         for other in ("yade", "lammps"):
             o = summary.get((n, other, th))
             if g and o:
-                lines.append("- %s disks, %d thread(s): gouge / %s = %.2f" % (tag(n), th, other, g / o))
+                paired = []
+                for k in sorted({r["round"] for r in results if r["size"] == n}):
+                    a = [r for r in results if r["size"] == n and r["round"] == k and r["threads"] == th and r["code_name"] == "gouge"]
+                    b = [r for r in results if r["size"] == n and r["round"] == k and r["threads"] == th and r["code_name"] == other]
+                    if a and b:
+                        paired.append(a[0]["particle_steps_per_s"] / b[0]["particle_steps_per_s"])
+                lines.append("- %s disks, %d thread(s): gouge / %s = %.2f [%s]" % (
+                    tag(n), th, other, g / o, "%.2f" % statistics.median(paired) if paired else "?"))
     for code in codes:
         if summary.get((n, code, 1)) and summary.get((n, code, 2)):
             lines.append("- %s disks: %s 2 threads / 1 thread = %.2f" % (tag(n), code, summary[(n, code, 2)] / summary[(n, code, 1)]))
@@ -312,7 +331,7 @@ for n in sizes:
 text = "\n".join(lines) + "\n"
 open(os.path.join(out, "table.md"), "w").write(text)
 print(text)
-if args.record:
+if args.record and not args.summarize:
     dest = os.path.join(here, "results", args.record)
     os.makedirs(dest, exist_ok=True)
     with open(os.path.join(dest, "results.jsonl"), "w") as f:
