@@ -90,6 +90,9 @@ add_test(NAME shear_layer_free_rolling
 gouge_test(test_contact_memory)
 gouge_test(test_rate_state)
 
+# The benchmark's fairness check passes equal work and refuses unequal work (issue P11).
+add_test(NAME bench_fairness
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench_fairness.sh" "${CMAKE_SOURCE_DIR}")
 # The benchmark harness end to end at 1e3 disks, gouge, YADE and LAMMPS (issue P6).
 add_test(NAME bench_smoke
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")
