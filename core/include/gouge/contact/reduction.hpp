@@ -103,25 +103,32 @@ class ForceReduction {
     const std::int32_t* f2 = first2_.data();
     const std::int32_t* a1 = sorted_by_id1_ ? nullptr : as1_.data();
 #pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
-    for (std::size_t p = 0; p < n; ++p) {
-      double sx = 0, sy = 0, st = 0;
-      for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
-        const std::int32_t k = a1 ? a1[e] : e;
-        sx += cfx[k];
-        sy += cfy[k];
-        st += ct1[k];
-      }
-      for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
-        const std::int32_t k = a2 ? a2[e] : e;
-        sx -= gx[k];
-        sy -= gy[k];
-        st += gt[k];
-      }
-      fx[p] += sx;
-      fy[p] += sy;
-      tq[p] += st;
-    }
+    for (std::size_t p = 0; p < n; ++p) sum_one(p, f1, f2, a1, a2, cfx, cfy, ct1, gx, gy, gt, fx, fy, tq);
     walls_sum(s, cfx, cfy);
+  }
+
+  // Particle p's sum, one entry at a time: its run as particle 1 (rows
+  // a1[e], or e with a1 null), then its list as particle 2 (entries a2[e] of
+  // gx/gy/gt, or e).
+  static void sum_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
+                      const std::int32_t* a2, const double* cfx, const double* cfy, const double* ct1,
+                      const double* gx, const double* gy, const double* gt, double* fx, double* fy, double* tq) {
+    double sx = 0, sy = 0, st = 0;
+    for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
+      const std::int32_t k = a1 ? a1[e] : e;
+      sx += cfx[k];
+      sy += cfy[k];
+      st += ct1[k];
+    }
+    for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
+      const std::int32_t k = a2 ? a2[e] : e;
+      sx -= gx[k];
+      sy -= gy[k];
+      st += gt[k];
+    }
+    fx[p] += sx;
+    fy[p] += sy;
+    tq[p] += st;
   }
 
   // split_apply on a table sorted by id1: both parts of every particle's
@@ -175,22 +182,7 @@ class ForceReduction {
       W::store(fy + p, W::load(fy + p) + sy);
       W::store(tq + p, W::load(tq + p) + st);
     }
-    for (std::size_t p = groups * w; p < n; ++p) {
-      double sx = 0, sy = 0, st = 0;
-      for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
-        sx += cfx[e];
-        sy += cfy[e];
-        st += ct1[e];
-      }
-      for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
-        sx -= gx[e];
-        sy -= gy[e];
-        st += gt[e];
-      }
-      fx[p] += sx;
-      fy[p] += sy;
-      tq[p] += st;
-    }
+    for (std::size_t p = groups * w; p < n; ++p) sum_one(p, f1, f2, nullptr, nullptr, cfx, cfy, ct1, gx, gy, gt, fx, fy, tq);
     walls_sum(s, cfx, cfy);
   }
 
