@@ -20,8 +20,8 @@ that changes rounding on purpose is then reported as such, not as the same
 result faster. --warm sets the untimed steps: 20000 by default, as bench.py,
 because the cut layer starts without its contact history and spends ~10^4
 steps unjammed (a third of its contacts): a change timed there is timed on
-a different load (two of this session's commit messages quote such A/B
-runs; docs/performance.md has them remeasured).
+a different load (three commit messages of 2026-12-17 quote such A/B
+runs; docs/performance.md says which).
 """
 import argparse
 import os
