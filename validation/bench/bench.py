@@ -35,7 +35,6 @@ figure in docs/performance.md points at one of them).
 """
 import argparse
 import json
-import math
 import os
 import platform
 import shutil
@@ -81,9 +80,7 @@ if not args.summarize and not os.path.exists(source):
     sys.exit("bench.py: %s is missing; run validation/bench/run.sh" % source)
 
 
-def tag(n):
-    e = int(round(math.log10(n)))
-    return "1e%d" % e if 10 ** e == n else str(n)
+tag = bench_layer.tag
 
 
 def pinned(cmd, th):

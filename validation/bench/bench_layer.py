@@ -2,6 +2,7 @@
 make_layer.py from the sheared 2000-disk state, and the --set options that
 point validation/bench/layer.yaml at it (the packing file, the period, and
 the top wall's mass, which scales with the period: 1e14 kg per 8 mm)."""
+import math
 import os
 import subprocess
 import sys
@@ -19,3 +20,9 @@ def cut(source, n, path):
     sets = ["--set", "particles.hdf5_snapshot.file=" + path, "--set", "domain.period_x=%.17g m" % float(period),
             "--set", "engines.wall.wall_mass=%.17g kg" % (1e14 * float(wall_scale))]
     return int(count), float(period), sets
+
+
+def tag(n):
+    """A size's name in file names and tables: 1e4 for 10000, 1976 as itself."""
+    e = int(round(math.log10(n)))
+    return "1e%d" % e if 10 ** e == n else str(n)

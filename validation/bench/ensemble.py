@@ -17,7 +17,6 @@ OUT/ensemble.png (and with --record, both into validation/bench/results/NAME/).
 """
 import argparse
 import json
-import math
 import os
 import shutil
 import statistics
@@ -42,8 +41,7 @@ ap.add_argument("--record", metavar="NAME")
 args = ap.parse_args()
 out = os.path.abspath(args.out)
 n = int(float(args.size))
-e = int(round(math.log10(n)))
-tag = "1e%d" % e if 10 ** e == n else str(n)
+tag = bench_layer.tag(n)
 warm = os.path.join(out, "warm_%s.h5" % tag)
 export = os.path.join(out, "export_%s.h5" % tag)
 lammps_state = os.path.join(out, "lammps_warm_%s.restart" % tag)
