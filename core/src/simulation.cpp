@@ -578,17 +578,21 @@ void Simulation::make_outputs(PluginManager& plugins) {
 }
 
 void Simulation::step() {
+  // One clock reading per engine: an engine's end is the next one's start
+  // (two readings per engine were 1-2 % of a step at 1e3 disks).
   const double t_step = omp_get_wtime();
+  double t0 = t_step;
   for (auto& e : engines) {
     if (e.dead || scene.step % e.every != 0) continue;
-    double t0 = omp_get_wtime();
     e.engine->step(scene);
-    e.seconds += omp_get_wtime() - t0;
+    const double t1 = omp_get_wtime();
+    e.seconds += t1 - t0;
+    t0 = t1;
     ++e.calls;
   }
   scene.time += scene.dt;
   scene.step += 1;
-  cost.stepping_seconds += omp_get_wtime() - t_step;
+  cost.stepping_seconds += t0 - t_step;
   ++cost.steps;
 }
 

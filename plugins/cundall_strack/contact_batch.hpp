@@ -92,16 +92,23 @@ inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k
   }
 }
 
-// Sum of a[0..n) in a fixed order that does not depend on the thread count:
-// four interleaved partial sums, then (s0 + s1) + (s2 + s3). Four short
-// dependency chains instead of one long one, and vectorizable.
+// Sum of a[0..n) in a fixed order that does not depend on the thread count
+// or the SIMD width: eight interleaved partial sums (lane l takes entries
+// l, l + 8, ...; one 512-bit add, two 256-bit or four 128-bit ones per
+// eight entries, lane by lane, so the same bits), then a fixed tree. Four
+// partial sums, as before, were a dependency chain of n/4 scalar adds per
+// array: 6 % of a step at 1e3 disks.
+inline constexpr std::size_t kSumLanes = 8;
+inline double tree_sum(const double* s) {
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
 inline double lane_sum(const double* a, std::size_t n) {
-  double s[4] = {0.0, 0.0, 0.0, 0.0};
+  double s[kSumLanes] = {};
   std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
-    for (std::size_t l = 0; l < 4; ++l) s[l] += a[i + l];
+  for (; i + kSumLanes <= n; i += kSumLanes)
+    for (std::size_t l = 0; l < kSumLanes; ++l) s[l] += a[i + l];
   for (std::size_t l = 0; i < n; ++i, ++l) s[l] += a[i];
-  return (s[0] + s[1]) + (s[2] + s[3]);
+  return tree_sum(s);
 }
 
 // Calls body(k0, count, sums) for consecutive batches of at most kBatch rows
