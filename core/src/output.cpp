@@ -195,74 +195,68 @@ void H5Output::append(const std::vector<double>& row) {
   buffer_.insert(buffer_.end(), row.begin(), row.end());
 }
 
-void H5Output::snapshot(const Scene& scene) {
-  PendingSnapshot s;
-  s.step = scene.step;
-  s.time = scene.time;
-  // Particles in uid order and contacts naming uids, whatever order the
-  // collider keeps the rows in: snapshots of one run line up row by row.
-  const std::vector<std::int32_t> rows = scene.rows_by_uid();
-  for (std::size_t i = 0; i < scene.particles.column_count(); ++i) {
-    const Table::Storage& col = scene.particles.storage(i);
-    Table::Storage st = rows.empty() ? col
-                                     : std::visit(
-                                           [&](const auto& v) -> Table::Storage {
-                                             std::remove_cvref_t<decltype(v)> out(v.size());
-                                             for (std::size_t u = 0; u < rows.size(); ++u)
-                                               out[u] = v[static_cast<std::size_t>(rows[u])];
-                                             return out;
-                                           },
-                                           col);
-    s.particles.emplace_back(scene.particles.spec(i).name, std::move(st));
-    s.pspec_units.push_back(scene.particles.spec(i).unit);
-  }
-  if (sim_.output.snapshot_contacts) {
-    const auto& uid = scene.particles.col(scene.p.uid);
-    for (std::size_t i = 0; i < scene.contacts.column_count(); ++i) {
-      Table::Storage st = scene.contacts.storage(i);
-      if (!rows.empty() && (i == scene.c.id1.index || i == scene.c.id2.index))
-        for (std::int32_t& v : std::get<std::vector<std::int32_t>>(st))
-          if (v >= 0) v = uid[static_cast<std::size_t>(v)];
-      s.contacts.emplace_back(scene.contacts.spec(i).name, std::move(st));
-      s.cspec_units.push_back(scene.contacts.spec(i).unit);
-    }
-  }
-  pending_.push_back(std::move(s));
-}
+void H5Output::snapshot(const Scene& scene, double wall_seconds) { flush(wall_seconds, &scene); }
 
-void H5Output::write_snapshot(const PendingSnapshot& s) {
+// Particles in uid order and contacts naming uids, whatever order the
+// collider keeps the rows in: snapshots of one run line up row by row.
+// Written column by column straight from the tables: only a reordered
+// column (or a contact id column in uids) is copied, one at a time, so a
+// snapshot adds one column to the run's memory, not its whole state (a
+// copy of every column, held until the next flush, was 400 B per disk at
+// 1e6 disks: the run's peak; docs/performance.md).
+void H5Output::write_snapshot(const Scene& scene) {
   h5::Id snaps = h5::open_group(file_, "snapshots");
   h5::Id g = h5::create_group(snaps, std::to_string(snapshots_));
-  h5::attr(g, "step", static_cast<std::int64_t>(s.step));
-  h5::attr(g, "time", s.time);
-  auto put = [](hid_t grp, const std::string& name, const Table::Storage& st, const std::string& unit) {
-    std::visit([&](const auto& v) { h5::write_array(grp, name, v); }, st);
-    h5::Id d(H5Dopen2(grp, name.c_str(), H5P_DEFAULT), H5Dclose);
-    h5::attr(d, "unit", unit);
+  h5::attr(g, "step", static_cast<std::int64_t>(scene.step));
+  h5::attr(g, "time", scene.time);
+  auto put = [](hid_t grp, const ColumnSpec& spec, const auto& v) {
+    h5::write_array(grp, spec.name, v);
+    h5::Id d(H5Dopen2(grp, spec.name.c_str(), H5P_DEFAULT), H5Dclose);
+    h5::attr(d, "unit", spec.unit);
   };
+  const std::vector<std::int32_t> rows = scene.rows_by_uid();
   h5::Id pg = h5::create_group(g, "particles");
-  for (std::size_t i = 0; i < s.particles.size(); ++i) put(pg, s.particles[i].first, s.particles[i].second, s.pspec_units[i]);
-  if (!s.contacts.empty()) {
+  for (std::size_t i = 0; i < scene.particles.column_count(); ++i)
+    std::visit(
+        [&](const auto& v) {
+          if (rows.empty()) return put(pg, scene.particles.spec(i), v);
+          std::remove_cvref_t<decltype(v)> out(v.size());
+          for (std::size_t u = 0; u < rows.size(); ++u) out[u] = v[static_cast<std::size_t>(rows[u])];
+          put(pg, scene.particles.spec(i), out);
+        },
+        scene.particles.storage(i));
+  if (sim_.output.snapshot_contacts) {
     h5::Id cg = h5::create_group(g, "contacts");
-    for (std::size_t i = 0; i < s.contacts.size(); ++i) put(cg, s.contacts[i].first, s.contacts[i].second, s.cspec_units[i]);
+    const auto& uid = scene.particles.col(scene.p.uid);
+    for (std::size_t i = 0; i < scene.contacts.column_count(); ++i) {
+      const bool ids = !rows.empty() && (i == scene.c.id1.index || i == scene.c.id2.index);
+      if (!ids) {
+        std::visit([&](const auto& v) { put(cg, scene.contacts.spec(i), v); }, scene.contacts.storage(i));
+        continue;
+      }
+      std::vector<std::int32_t> v = std::get<std::vector<std::int32_t>>(scene.contacts.storage(i));
+      for (std::int32_t& id : v)
+        if (id >= 0) id = uid[static_cast<std::size_t>(id)];
+      put(cg, scene.contacts.spec(i), v);
+    }
   }
   ++snapshots_;
 }
 
 // What a flush may add to the file, generously: the rows (and a new chunk
-// of every series), the pending snapshots, and room for HDF5's metadata.
-std::uint64_t H5Output::flush_bytes() const {
+// of every series), the snapshot if there is one, and room for HDF5's metadata.
+std::uint64_t H5Output::flush_bytes(const Scene* snap) const {
   std::uint64_t b = 2 * buffer_.size() * sizeof(double) + width_ * kSeriesChunk * sizeof(double) + (256u << 10);
-  for (const auto& s : pending_)
-    for (const auto* cols : {&s.particles, &s.contacts})
-      for (const auto& [name, data] : *cols)
-        b += 2 * std::visit([](const auto& v) { return v.size() * sizeof(v[0]); }, data) + 4096;
+  if (snap)
+    for (const Table* t : {&snap->particles, &snap->contacts})
+      for (std::size_t i = 0; i < t->column_count(); ++i)
+        b += 2 * std::visit([](const auto& v) { return v.size() * sizeof(v[0]); }, t->storage(i)) + 4096;
   return b;
 }
 
-void H5Output::flush(double wall_seconds) {
+void H5Output::flush(double wall_seconds, const Scene* snap) {
   if (closed_) return;
-  reserved_end_ = std::max(reserved_end_, h5::reserve_space(file_, path_, flush_bytes()));
+  reserved_end_ = std::max(reserved_end_, h5::reserve_space(file_, path_, flush_bytes(snap)));
   std::size_t rows = buffer_.size() / width_;
   if (rows) {
     std::vector<double> colbuf(rows);
@@ -273,8 +267,7 @@ void H5Output::flush(double wall_seconds) {
     written_ += static_cast<std::int64_t>(rows);
     buffer_.clear();
   }
-  for (const auto& s : pending_) write_snapshot(s);
-  pending_.clear();
+  if (snap) write_snapshot(*snap);
   h5::attr(file_, "wall_seconds", wall_seconds);
   h5::attr(file_, "samples", written_);
   h5::flush_file(file_, path_);

@@ -150,7 +150,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
     last_sample_step = sim.scene.step;
   };
   auto take_snapshot = [&] {
-    h5out.snapshot(sim.scene);
+    h5out.snapshot(sim.scene, wall());
     for (auto& w : sim.writers) w.object->write_snapshot(sim.scene, h5out.snapshots() - 1);
   };
   auto flush_all = [&] {
@@ -220,7 +220,7 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
         last_progress = w;
       }
     }
-    sim.cost.rss_bytes = resident_bytes();  // before the final snapshot's buffers
+    sim.cost.rss_bytes = resident_bytes();  // at the end of stepping, before the final outputs
     if (out.status == RunOutcome::Status::Finished) {
       sim.guard();
       if (last_sample_step != sim.scene.step) take_sample();

@@ -36,28 +36,24 @@ class H5Output {
   H5Output& operator=(const H5Output&) = delete;
 
   void append(const std::vector<double>& row);  // buffered
-  void snapshot(const Scene& scene);            // written at the next flush
-  void flush(double wall_seconds);              // the only time the file is written
+  // The only time the file is written: the buffered rows and, with `snap`,
+  // a snapshot of that scene, after reserving the disk space they may need.
+  void flush(double wall_seconds, const Scene* snap = nullptr);
+  void snapshot(const Scene& scene, double wall_seconds);  // a flush with a snapshot
   void close(double wall_seconds, const std::string& status);
   // A root attribute recording where the run came from ("branched_from").
   void provenance(const std::string& key, const std::string& value);
   void provenance(const std::string& key, std::int64_t value);
 
   std::int64_t samples() const { return written_ + static_cast<std::int64_t>(buffer_.size() / width_); }
-  std::int64_t snapshots() const { return snapshots_ + static_cast<std::int64_t>(pending_.size()); }
+  std::int64_t snapshots() const { return snapshots_; }
   const std::string& path() const { return path_; }
 
  private:
-  struct PendingSnapshot {
-    std::int64_t step;
-    double time;
-    std::vector<std::pair<std::string, Table::Storage>> particles, contacts;
-    std::vector<std::string> pspec_units, cspec_units;
-  };
   static constexpr std::size_t kSeriesChunk = 1024;  // rows per HDF5 chunk of a series
   void write_header();
-  void write_snapshot(const PendingSnapshot& s);
-  std::uint64_t flush_bytes() const;
+  void write_snapshot(const Scene& scene);
+  std::uint64_t flush_bytes(const Scene* snap) const;
   std::string path_;
   const Simulation& sim_;
   h5::Id file_;
@@ -67,7 +63,6 @@ class H5Output {
   std::vector<double> buffer_;  // row-major, width_ per row
   std::int64_t written_ = 0;
   std::int64_t snapshots_ = 0;
-  std::vector<PendingSnapshot> pending_;
   bool closed_ = false;
   std::uint64_t reserved_end_ = 0;  // blocks reserved beyond the end (h5::reserve_space)
 };
