@@ -98,7 +98,7 @@ void Table::permute(const std::vector<std::int32_t>& order) {
         d);
 }
 
-void Table::remap(const std::vector<std::int64_t>& from) {
+void Table::remap(const std::vector<std::int32_t>& from) {
   for (std::size_t c = 0; c < data_.size(); ++c)
     std::visit(
         [&](auto& v) {

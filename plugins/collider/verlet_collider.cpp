@@ -96,13 +96,13 @@ void VerletCollider::rebuild(Scene& s) {
   const auto& osx = C.col(s.c.shift_x);
   const auto& osy = C.col(s.c.shift_y);
   // Both lists are sorted by key: merge to find where each new pair was.
-  std::vector<std::int64_t>& from = from_;
+  std::vector<std::int32_t>& from = from_;
   from.assign(pairs.size(), -1);
   std::size_t k = 0;
   for (std::size_t j = 0; j < pairs.size(); ++j) {
     const Pair& p = pairs[j];
     while (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} < p) ++k;
-    if (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p) from[j] = static_cast<std::int64_t>(k);
+    if (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p) from[j] = static_cast<std::int32_t>(k);
   }
   C.remap(from);  // carries every column, plugin history included, to the new rows
   auto& n1 = C.col(s.c.id1);

@@ -405,9 +405,15 @@ LawBatch pick(Either<A, B> part, Rest... rest) {
 }  // namespace
 
 void CundallStrack::step(Scene& s) {
-  reduction_.refresh(s);
   auto& C = s.contacts;
   const std::size_t m = C.size();
+  // A table larger than a core's L2 cache (1e4 disks and up): the law also
+  // stores each row's force in the order the reduction reads it, because
+  // gathered through an index those loads miss the cache (a third of the
+  // step at 1e4 disks); a smaller one is gathered, which is cheaper than the
+  // extra scattered stores there. The same sums in the same order either way.
+  const bool split = m >= kSplitRows;
+  reduction_.refresh(s, split);
   const double dt = s.dt;
   const contact::ParticleView P(s);
   const contact::ColumnPointers c(s, c_);
@@ -429,12 +435,6 @@ void CundallStrack::step(Scene& s) {
     for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
     mu_rows = mu_tan_.data();
   }
-  // A table larger than a core's L2 cache (1e4 disks and up): the law also
-  // stores each row's force in the order the reduction reads it, because
-  // gathered through an index those loads miss the cache (a third of the
-  // step at 1e4 disks); a smaller one is gathered, which is cheaper than the
-  // extra scattered stores there. The same sums in the same order either way.
-  const bool split = m >= kSplitRows;
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
                        &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col};
 

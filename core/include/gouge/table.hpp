@@ -85,7 +85,7 @@ class Table {
   // Replaces the rows: new row j is old row from[j], or a row of initial
   // values where from[j] < 0. One column at a time, so the extra memory is
   // one column, not a copy of the table.
-  void remap(const std::vector<std::int64_t>& from);
+  void remap(const std::vector<std::int32_t>& from);
 
   std::size_t column_count() const { return specs_.size(); }
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }

@@ -18,8 +18,12 @@ namespace gouge::contact {
 // threads, and no branch per contact. Rebuilt when the contact list changes.
 class ForceReduction {
  public:
-  void refresh(const Scene& s) {
-    if (generation_ == s.contacts_generation && first1_.size() == s.size() + 1) return;
+  // `split`: the law will call split_apply (it fills the id2-ordered
+  // arrays), else apply. Each builds only what its form reads: the id2
+  // index for apply, the positions and arrays for split_apply (at 1e6 disks
+  // the other form's arrays were 10 and 67 B per disk).
+  void refresh(const Scene& s, bool split = false) {
+    if (generation_ == s.contacts_generation && split_ == split && first1_.size() == s.size() + 1) return;
     const std::size_t n = s.size(), m = s.contacts.size();
     const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
@@ -43,25 +47,35 @@ class ForceReduction {
         as1_[static_cast<std::size_t>(fill[static_cast<std::size_t>(id1[k])]++)] = static_cast<std::int32_t>(k);
     }
     const std::size_t m2 = static_cast<std::size_t>(first2_[n]);
-    as2_.assign(m2, 0);
-    // pos2_[k]: where row k's force goes in the id2-ordered arrays (a wall
-    // row: the spare slot at the end, never read).
-    pos2_.assign(m + (m % 16 ? 16 - m % 16 : 0), static_cast<std::int32_t>(m2));
-    f2x_.assign(m2 + 1, 0.0);
-    f2y_.assign(m2 + 1, 0.0);
-    t2_.assign(m2 + 1, 0.0);
+    // as2_[e]: the row of entry e of the id2 lists (apply). pos2_[k]: where
+    // row k's force goes in the id2-ordered arrays (split_apply; a wall row:
+    // the spare slot at the end, never read).
+    auto drop = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
+    if (split) {
+      drop(as2_);
+      pos2_.assign(m + (m % 16 ? 16 - m % 16 : 0), static_cast<std::int32_t>(m2));
+      f2x_.assign(m2 + 1, 0.0);
+      f2y_.assign(m2 + 1, 0.0);
+      t2_.assign(m2 + 1, 0.0);
+    } else {
+      as2_.assign(m2, 0);
+      drop(pos2_), drop(f2x_), drop(f2y_), drop(t2_);
+    }
     std::vector<std::int32_t> fill(first2_.begin(), first2_.end() - 1);
     walls_.clear();
     for (std::size_t k = 0; k < m; ++k) {
       if (id2[k] >= 0) {
         const std::int32_t e = fill[static_cast<std::size_t>(id2[k])]++;
-        as2_[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(k);
-        pos2_[k] = e;
+        if (split)
+          pos2_[k] = e;
+        else
+          as2_[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(k);
       } else {
         walls_.push_back(static_cast<std::int32_t>(k));
       }
     }
     generation_ = s.contacts_generation;
+    split_ = split;
   }
 
   // For a law that stores each contact's force twice (split_apply): row k's
@@ -198,6 +212,7 @@ class ForceReduction {
 
   std::uint64_t generation_ = ~std::uint64_t{0};
   bool sorted_by_id1_ = true;
+  bool split_ = false;
   std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_, pos2_;
   std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
 };
