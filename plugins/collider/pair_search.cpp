@@ -389,34 +389,32 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
   }
 }
 
-// The threads' lists merged into `pairs`, sorted by key, without duplicates.
-void merge_lists(std::size_t n, PairSearchScratch& ws, std::vector<Pair>& pairs) {
+// The order of the threads' lists by key (read in place: no concatenated
+// copy).
+void order_lists(std::size_t n, PairSearchScratch& ws) {
   const auto& local = ws.local;
-  // Read in place (no concatenated copy: at 1e6 disks that would be 40 bytes
-  // per disk more to keep resident).
-  std::vector<std::size_t> offset(local.size() + 1, 0);
-  for (std::size_t t = 0; t < local.size(); ++t) offset[t + 1] = offset[t] + local[t].size();
-  auto listed = [&](std::size_t k) -> const Pair& {
-    std::size_t t = 0;
-    while (k >= offset[t + 1]) ++t;
-    return local[t][k - offset[t]];
-  };
-  order_by_pair(offset.back(), n, listed, ws.order, ws.start, ws.fill);
-  pairs.resize(offset.back());
-  for (std::size_t k = 0; k < ws.order.size(); ++k) pairs[k] = listed(static_cast<std::size_t>(ws.order[k]));
-  // With 1 or 2 cells on a periodic axis the same image can be reached twice.
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  ws.offset.assign(local.size() + 1, 0);
+  for (std::size_t t = 0; t < local.size(); ++t) ws.offset[t + 1] = ws.offset[t] + local[t].size();
+  order_by_pair(ws.offset.back(), n, [&](std::size_t k) -> const Pair& { return ws.found(k); }, ws.order, ws.start,
+                ws.fill);
 }
 
 }  // namespace
 
 void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<Pair>& pairs) {
+  search_pairs(s, skin, ws);
+  pairs.clear();
+  for_each_found(ws, [&](const Pair& p) { pairs.push_back(p); });
+}
+
+void search_pairs(const Scene& s, double skin, PairSearchScratch& ws) {
   const auto& P = s.particles;
   const std::size_t n = P.size();
   const auto& x = P.col(s.p.x);
   const auto& y = P.col(s.p.y);
   const auto& r = P.col(s.p.radius);
-  pairs.clear();
+  ws.offset.assign(1, 0);
+  ws.order.clear();
   if (n == 0) return;
   kinematic_flags(s, ws.kinematic);
   const double rmax = *std::max_element(r.begin(), r.end());
@@ -443,7 +441,7 @@ void find_pairs(const Scene& s, double skin, PairSearchScratch& ws, std::vector<
     const SparseGrid grid{ws.cell_of.data(), ws.links.data(), static_cast<std::size_t>(st.size)};
     list_pairs(s, skin, grid, st, ws);
   }
-  merge_lists(n, ws, pairs);
+  order_lists(n, ws);
 }
 
 std::vector<Pair> find_pairs_brute_force(const Scene& s, double skin) {

@@ -48,6 +48,14 @@ struct PairSearchScratch {
   std::vector<std::int32_t> slots, cell_of;
   std::vector<CellLink> links;
   std::vector<std::vector<Pair>> local;  // per thread
+  // The search's result: local[t] holds found entries offset[t] ..
+  // offset[t + 1] - 1, and `order` lists the entries in key order.
+  std::vector<std::size_t> offset;
+  const Pair& found(std::size_t k) const {
+    std::size_t t = 0;
+    while (k >= offset[t + 1]) ++t;
+    return local[t][k - offset[t]];
+  }
   // What the last search binned into: whether it used the sparse grid, and
   // how many cells it allocated (dense cells, or hash slots plus occupied
   // cells). O(N) whatever the extent; the tests check it.
@@ -66,6 +74,22 @@ struct PairSearchScratch {
 // Written into `pairs`.
 void find_pairs(const Scene& s, double skin, PairSearchScratch& scratch, std::vector<Pair>& pairs);
 std::vector<Pair> find_pairs(const Scene& s, double skin);  // with a scratch of its own
+
+// The same search without the sorted copy: the result stays in `scratch`,
+// and for_each_found(scratch, f) calls f(pair) for each pair once, in key
+// order. What the collider merges its table with (the copy was 39 B per
+// disk more to keep resident at 1e6 disks).
+void search_pairs(const Scene& s, double skin, PairSearchScratch& scratch);
+template <class F>
+void for_each_found(const PairSearchScratch& ws, F&& f) {
+  const Pair* last = nullptr;
+  for (std::int32_t k : ws.order) {
+    const Pair& p = ws.found(static_cast<std::size_t>(k));
+    if (last && *last == p) continue;  // with 1 or 2 cells on a periodic axis the same image can be reached twice
+    f(p);
+    last = &p;
+  }
+}
 
 // The order of rows 0..m-1 that sorts their keys key(k) (a Pair) ascending,
 // for keys whose id1 is a particle row below n: a counting sort by id1, then

@@ -80,15 +80,16 @@ void VerletCollider::sort_particles(Scene& s) {
   const auto& c2 = C.col(s.c.id2);
   const auto& csx = C.col(s.c.shift_x);
   const auto& csy = C.col(s.c.shift_y);
-  order_by_pair(C.size(), s.size(), [&](std::size_t k) { return Pair{c1[k], c2[k], csx[k], csy[k]}; }, order_, start_, fill_);
-  C.permute(order_);
+  // The search's working arrays, free until the search below.
+  order_by_pair(C.size(), s.size(), [&](std::size_t k) { return Pair{c1[k], c2[k], csx[k], csy[k]}; }, scratch_.order,
+                scratch_.start, scratch_.fill);
+  C.permute(scratch_.order);
 }
 
 void VerletCollider::rebuild(Scene& s) {
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_particles(s);
   ++rebuilds_;
-  find_pairs(s, skin_, scratch_, pairs_);
-  const std::vector<Pair>& pairs = pairs_;
+  search_pairs(s, skin_, scratch_);
   Table& C = s.contacts;
   const std::size_t old_n = C.size();
   const auto& o1 = C.col(s.c.id1);
@@ -97,24 +98,25 @@ void VerletCollider::rebuild(Scene& s) {
   const auto& osy = C.col(s.c.shift_y);
   // Both lists are sorted by key: merge to find where each new pair was.
   std::vector<std::int32_t>& from = from_;
-  from.assign(pairs.size(), -1);
+  from.clear();
   std::size_t k = 0;
-  for (std::size_t j = 0; j < pairs.size(); ++j) {
-    const Pair& p = pairs[j];
+  for_each_found(scratch_, [&](const Pair& p) {
     while (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} < p) ++k;
-    if (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p) from[j] = static_cast<std::int32_t>(k);
-  }
+    from.push_back(k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} == p ? static_cast<std::int32_t>(k) : -1);
+  });
   C.remap(from);  // carries every column, plugin history included, to the new rows
   auto& n1 = C.col(s.c.id1);
   auto& n2 = C.col(s.c.id2);
   auto& nsx = C.col(s.c.shift_x);
   auto& nsy = C.col(s.c.shift_y);
-  for (std::size_t j = 0; j < pairs.size(); ++j) {
-    n1[j] = pairs[j].id1;
-    n2[j] = pairs[j].id2;
-    nsx[j] = pairs[j].sx;
-    nsy[j] = pairs[j].sy;
-  }
+  std::size_t j = 0;
+  for_each_found(scratch_, [&](const Pair& p) {
+    n1[j] = p.id1;
+    n2[j] = p.id2;
+    nsx[j] = p.sx;
+    nsy[j] = p.sy;
+    ++j;
+  });
   ++s.contacts_generation;
   ref_x_ = s.particles.col(s.p.x);
   ref_y_ = s.particles.col(s.p.y);

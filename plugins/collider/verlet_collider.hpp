@@ -41,9 +41,7 @@ class VerletCollider final : public Engine {
   std::vector<double> ref_x_, ref_y_, ref_walls_;
   // Reused from one rebuild to the next (see PairSearchScratch).
   PairSearchScratch scratch_;
-  std::vector<Pair> pairs_;
   std::vector<std::int32_t> from_;  // rows fit in int32 (the pair columns are int32)
-  std::vector<std::int32_t> order_, start_, fill_;
   bool built_ = false;
   std::size_t rebuilds_q_ = 0;
 };
