@@ -54,7 +54,7 @@ struct PairBatch {
   // The geometry stage's results for the law stage (cundall_strack.cpp).
   double g_nx[kBatch], g_ny[kBatch], g_delta[kBatch], g_vrx[kBatch], g_vry[kBatch], g_vn_plain[kBatch];
   double g_arm1[kBatch], g_arm2[kBatch], g_kn_new[kBatch], g_touch[kBatch], g_was_real[kBatch];
-  // Per-pair energies, summed by lane_sum (fixed order).
+  // Per-pair energies, summed by lane_sum (gouge/reduce.hpp: a fixed order).
   double e_friction[kBatch], e_viscous[kBatch], e_onset[kBatch];
 };
 
@@ -90,25 +90,6 @@ inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k
     }
     if (need_mass) b.mred[i] = reduced_mass(P, p, q);
   }
-}
-
-// Sum of a[0..n) in a fixed order that does not depend on the thread count
-// or the SIMD width: eight interleaved partial sums (lane l takes entries
-// l, l + 8, ...; one 512-bit add, two 256-bit or four 128-bit ones per
-// eight entries, lane by lane, so the same bits), then a fixed tree. Four
-// partial sums, as before, were a dependency chain of n/4 scalar adds per
-// array: 6 % of a step at 1e3 disks.
-inline constexpr std::size_t kSumLanes = 8;
-inline double tree_sum(const double* s) {
-  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
-}
-inline double lane_sum(const double* a, std::size_t n) {
-  double s[kSumLanes] = {};
-  std::size_t i = 0;
-  for (; i + kSumLanes <= n; i += kSumLanes)
-    for (std::size_t l = 0; l < kSumLanes; ++l) s[l] += a[i + l];
-  for (std::size_t l = 0; i < n; ++i, ++l) s[l] += a[i];
-  return tree_sum(s);
 }
 
 // Calls body(k0, count, sums) for consecutive batches of at most kBatch rows

@@ -442,9 +442,9 @@ void CundallStrack::step(Scene& s) {
                                                                                 contact::EnergySums& es) {
     contact::PairBatch b;
     law(P, c, k0, n, b, in, K, dt);
-    es.friction += contact::lane_sum(b.e_friction, n);
-    es.viscous += contact::lane_sum(b.e_viscous, n);
-    es.onset += contact::lane_sum(b.e_onset, n);
+    es.friction += lane_sum(b.e_friction, n);
+    es.viscous += lane_sum(b.e_viscous, n);
+    es.onset += lane_sum(b.e_onset, n);
   });
 
   if (split)

@@ -246,9 +246,7 @@ void Newton::step(Scene& s) {
           if (lane_free[l] == 0.0) e[i + l - lo] = one(i + l);
     }
     for (; i < hi; ++i) e[i - lo] = one(i);
-    double sum = 0.0;
-    for (std::size_t k = 0; k < hi - lo; ++k) sum += e[k];
-    return sum;
+    return lane_sum(e, hi - lo);
   });
   s.quantities[dissipation_q_].value += removed;
   // Flat walls move rigidly with their imposed velocity.

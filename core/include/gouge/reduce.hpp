@@ -24,6 +24,22 @@ inline bool worth_threads(std::size_t items) { return items >= parallel_min_item
 // items before a region pays.
 inline bool worth_threads_light(std::size_t items) { return items >= 8 * parallel_min_items(); }
 
+// Sum of a[0..n) in a fixed order that does not depend on the thread count
+// or the SIMD width: eight interleaved partial sums (lane l takes entries
+// l, l + 8, ...: one 512-bit add, two 256-bit or four 128-bit ones per
+// eight entries, lane by lane, so the same bits), then a fixed tree. For
+// per-row energies: one running sum is a chain of n dependent adds (6 % of
+// a step at 1e3 disks in the contact law's four-lane form before).
+inline constexpr std::size_t kSumLanes = 8;
+inline double lane_sum(const double* a, std::size_t n) {
+  double s[kSumLanes] = {};
+  std::size_t i = 0;
+  for (; i + kSumLanes <= n; i += kSumLanes)
+    for (std::size_t l = 0; l < kSumLanes; ++l) s[l] += a[i + l];
+  for (std::size_t l = 0; i < n; ++i, ++l) s[l] += a[i];
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
+
 // Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
 // [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
 // block order. For kernels that work on a block at a time (two lanes, say)
