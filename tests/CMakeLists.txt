@@ -75,6 +75,8 @@ gouge_test(test_lanes)
 # The batched Cundall-Strack law against its one-contact reference form, bit for bit, on sheared layers.
 gouge_test(test_law_reference)
 target_include_directories(test_law_reference PRIVATE "${CMAKE_SOURCE_DIR}/plugins/cundall_strack")
+# The force reduction's two forms against a plain sum in its documented order, bit for bit.
+gouge_test(test_reduction)
 # The collider's pair search is compiled in directly, to compare it with brute force.
 gouge_test(test_collider "${CMAKE_SOURCE_DIR}/plugins/collider/pair_search.cpp")
 target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/collider")

@@ -126,6 +126,33 @@ TEST(Output, RoundTripOfSeriesSnapshotsAndAttributes) {
   EXPECT_DOUBLE_EQ(h5::read_array<double>(s4p, "y")[3], -0.01);
 }
 
+// A snapshot is written when it is taken (a flush with the tables written
+// column by column), not held in memory until the next timed flush: after
+// every step the file already has every snapshot taken so far, though the
+// flush interval (60 s) never comes round in this run.
+TEST(Output, ASnapshotIsInTheFileAsSoonAsItIsTaken) {
+  test::TempDir dir;
+  std::string scene = dir.write("scene.yaml", kScene);
+  std::string out = dir.file("out.h5");
+  PluginManager pm;
+  LoadOptions lo;
+  lo.output = out;
+  Simulation sim(scene, lo, pm);
+  RunLoopOptions ro;
+  ro.progress_interval = 0.0;  // after every step
+  int checked = 0;
+  ro.on_progress = [&](const Progress& p) {
+    if (p.final) return;
+    h5::Id f = h5::open_file(out, false);
+    h5::Id snaps = h5::open_group(f, "snapshots");
+    EXPECT_EQ(h5::list(snaps).size(), static_cast<std::size_t>(1 + p.step / 100)) << "after step " << p.step;
+    ++checked;
+  };
+  RunOutcome r = run_simulation(sim, ro);
+  ASSERT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  EXPECT_GE(checked, 390);
+}
+
 TEST(Output, CheckpointAndResumeReproduceTheContinuousRunBitForBit) {
   test::TempDir dir;
   std::string scene = dir.write("scene.yaml", kScene);

@@ -1,0 +1,156 @@
+// The per-particle force reduction (core/include/gouge/contact/reduction.hpp)
+// against a plain sum in its documented order: each particle adds its
+// contacts as first particle in row order, then subtracts those where it is
+// second (their torque on particle 2 added), in row order. Both forms, the
+// gather through the id2 index (apply) and the in-order copy the law fills
+// for large tables (split_apply), must give that sum's bits, on a table
+// sorted by id1 (from the collider) and on one that is not, for one and two
+// threads; the flat walls get minus their rows' forces.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include "gouge/contact/columns.hpp"
+#include "gouge/contact/reduction.hpp"
+#include "gouge/random.hpp"
+
+namespace {
+using namespace gouge;
+
+struct Layer {
+  Scene s;
+  contact::Columns c;
+  std::vector<double> fx0, fy0, tq0;  // the particles' forces before the reduction
+};
+
+// n particles, each first particle of 0..7 pairs with random others (so the
+// runs have every length a group of lanes can meet), some with flat walls,
+// random forces and torques; rows sorted by (id1, id2) or shuffled.
+Layer make_layer(std::uint64_t seed, std::size_t n, bool sorted) {
+  Layer L;
+  Scene& s = L.s;
+  Random rng(seed);
+  s.particles.resize(n);
+  s.flat_walls.resize(2);
+  L.c.add(s.contacts);
+  struct Row {
+    std::int32_t i, j;
+  };
+  std::vector<Row> rows;
+  for (std::size_t p = 0; p < n; ++p) {
+    const int k = static_cast<int>(rng.uniform(0.0, 8.0));
+    for (int e = 0; e < k; ++e) {
+      std::int32_t q = static_cast<std::int32_t>(rng.uniform(0.0, static_cast<double>(n)));
+      if (q == static_cast<std::int32_t>(p)) q = (q + 1) % static_cast<std::int32_t>(n);
+      rows.push_back({static_cast<std::int32_t>(p), q});
+    }
+    if (rng.uniform(0.0, 1.0) < 0.05) rows.push_back({static_cast<std::int32_t>(p), -1 - static_cast<std::int32_t>(p % 2)});
+  }
+  if (sorted)
+    std::sort(rows.begin(), rows.end(), [](Row a, Row b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  else
+    for (std::size_t k = rows.size(); k > 1; --k)
+      std::swap(rows[k - 1], rows[static_cast<std::size_t>(rng.uniform(0.0, static_cast<double>(k)))]);
+  s.contacts.resize(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    s.contacts.col(s.c.id1)[k] = rows[k].i;
+    s.contacts.col(s.c.id2)[k] = rows[k].j;
+    for (auto col : {L.c.fx, L.c.fy, L.c.t1, L.c.t2}) s.contacts.col(col)[k] = rng.uniform(-1.0, 1.0) * 1e3;
+  }
+  for (auto* v : {&L.fx0, &L.fy0, &L.tq0}) {
+    v->resize(n);
+    for (double& x : *v) x = rng.uniform(-1.0, 1.0);
+  }
+  return L;
+}
+
+void reset_forces(Layer& L) {
+  L.s.particles.col(L.s.p.fx) = L.fx0;
+  L.s.particles.col(L.s.p.fy) = L.fy0;
+  L.s.particles.col(L.s.p.torque) = L.tq0;
+}
+
+// The documented order, one particle and one row at a time.
+struct Expected {
+  std::vector<double> fx, fy, tq;
+  double wall[2][2] = {{0, 0}, {0, 0}};
+};
+Expected plain_sum(const Layer& L) {
+  const Scene& s = L.s;
+  const auto& id1 = s.contacts.col(s.c.id1);
+  const auto& id2 = s.contacts.col(s.c.id2);
+  const auto &cfx = s.contacts.col(L.c.fx), &cfy = s.contacts.col(L.c.fy);
+  const auto &ct1 = s.contacts.col(L.c.t1), &ct2 = s.contacts.col(L.c.t2);
+  Expected out{L.fx0, L.fy0, L.tq0};
+  for (std::size_t p = 0; p < s.size(); ++p) {
+    double sx = 0, sy = 0, st = 0;
+    for (std::size_t k = 0; k < id1.size(); ++k)
+      if (id1[k] == static_cast<std::int32_t>(p)) sx += cfx[k], sy += cfy[k], st += ct1[k];
+    for (std::size_t k = 0; k < id2.size(); ++k)
+      if (id2[k] == static_cast<std::int32_t>(p)) sx -= cfx[k], sy -= cfy[k], st += ct2[k];
+    out.fx[p] += sx, out.fy[p] += sy, out.tq[p] += st;
+  }
+  for (std::size_t k = 0; k < id2.size(); ++k)
+    if (id2[k] < 0) {
+      out.wall[-id2[k] - 1][0] -= cfx[k];
+      out.wall[-id2[k] - 1][1] -= cfy[k];
+    }
+  return out;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+void expect_sums(const Layer& L, const Expected& e, const char* form) {
+  const Scene& s = L.s;
+  EXPECT_TRUE(same_bits(s.particles.col(s.p.fx), e.fx)) << form << ": fx";
+  EXPECT_TRUE(same_bits(s.particles.col(s.p.fy), e.fy)) << form << ": fy";
+  EXPECT_TRUE(same_bits(s.particles.col(s.p.torque), e.tq)) << form << ": torque";
+  for (int w = 0; w < 2; ++w)
+    for (int a = 0; a < 2; ++a) EXPECT_EQ(s.flat_walls[w].force[a], e.wall[w][a]) << form << ": wall " << w;
+}
+
+// Both forms on one layer, switching between them on the same table.
+void check_layer(Layer& L) {
+  const Expected e = plain_sum(L);
+  contact::ForceReduction red;
+  const contact::ColumnPointers c(L.s, L.c);
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    reset_forces(L);
+    red.refresh(L.s, false);
+    red.apply(L.s, c.fx, c.fy, c.t1, c.t2);
+    expect_sums(L, e, threads == 1 ? "apply, 1 thread" : "apply, 2 threads");
+
+    // What the law does in the split form: each disk row's force and
+    // particle 2's torque also at pos2()[k] (a wall row's slot is a spare).
+    reset_forces(L);
+    red.refresh(L.s, true);
+    for (std::size_t k = 0; k < L.s.contacts.size(); ++k) {
+      const std::int32_t e2 = red.pos2()[k];
+      red.id2_force_x()[e2] = c.fx[k];
+      red.id2_force_y()[e2] = c.fy[k];
+      red.id2_torque()[e2] = c.t2[k];
+    }
+    red.split_apply(L.s, c.fx, c.fy, c.t1);
+    expect_sums(L, e, threads == 1 ? "split_apply, 1 thread" : "split_apply, 2 threads");
+  }
+}
+
+TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnASortedTable) {
+  // 3001 particles: not a whole number of lane groups, so the tail runs too.
+  Layer L = make_layer(7, 3001, true);
+  ASSERT_GT(L.s.contacts.size(), 8192u);  // as large as the law's split form needs
+  check_layer(L);
+}
+
+TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnAnUnsortedTable) {
+  Layer L = make_layer(11, 1500, false);
+  check_layer(L);
+}
+
+}  // namespace
