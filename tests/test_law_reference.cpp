@@ -1,5 +1,5 @@
 // The batched Cundall-Strack law (plugins/cundall_strack/cundall_strack.cpp,
-// two rows at a time, branch-free, loaded as a plugin) against its plain
+// the build's SIMD width at a time, branch-free, loaded as a plugin) against its plain
 // one-contact reference form (plugins/cundall_strack/reference_law.hpp), bit
 // for bit, on every contact row of real sheared layers: disk walls with a
 // per-contact µ from the healing updater, flat walls with the YADE stiffness

@@ -153,4 +153,16 @@ TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnAnUnsortedTable) {
   check_layer(L);
 }
 
+// A law that calls the form its refresh did not build is refused, not left
+// to read arrays that were never filled.
+TEST(ForceReduction, AFormItsRefreshDidNotBuildIsRefused) {
+  Layer L = make_layer(3, 200, true);
+  contact::ForceReduction red;
+  const contact::ColumnPointers c(L.s, L.c);
+  red.refresh(L.s, false);
+  EXPECT_THROW(red.split_apply(L.s, c.fx, c.fy, c.t1), Error);
+  red.refresh(L.s, true);
+  EXPECT_THROW(red.apply(L.s, c.fx, c.fy, c.t1, c.t2), Error);
+}
+
 }  // namespace

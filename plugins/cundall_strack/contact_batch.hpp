@@ -1,20 +1,17 @@
 // The batched form of the contact loop, which cundall_strack runs: contacts
-// go through the law in batches of kBatch rows, two rows at a time
-// (gouge/lanes.hpp), as two straight, branch-free loops of arithmetic and
-// selects (the geometry, then the law; cundall_strack.cpp). There is no
-// "touching or not" branch to mispredict: in a sheared layer about 40 % of
-// the Verlet-list pairs do not touch, in no pattern.
+// go through the law in batches of kBatch rows, lanes::W rows at a time (the
+// build's SIMD width, gouge/lanes.hpp), as two straight, branch-free loops
+// of arithmetic and selects (the geometry, then the law; cundall_strack.cpp).
+// There is no "touching or not" branch to mispredict: in a sheared layer
+// about 40 % of the Verlet-list pairs do not touch, in no pattern.
 //
 // A pair that does not touch goes through the same arithmetic and has its
 // results selected away (its stiffness and shear force are 0, so nothing it
 // computes can reach a particle); a quotient it forms may be inf or NaN,
-// which is never stored. That costs the non-touching pairs two square roots
-// and three divisions each. Measured in interleaved A/B runs of real
-// stepping (validation/bench/ab.py), the law is 20 % faster than the branchy
-// one-contact-at-a-time loop at 1e4 disks and 12 % at 1e6, where the pairs'
-// indexed loads miss the L2 and the two loops overlap those latencies, and
-// 8 % slower at 1e3 disks, where everything sits in L1 and L2
-// (docs/performance.md).
+// which is never stored. That costs the non-touching pairs a square root
+// and a division each. The same template run one row at a time
+// (cundall_strack.one_at_a_time) gives the same bits 2.5x slower at 1e3
+// disks (docs/performance.md).
 //
 // Disk-disk pairs read the particle columns directly. A scene with flat
 // walls first gathers each batch into a PairBatch (gather()), where a wall

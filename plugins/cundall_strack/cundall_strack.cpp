@@ -288,8 +288,6 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V cap = f.cap;
   const M slides = f.slides, at_limit = f.at_limit;
   // The square root and two divisions only where a lane slides (a fifth of
-  // the contacts; none in about two of five groups of eight rows).
-  // The square root and two divisions only where a lane slides (a fifth of
   // the contacts; no lane of a group of eight in two groups of five): the
   // divider is what bounds this loop.
   V slip = zero;

@@ -1,5 +1,5 @@
 // The Cundall-Strack law for one contact, written plainly: the reference
-// form of what cundall_strack.cpp's batched loop computes two rows at a time
+// form of what cundall_strack.cpp's batched loop computes lanes::W rows at a time
 // without branches. It is built from gouge/contact/'s scalar helpers
 // (YADE's geometry, the shear rotation, the force and torques) and must give
 // the batched form's bits for every row, touching or not, opening, sliding,

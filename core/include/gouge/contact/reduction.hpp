@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gouge/error.hpp"
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
 #include "gouge/scene.hpp"
@@ -83,8 +84,8 @@ class ForceReduction {
   // torque on particle 2, at pos2()[k] of id2_force_x/y and id2_torque, so
   // that the reduction reads both parts in order instead of gathering the
   // second through an index (at 1e4 disks and up those gathers missed the
-  // cache and were a third of the step). Valid after refresh(); wall rows
-  // point at a spare slot.
+  // cache and were a third of the step). Valid after refresh(s, true);
+  // wall rows point at a spare slot.
   const std::int32_t* pos2() const { return pos2_.data(); }
   double* id2_force_x() { return f2x_.data(); }
   double* id2_force_y() { return f2y_.data(); }
@@ -93,6 +94,7 @@ class ForceReduction {
   // apply() for a law that filled the id2 arrays: the same sums in the same
   // order, so the same bits.
   void split_apply(Scene& s, const double* cfx, const double* cfy, const double* ct1) const {
+    if (!split_) throw Error("ForceReduction::split_apply after refresh(s, false): call refresh(s, true)");
     if (sorted_by_id1_)
       sum_streams(s, cfx, cfy, ct1);
     else
@@ -101,6 +103,7 @@ class ForceReduction {
 
   // Adds the contacts' forces and torques to the particles (and flat walls).
   void apply(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* ct2) const {
+    if (split_) throw Error("ForceReduction::apply after refresh(s, true): call refresh(s, false)");
     sum(s, cfx, cfy, ct1, cfx, cfy, ct2, as2_.data());
   }
 
