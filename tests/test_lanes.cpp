@@ -177,4 +177,32 @@ TYPED_TEST(Lanes, AnyScatterAndMaskedGather) {
   EXPECT_EQ(S::gather_m(base, idx, true), base[idx[0]]);
 }
 
+// A clear lane's index is never read: the reduction's runs end at different
+// entries, and past a run's end the index may point beyond the array (here
+// 2^28 doubles past it: a read would fault). With the first lane clear, and
+// with every lane clear.
+TYPED_TEST(Lanes, AMaskedGatherReadsNoClearLanesIndex) {
+  using L = TypeParam;
+  constexpr int w = L::width;
+  volatile std::int32_t far = std::int32_t{1} << 28;  // volatile: no constant for the compiler to check
+  double base[w], first_clear[w], none[w];
+  std::int32_t idx[w], wild[w];
+  for (int l = 0; l < w; ++l) {
+    base[l] = 10.0 + l;
+    idx[l] = w - 1 - l;
+    wild[l] = far;
+    first_clear[l] = l == 0 ? 0.0 : 1.0;
+    none[l] = 0.0;
+  }
+  typename L::M m = L::load_mask(first_clear);
+  for (int l = 1; l < w; ++l) wild[l] = idx[l];
+  const typename L::V g = L::gather_m(base, wild, m);
+  EXPECT_EQ(bits(lane<L>(g, 0)), bits(0.0));
+  for (int l = 1; l < w; ++l) EXPECT_EQ(lane<L>(g, l), base[idx[l]]);
+  for (int l = 0; l < w; ++l) wild[l] = far;
+  m = L::load_mask(none);
+  const typename L::V z = L::gather_m(base, wild, m);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(bits(lane<L>(z, l)), bits(0.0));
+}
+
 }  // namespace

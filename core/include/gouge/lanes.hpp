@@ -155,11 +155,19 @@ struct P4 {
   static V set(double x) { return _mm256_set1_pd(x); }
   static void store_mask(double* p, M m) { _mm256_storeu_pd(p, m.m); }
   static M load_mask(const double* p) { return {_mm256_cmp_pd(_mm256_loadu_pd(p), _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
-  // The masked gather with every lane set: GCC 12's unmasked one warns of an
-  // uninitialized variable of its own (GCC bug 105593).
+  // Gathers as four scalar loads, not vgatherdpd: on the AMD EPYC (Zen 3)
+  // machine the hardware gather made the contact law 1.19x slower (A/B of
+  // 15 rounds at 1e3 disks, same bits; docs/performance.md). Build with
+  // -DGOUGE_P4_HARDWARE_GATHER to A/B the instruction on another CPU.
   static V gather(const double* base, const std::int32_t* idx) {
+#if defined(GOUGE_P4_HARDWARE_GATHER)
+    // The masked form with every lane set: GCC 12's unmasked one warns of an
+    // uninitialized variable of its own (GCC bug 105593).
     const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), all, 8);
+#else
+    return load4(base, idx[0], idx[1], idx[2], idx[3]);
+#endif
   }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm256_set_pd(f(3), f(2), f(1), f(0)); }
@@ -179,8 +187,27 @@ struct P4 {
     _mm256_store_pd(t, v.v);
     for (int l = 0; l < 4; ++l) base[idx[l]] = t[l];
   }
+  // A lane whose mask is clear reads nothing of its own index (it may be out
+  // of range) and gives +0.0; without branches on the mask, which is data
+  // (a run's end): such a lane loads the first set lane's entry instead.
   static V gather_m(const double* base, const std::int32_t* idx, M m) {
+#if defined(GOUGE_P4_HARDWARE_GATHER)
     return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(idx)), m.m, 8);
+#else
+    const int bits = _mm256_movemask_pd(m.m);
+    if (bits == 0) return _mm256_setzero_pd();
+    const std::int32_t safe = idx[__builtin_ctz(static_cast<unsigned>(bits))];
+    const V v = load4(base, bits & 1 ? idx[0] : safe, bits & 2 ? idx[1] : safe, bits & 4 ? idx[2] : safe,
+                      bits & 8 ? idx[3] : safe);
+    return _mm256_and_pd(v.v, m.m);
+#endif
+  }
+
+ private:
+  static V load4(const double* base, std::int32_t i0, std::int32_t i1, std::int32_t i2, std::int32_t i3) {
+    const __m128d lo = _mm_loadh_pd(_mm_load_sd(base + i0), base + i1);
+    const __m128d hi = _mm_loadh_pd(_mm_load_sd(base + i2), base + i3);
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(lo), hi, 1);
   }
 };
 #endif
