@@ -40,28 +40,50 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
-  test::TempDir dir;
-  const std::string a = dir.file("t1.h5"), b = dir.file("t2.h5");
-  run(a, 1);
-  run(b, 2);
+// Every series and the final snapshot's state of two runs, bit for bit.
+void expect_same_bits(const std::string& a, const std::string& b, const std::string& what) {
   h5::Id fa = h5::open_file(a, false), fb = h5::open_file(b, false);
-  EXPECT_EQ(h5::read_attr_int(fa, "threads"), 1);
-  EXPECT_EQ(h5::read_attr_int(fb, "threads"), 2);
   h5::Id sa = h5::open_group(fa, "series"), sb = h5::open_group(fb, "series");
   auto names = h5::list(sa);
   ASSERT_GT(names.size(), 20u);
   for (const auto& n : names) {
     auto va = h5::read_array<double>(sa, n), vb = h5::read_array<double>(sb, n);
     ASSERT_EQ(va.size(), 31u) << n;
-    EXPECT_TRUE(same_bits(va, vb)) << "series " << n << " differs between 1 and 2 threads";
+    EXPECT_TRUE(same_bits(va, vb)) << "series " << n << " differs between " << what;
   }
   h5::Id pa = h5::open_group(fa, "snapshots/1/particles"), pb = h5::open_group(fb, "snapshots/1/particles");
   for (const char* c : {"x", "y", "vx", "vy", "omega", "theta"})
     EXPECT_TRUE(same_bits(h5::read_array<double>(pa, c), h5::read_array<double>(pb, c))) << c;
   h5::Id ca = h5::open_group(fa, "snapshots/1/contacts"), cb = h5::open_group(fb, "snapshots/1/contacts");
   for (const char* c : {"fn", "fs_x", "fs_y"})
-    EXPECT_TRUE(same_bits(h5::read_array<double>(ca, c), h5::read_array<double>(cb, c))) << c;
+    EXPECT_TRUE(same_bits(h5::read_array<double>(ca, c), h5::read_array<double>(cb, c))) << c << ": " << what;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
+  test::TempDir dir;
+  const std::string a = dir.file("t1.h5"), b = dir.file("t2.h5");
+  run(a, 1);
+  run(b, 2);
+  {
+    h5::Id fa = h5::open_file(a, false), fb = h5::open_file(b, false);
+    EXPECT_EQ(h5::read_attr_int(fa, "threads"), 1);
+    EXPECT_EQ(h5::read_attr_int(fb, "threads"), 2);
+  }
+  expect_same_bits(a, b, "1 and 2 threads");
+}
+
+// The contact law's two forms of the force reduction (its rows' forces
+// gathered through the particle-2 index, or also stored in that order:
+// split_reduction_rows) are a speed setting: the same bits, also with two
+// threads. The layer's ~5000 rows take the split form from 1 row on.
+TEST(Determinism, TheLawsTwoReductionFormsGiveTheSameBits) {
+  test::TempDir dir;
+  const std::string a = dir.file("gathered.h5"), b = dir.file("split.h5"), c = dir.file("split2.h5");
+  run(a, 1, {"engines.cundall_strack.split_reduction_rows=0"});
+  run(b, 1, {"engines.cundall_strack.split_reduction_rows=1"});
+  run(c, 2, {"engines.cundall_strack.split_reduction_rows=1"});
+  expect_same_bits(a, b, "the gathered and the split reduction");
+  expect_same_bits(a, c, "the gathered reduction and the split one on 2 threads");
 }
 
 // The collider's spatial sort moves rows, not physics: a run that never

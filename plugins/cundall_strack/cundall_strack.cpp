@@ -10,6 +10,16 @@
 
 namespace gouge::cundall {
 
+// What split_reduction_rows -1 (the default) means. On the Intel Xeon
+// (AVX-512 build), 8192 rows of the law's columns are about 1 MB, half its
+// L2 per core: gathering was 12 % faster at 1e3 disks (2400 rows), storing
+// in order 1.47x faster at 1e4 (24000 rows), where the gathered loads
+// missed the L2. On the AMD EPYC (Zen 3, AVX2 build: 512 KB of L2 per core,
+// scalar loads for gathers) storing in order was slower at every size
+// measured: the law 1.17x at 1e3, 1.21x at 2e3, 1.10x at 1e4, 1.13x at 1e5
+// and at 1e6 (interleaved A/B, same bits).
+constexpr std::size_t kSplitRowsDefault = lanes::W::width >= 8 ? 8192 : 0;
+
 const ParamList& CundallStrack::params() {
   static const ParamList p = [] {
     ParamList l = contact::stiffness_params();
@@ -24,13 +34,26 @@ const ParamList& CundallStrack::params() {
                                "same bits, slower; to check the wide kernel, and the baseline a plugin law written one "
                                "contact at a time is timed against (tests/hertz_mindlin_example.sh)")
                     .def("false"));
+    l.push_back(Param::integer("split_reduction_rows",
+                               "contact rows from which the law also stores each row's force in the force "
+                               "reduction's particle-2 order, so that the reduction reads it in order instead of "
+                               "gathering it (the same sums in the same order, so the same bits); 0: never; -1: "
+                               "the build's choice, what measured faster where its SIMD width was measured (8192 "
+                               "with AVX-512, never with AVX2 or less: docs/performance.md)")
+                    .def("-1")
+                    .at_least(-1));
     return l;
   }();
   return p;
 }
 
 CundallStrack::CundallStrack(const Params& p, Scene& s)
-    : k_(p), mu_(p.real("friction")), yade_tan_(p.boolean("yade_friction_angle")), one_lane_(p.boolean("one_at_a_time")) {
+    : k_(p),
+      mu_(p.real("friction")),
+      yade_tan_(p.boolean("yade_friction_angle")),
+      one_lane_(p.boolean("one_at_a_time")),
+      split_rows_(p.integer("split_reduction_rows") < 0 ? kSplitRowsDefault
+                                                         : static_cast<std::size_t>(p.integer("split_reduction_rows"))) {
   c_.add(s.contacts);
   energy_.publish(s, p, k_, c_);
 }
@@ -339,12 +362,6 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   return L::any(opened);
 }
 
-// Contact rows from which the reduction's id2 part is stored in order
-// (BatchInputs::split): 8192 rows of the law's columns are about 1 MB, half
-// this machine's L2 cache per core; measured: gathering is 12 % faster at
-// 1e3 disks (2400 rows), storing in order 1.47x faster at 1e4 (24000 rows).
-constexpr std::size_t kSplitRows = 8192;
-
 // Width: how many rows at a time.
 struct Wide {  // the build's widest lanes (GOUGE_SIMD)
   using L = lanes::W;
@@ -405,12 +422,11 @@ LawBatch pick(Either<A, B> part, Rest... rest) {
 void CundallStrack::step(Scene& s) {
   auto& C = s.contacts;
   const std::size_t m = C.size();
-  // A table larger than a core's L2 cache (1e4 disks and up): the law also
-  // stores each row's force in the order the reduction reads it, because
-  // gathered through an index those loads miss the cache (a third of the
-  // step at 1e4 disks); a smaller one is gathered, which is cheaper than the
-  // extra scattered stores there. The same sums in the same order either way.
-  const bool split = m >= kSplitRows;
+  // From split_reduction_rows rows the law also stores each row's force in
+  // the order the reduction reads it (where gathered loads miss the cache:
+  // a third of the step at 1e4 disks on the Intel machine); a smaller table
+  // is gathered. The same sums in the same order either way.
+  const bool split = split_rows_ > 0 && m >= split_rows_;
   reduction_.refresh(s, split);
   const double dt = s.dt;
   const contact::ParticleView P(s);

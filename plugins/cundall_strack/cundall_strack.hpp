@@ -44,6 +44,7 @@ class CundallStrack final : public Engine {
   double mu_ = 0;
   bool yade_tan_ = false;
   bool one_lane_ = false;  // one_at_a_time
+  std::size_t split_rows_ = 0;  // split_reduction_rows; 0: never
   contact::Columns c_;
   ColumnId<double> mu_col_, mu_slide_col_, cohesion_col_;  // optional, from friction plugins
   std::vector<std::size_t> history_columns_;               // erased when a contact opens
