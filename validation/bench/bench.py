@@ -75,11 +75,7 @@ codes = args.codes.split(",")
 threads = [int(t) for t in args.threads.split(",")]
 out = os.path.abspath(args.out)
 os.makedirs(out, exist_ok=True)
-# The source layer run.sh makes in out/bench/; an --out directory elsewhere
-# uses it unless it holds its own.
-source = os.path.join(out, "source.h5")
-if not os.path.exists(source):
-    source = os.path.join(root, "out", "bench", "source.h5")
+source = bench_layer.source(out)
 if not args.summarize and not os.path.exists(source):
     sys.exit("bench.py: %s is missing; run validation/bench/run.sh" % source)
 

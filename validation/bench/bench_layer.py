@@ -10,6 +10,13 @@ import sys
 here = os.path.dirname(os.path.abspath(__file__))
 
 
+def source(out):
+    """The layer every benchmark layer is cut from: OUT/source.h5, or, for an
+    OUT without one, the one run.sh makes in out/bench/."""
+    own = os.path.join(out, "source.h5")
+    return own if os.path.exists(own) else os.path.abspath(os.path.join(here, "..", "..", "out", "bench", "source.h5"))
+
+
 def cut(source, n, path):
     """Writes the layer to `path`; returns (disks, period in m, the --set options)."""
     r = subprocess.run(["/usr/bin/python3", os.path.join(here, "make_layer.py"), source, str(n), path],

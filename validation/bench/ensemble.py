@@ -48,7 +48,7 @@ lammps_state = os.path.join(out, "lammps_warm_%s.restart" % tag)
 for f in (warm, export, lammps_state):
     if not os.path.exists(f):
         sys.exit("ensemble.py: %s is missing: run bench.py --sizes %s --codes gouge,lammps --out %s first" % (f, args.size, out))
-count, _, sets = bench_layer.cut(os.path.join(out, "source.h5"), n, os.path.join(out, "layer_%s.h5" % tag))
+count, _, sets = bench_layer.cut(bench_layer.source(out), n, os.path.join(out, "layer_%s.h5" % tag))
 warm_steps = int(h5py.File(warm, "r")["timing"].attrs["steps"])
 timed = max(200, int(args.work / count))
 
