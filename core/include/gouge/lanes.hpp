@@ -156,9 +156,10 @@ struct P4 {
   static void store_mask(double* p, M m) { _mm256_storeu_pd(p, m.m); }
   static M load_mask(const double* p) { return {_mm256_cmp_pd(_mm256_loadu_pd(p), _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
   // Gathers as four scalar loads, not vgatherdpd: on the AMD EPYC (Zen 3)
-  // machine the hardware gather made the contact law 1.19x slower (A/B of
-  // 15 rounds at 1e3 disks, same bits; docs/performance.md). Build with
-  // -DGOUGE_P4_HARDWARE_GATHER to A/B the instruction on another CPU.
+  // machine the hardware gathers made the contact law 1.14x slower at 1e3
+  // disks and 1.19x at 1e4 (interleaved A/B, same bits; docs/performance.md).
+  // Build with -DGOUGE_P4_HARDWARE_GATHER to A/B the instruction on another
+  // CPU (an Intel one was not measured).
   static V gather(const double* base, const std::int32_t* idx) {
 #if defined(GOUGE_P4_HARDWARE_GATHER)
     // The masked form with every lane set: GCC 12's unmasked one warns of an
