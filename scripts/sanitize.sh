@@ -17,6 +17,11 @@
 #   restart_matrix             ~40 runs of the 2000-disk layer; the sanitized
 #                              suite resumes and branches in test_output,
 #                              test_branch, test_runner and sweep_resume
+#   hertz_mindlin_example      a timing comparison of two laws, which says
+#                              nothing instrumented (563 s of the sanitized
+#                              suite's 1523 on the AMD EPYC machine, which
+#                              put CI over 40 minutes); the example plugin's
+#                              build, loading and physics run in the main suite
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/apt_install.sh
@@ -28,4 +33,4 @@ cmake --build "$build" -j"$(nproc)"
 [ "${1:-}" = "--build-only" ] && exit 0
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E '^(yade_parity|bench_smoke|morgan2002_quick|restart_matrix)$'
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E '^(yade_parity|bench_smoke|morgan2002_quick|restart_matrix|hertz_mindlin_example)$'
