@@ -134,7 +134,14 @@ set_tests_properties(restart_matrix PROPERTIES TIMEOUT 900)
 # last good checkpoint, which resumes to the same bits (tests/faults/disk_full.py).
 add_test(NAME disk_full
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/faults/disk_full.py" "$<TARGET_FILE:gouge>")
-set_tests_properties(disk_full PROPERTIES TIMEOUT 300)
+# 263 s instrumented (scripts/sanitize.sh) on the AMD EPYC machine, and over
+# 300 s when ctest ran it beside the longest tests: the timeout only guards a
+# hang, so an instrumented build gets three times as long.
+if(GOUGE_SANITIZE)
+  set_tests_properties(disk_full PROPERTIES TIMEOUT 900)
+else()
+  set_tests_properties(disk_full PROPERTIES TIMEOUT 300)
+endif()
 
 # validation/lib/study.py (the error-against-run-time study tool) on a tiny scene.
 add_test(NAME study_selftest
