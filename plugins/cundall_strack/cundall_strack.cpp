@@ -19,6 +19,9 @@ namespace gouge::cundall {
 // measured: the law 1.17x at 1e3, 1.21x at 2e3, 1.10x at 1e4, 1.13x at 1e5
 // and at 1e6 (interleaved A/B, same bits).
 constexpr std::size_t kSplitRowsDefault = lanes::W::width >= 8 ? 8192 : 0;
+static std::size_t split_rows(std::int64_t setting) {
+  return setting < 0 ? kSplitRowsDefault : static_cast<std::size_t>(setting);
+}
 
 const ParamList& CundallStrack::params() {
   static const ParamList p = [] {
@@ -52,8 +55,7 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
       mu_(p.real("friction")),
       yade_tan_(p.boolean("yade_friction_angle")),
       one_lane_(p.boolean("one_at_a_time")),
-      split_rows_(p.integer("split_reduction_rows") < 0 ? kSplitRowsDefault
-                                                         : static_cast<std::size_t>(p.integer("split_reduction_rows"))) {
+      split_rows_(split_rows(p.integer("split_reduction_rows"))) {
   c_.add(s.contacts);
   energy_.publish(s, p, k_, c_);
 }
@@ -310,9 +312,9 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const Cap<L> f = Friction::template cap<L>(cap_static, over_static, trial2, fn_pos, sliding_old, in, k);
   const V cap = f.cap;
   const M slides = f.slides, at_limit = f.at_limit;
-  // The square root and two divisions only where a lane slides (a fifth of
-  // the contacts; no lane of a group of eight in two groups of five): the
-  // divider is what bounds this loop.
+  // The square root and two divisions only for a group where a lane slides
+  // (a fifth of the contacts: about three groups of eight in five, three of
+  // four in five): the divider is what bounds this loop.
   V slip = zero;
   if (L::any(slides)) {
     const V trial = L::sqrt(trial2);

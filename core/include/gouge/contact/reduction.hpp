@@ -83,8 +83,10 @@ class ForceReduction {
   // force on particle 1 at row k of its own columns, and again, with the
   // torque on particle 2, at pos2()[k] of id2_force_x/y and id2_torque, so
   // that the reduction reads both parts in order instead of gathering the
-  // second through an index (at 1e4 disks and up those gathers missed the
-  // cache and were a third of the step). Valid after refresh(s, true);
+  // second through an index (on the Intel machine, at 1e4 disks and up,
+  // those gathers missed the cache and were a third of the step; on the AMD
+  // one the gathers were faster: cundall_strack's split_reduction_rows).
+  // Valid after refresh(s, true);
   // wall rows point at a spare slot.
   const std::int32_t* pos2() const { return pos2_.data(); }
   double* id2_force_x() { return f2x_.data(); }
