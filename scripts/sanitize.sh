@@ -22,6 +22,13 @@
 #                              suite's 1523 on the AMD EPYC machine, which
 #                              put CI over 40 minutes); the example plugin's
 #                              build, loading and physics run in the main suite
+#   shear_layer_no_rolling,    the 2000-disk layer sheared to 25 % strain, for
+#   shear_layer_free_rolling   its friction band: ~340 s each instrumented (CI
+#                              at 2381 s of its 2400 on the AMD EPYC machine);
+#                              the same layer and walls run for fewer steps in
+#                              test_servo, test_collider, test_determinism and
+#                              test_extreme, the rolling settings in
+#                              test_contact_physics and test_damping_frame
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/apt_install.sh
@@ -33,4 +40,4 @@ cmake --build "$build" -j"$(nproc)"
 [ "${1:-}" = "--build-only" ] && exit 0
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E '^(yade_parity|bench_smoke|morgan2002_quick|restart_matrix|hertz_mindlin_example)$'
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -E '^(yade_parity|bench_smoke|morgan2002_quick|restart_matrix|hertz_mindlin_example|shear_layer_no_rolling|shear_layer_free_rolling)$'
