@@ -32,7 +32,7 @@
 
 namespace gouge::contact {
 
-// Rows per batch: a batch's arrays (27 of them, 28 KB) stay in the L1 cache.
+// Rows per batch: a batch's arrays (24 of them, 24 KB) stay in the L1 cache.
 inline constexpr std::size_t kBatch = 128;
 static_assert(kContactBlock % kBatch == 0, "a block is a whole number of batches");
 
@@ -51,9 +51,26 @@ struct PairBatch {
   // The geometry stage's results for the law stage (cundall_strack.cpp).
   double g_nx[kBatch], g_ny[kBatch], g_delta[kBatch], g_vrx[kBatch], g_vry[kBatch], g_vn_plain[kBatch];
   double g_arm1[kBatch], g_arm2[kBatch], g_kn_new[kBatch], g_touch[kBatch], g_was_real[kBatch];
-  // Per-pair energies, summed by lane_sum (gouge/reduce.hpp: a fixed order).
-  double e_friction[kBatch], e_viscous[kBatch], e_onset[kBatch];
+  // This batch's energies as lane_sum's eight partial sums (row i adds to
+  // lane i % 8, in row order; gouge/reduce.hpp), kept by the law itself so
+  // that a row stores no energy and the batch sums none back: a row adds
+  // only where its energy can be nonzero (a contact that forms, slides, or
+  // is damped). Adding a zero is what it skips, and a sum that starts at
+  // +0.0 never is -0.0, so s + 0.0 is s: the same bits as summing every row.
+  double s_friction[kSumLanes], s_viscous[kSumLanes], s_onset[kSumLanes];
+  void clear_energies() {
+    for (std::size_t l = 0; l < kSumLanes; ++l) s_friction[l] = s_viscous[l] = s_onset[l] = 0.0;
+  }
 };
+
+// Adds L::width rows' energies v (rows i, i + 1, ...) to their lanes of the
+// partial sums s (L::width divides kSumLanes and i is a multiple of it).
+template <class L>
+inline void add_to_lanes(double* s, std::size_t i, typename L::V v) {
+  static_assert(kSumLanes % L::width == 0, "a group of rows falls in one lane_sum group");
+  double* lane = s + i % kSumLanes;
+  L::store(lane, L::load(lane) + v);
+}
 
 inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k0, std::size_t n, bool need_mass,
                    PairBatch& b) {

@@ -315,6 +315,8 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   // The square root and two divisions only for a group where a lane slides
   // (a fifth of the contacts: about three groups of eight in five, three of
   // four in five): the divider is what bounds this loop.
+  // Energies (PairBatch's partial sums, only where nonzero): YADE's plastic
+  // slip·cap, the onset ½ kn δ², the dashpot's.
   V slip = zero;
   if (L::any(slides)) {
     const V trial = L::sqrt(trial2);
@@ -322,11 +324,10 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
     sx *= ratio;
     sy *= ratio;
     slip = L::select(slides, (trial - cap) / ks, zero);
+    contact::add_to_lanes<L>(b.s_friction, i, L::select(touch, slip * cap, zero));
   }
-  // Energies: the onset ½ kn δ², the dashpot's, YADE's plastic slip·cap.
-  L::store(b.e_onset + i, L::select(is_new, half * kn * delta * delta, zero));
-  L::store(b.e_viscous + i, L::select(touch, visc, zero));
-  L::store(b.e_friction + i, L::select(touch, slip * cap, zero));
+  if (L::any(is_new)) contact::add_to_lanes<L>(b.s_onset, i, L::select(is_new, half * kn * delta * delta, zero));
+  if constexpr (Dashpot::needs_mass) contact::add_to_lanes<L>(b.s_viscous, i, L::select(touch, visc, zero));
   // Forces on particle 1 and the torques, zero for a pair not in contact.
   const V fx = -fn * nx - sx, fy = -fn * ny - sy;
   const V cross = nx * fy - ny * fx;
@@ -457,10 +458,11 @@ void CundallStrack::step(Scene& s) {
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
                                                                                 contact::EnergySums& es) {
     contact::PairBatch b;
+    b.clear_energies();
     law(P, c, k0, n, b, in, K, dt);
-    es.friction += lane_sum(b.e_friction, n);
-    es.viscous += lane_sum(b.e_viscous, n);
-    es.onset += lane_sum(b.e_onset, n);
+    es.friction += lane_partials_total(b.s_friction);
+    es.viscous += lane_partials_total(b.s_viscous);
+    es.onset += lane_partials_total(b.s_onset);
   });
 
   if (split)

@@ -31,13 +31,19 @@ inline bool worth_threads_light(std::size_t items) { return items >= 8 * paralle
 // per-row energies: one running sum is a chain of n dependent adds (6 % of
 // a step at 1e3 disks in the contact law's four-lane form before).
 inline constexpr std::size_t kSumLanes = 8;
+// The fixed tree over lane_sum's eight partial sums: a kernel that keeps
+// the partials itself (entry i added to s[i % kSumLanes], in order) ends
+// with it and has lane_sum's bits.
+inline double lane_partials_total(const double* s) {
+  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+}
 inline double lane_sum(const double* a, std::size_t n) {
   double s[kSumLanes] = {};
   std::size_t i = 0;
   for (; i + kSumLanes <= n; i += kSumLanes)
     for (std::size_t l = 0; l < kSumLanes; ++l) s[l] += a[i + l];
   for (std::size_t l = 0; i < n; ++i, ++l) s[l] += a[i];
-  return ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]));
+  return lane_partials_total(s);
 }
 
 // Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
