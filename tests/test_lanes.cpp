@@ -146,6 +146,24 @@ TYPED_TEST(Lanes, GatherAndIntegerColumnsRoundTrip) {
 namespace {
 using gouge::lanes::S;
 
+// store_rows4 writes lane l's four values as row l's record, out[4l .. 4l + 3],
+// and nothing past the last row; S's form is the same per row.
+TYPED_TEST(Lanes, StoreRows4WritesOneRecordPerLane) {
+  using L = TypeParam;
+  constexpr int w = L::width;
+  typename L::V v[4];
+  for (int j = 0; j < 4; ++j) L::for_lanes(v[j], [&](int l) { return 100.0 * l + j; });
+  double out[4 * w + 1];
+  out[4 * w] = -1.0;
+  L::store_rows4(out, v[0], v[1], v[2], v[3]);
+  for (int l = 0; l < w; ++l)
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(out[4 * l + j], 100.0 * l + j) << "row " << l << " field " << j;
+  EXPECT_EQ(out[4 * w], -1.0);
+  double one[4];
+  S::store_rows4(one, 1.0, 2.0, 3.0, 4.0);
+  EXPECT_EQ(one[0] + 10 * one[1] + 100 * one[2] + 1000 * one[3], 4321.0);
+}
+
 TYPED_TEST(Lanes, AnyScatterAndMaskedGather) {
   using L = TypeParam;
   constexpr int w = L::width;

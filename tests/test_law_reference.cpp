@@ -5,8 +5,9 @@
 // per-contact µ from the healing updater, flat walls with the YADE stiffness
 // and a viscous dashpot, and static/dynamic friction. Each step, the law's
 // input table is kept, the engine steps, and the reference recomputes every
-// row from the kept input; every state column, force and torque must have
-// the same bits. The test also counts the kinds of rows it saw (touching,
+// row from the kept input; every state column must have the same bits, and
+// so must every particle's force and torque (and each flat wall's), summed
+// from the reference's rows. The test also counts the kinds of rows it saw (touching,
 // forming, opening, sliding, across the period, at a flat wall), so that a
 // layer that never exercised a branch fails instead of passing vacuously.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "physics_util.hpp"
 #include "reference_law.hpp"
@@ -56,9 +58,16 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
   cols.nx = T.find<double>("nx"), cols.ny = T.find<double>("ny"), cols.fn = T.find<double>("fn");
   cols.fsx = T.find<double>("fs_x"), cols.fsy = T.find<double>("fs_y");
   cols.kn = T.find<double>("kn"), cols.ks = T.find<double>("ks"), cols.slip = T.find<double>("slip");
-  cols.fx = T.find<double>("f_x"), cols.fy = T.find<double>("f_y");
-  cols.t1 = T.find<double>("torque1"), cols.t2 = T.find<double>("torque2");
-  const char* doubles[] = {"nx", "ny", "fn", "fs_x", "fs_y", "kn", "ks", "slip", "f_x", "f_y", "torque1", "torque2"};
+  const char* doubles[] = {"nx", "ny", "fn", "fs_x", "fs_y", "kn", "ks", "slip"};
+  auto particle_forces = [&sc] {
+    return std::vector<std::vector<double>>{sc.particles.col(sc.p.fx), sc.particles.col(sc.p.fy),
+                                            sc.particles.col(sc.p.torque)};
+  };
+  auto wall_forces = [&sc] {
+    std::vector<double> f;
+    for (const FlatWall& W : sc.flat_walls) f.insert(f.end(), {W.force[0], W.force[1]});
+    return f;
+  };
   for (int n = 0; n < steps; ++n) {
     for (std::size_t i = 0; i < s.sim->engines.size(); ++i) {
       auto& e = s.sim->engines[i];
@@ -68,10 +77,17 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
         continue;
       }
       const Table before = sc.contacts;
+      const auto forces_before = particle_forces();
       e.engine->step(sc);
       const Table after = sc.contacts;
-      // The reference, from the same input, one row at a time.
+      const auto forces_after = particle_forces();
+      const auto walls_after = wall_forces();
+      // The reference, from the same input, one row at a time, into force
+      // columns (the batched law keeps its forces to itself: the particles'
+      // sums below compare them).
       sc.contacts = before;
+      auto scratch = [&](const char* name) { return sc.contacts.add<double>({name, ColumnType::Real, "", "", false}); };
+      cols.fx = scratch("f_x"), cols.fy = scratch("f_y"), cols.t1 = scratch("torque1"), cols.t2 = scratch("torque2");
       const contact::ParticleView P(sc);
       const contact::ColumnPointers c(sc, cols);
       contact::EnergySums es;
@@ -114,6 +130,27 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
           ADD_FAILURE() << "step " << sc.step << " row " << k << " (real before " << real_before[k]
                         << "): the batched law and the reference differ in" << which;
       }
+      // The reference's forces and torques summed in the documented order
+      // (ForceReduction::apply, which tests/test_reduction.cpp checks against
+      // a plain sum) from the same particle forces: the engine's particles and
+      // flat walls must have those bits.
+      for (int a = 0; a < 3; ++a)
+        sc.particles.col(a == 0 ? sc.p.fx : a == 1 ? sc.p.fy : sc.p.torque) = forces_before[static_cast<std::size_t>(a)];
+      contact::ForceReduction red;
+      red.refresh(sc);
+      red.apply(sc, c.fx, c.fy, c.t1, c.t2);
+      const auto forces_ref = particle_forces();
+      for (std::size_t a = 0; a < 3; ++a)
+        for (std::size_t q = 0; q < sc.size(); ++q)
+          if (!same_bits(forces_after[a][q], forces_ref[a][q]) && reported++ < 5)
+            ADD_FAILURE() << "step " << sc.step << " particle " << q << ": " << (a == 0 ? "fx" : a == 1 ? "fy" : "torque")
+                          << " batched " << test::num(forces_after[a][q]) << ", reference "
+                          << test::num(forces_ref[a][q]);
+      const auto walls_ref = wall_forces();
+      for (std::size_t w = 0; w < walls_ref.size(); ++w)
+        if (!same_bits(walls_after[w], walls_ref[w]) && reported++ < 5)
+          ADD_FAILURE() << "step " << sc.step << " flat wall " << w / 2 << " force " << (w % 2 ? "y" : "x")
+                        << ": batched " << test::num(walls_after[w]) << ", reference " << test::num(walls_ref[w]);
       sc.contacts = after;  // the run goes on with the engine's result
     }
     sc.time += sc.dt;

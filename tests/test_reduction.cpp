@@ -1,11 +1,12 @@
 // The per-particle force reduction (core/include/gouge/contact/reduction.hpp)
 // against a plain sum in its documented order: each particle adds its
 // contacts as first particle in row order, then subtracts those where it is
-// second (their torque on particle 2 added), in row order. Both forms, the
-// gather through the id2 index (apply) and the in-order copy the law fills
-// for large tables (split_apply), must give that sum's bits, on a table
-// sorted by id1 (from the collider) and on one that is not, for one and two
-// threads; the flat walls get minus their rows' forces.
+// second (their torque on particle 2 added), in row order. Every form, the
+// gather through the id2 index from the force columns (apply) or from row
+// records (apply_rows) and the in-order copy the law fills for large tables
+// (split_apply_rows), must give that sum's bits, on a table sorted by id1
+// (from the collider) and on one that is not, for one and two threads; the
+// flat walls get minus their rows' forces.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -114,17 +115,32 @@ void expect_sums(const Layer& L, const Expected& e, const char* form) {
     for (int a = 0; a < 2; ++a) EXPECT_EQ(s.flat_walls[w].force[a], e.wall[w][a]) << form << ": wall " << w;
 }
 
-// Both forms on one layer, switching between them on the same table.
+// The force columns as cundall_strack's row records, (fx, fy, t1, t2) per row.
+std::vector<double> row_records(const contact::ColumnPointers& c, std::size_t m) {
+  std::vector<double> rows(4 * m);
+  for (std::size_t k = 0; k < m; ++k) {
+    rows[4 * k] = c.fx[k], rows[4 * k + 1] = c.fy[k];
+    rows[4 * k + 2] = c.t1[k], rows[4 * k + 3] = c.t2[k];
+  }
+  return rows;
+}
+
+// Every form on one layer, switching between them on the same table.
 void check_layer(Layer& L) {
   const Expected e = plain_sum(L);
   contact::ForceReduction red;
   const contact::ColumnPointers c(L.s, L.c);
+  const std::vector<double> rows = row_records(c, L.s.contacts.size());
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     reset_forces(L);
     red.refresh(L.s, false);
     red.apply(L.s, c.fx, c.fy, c.t1, c.t2);
     expect_sums(L, e, threads == 1 ? "apply, 1 thread" : "apply, 2 threads");
+
+    reset_forces(L);
+    red.apply_rows(L.s, rows.data());
+    expect_sums(L, e, threads == 1 ? "apply_rows, 1 thread" : "apply_rows, 2 threads");
 
     // What the law does in the split form: each disk row's force and
     // particle 2's torque also at pos2()[k] (a wall row's slot is a spare).
@@ -136,8 +152,8 @@ void check_layer(Layer& L) {
       red.id2_force_y()[e2] = c.fy[k];
       red.id2_torque()[e2] = c.t2[k];
     }
-    red.split_apply(L.s, c.fx, c.fy, c.t1);
-    expect_sums(L, e, threads == 1 ? "split_apply, 1 thread" : "split_apply, 2 threads");
+    red.split_apply_rows(L.s, rows.data());
+    expect_sums(L, e, threads == 1 ? "split_apply_rows, 1 thread" : "split_apply_rows, 2 threads");
   }
 }
 
@@ -159,10 +175,12 @@ TEST(ForceReduction, AFormItsRefreshDidNotBuildIsRefused) {
   Layer L = make_layer(3, 200, true);
   contact::ForceReduction red;
   const contact::ColumnPointers c(L.s, L.c);
+  const std::vector<double> rows = row_records(c, L.s.contacts.size());
   red.refresh(L.s, false);
-  EXPECT_THROW(red.split_apply(L.s, c.fx, c.fy, c.t1), Error);
+  EXPECT_THROW(red.split_apply_rows(L.s, rows.data()), Error);
   red.refresh(L.s, true);
   EXPECT_THROW(red.apply(L.s, c.fx, c.fy, c.t1, c.t2), Error);
+  EXPECT_THROW(red.apply_rows(L.s, rows.data()), Error);
 }
 
 }  // namespace

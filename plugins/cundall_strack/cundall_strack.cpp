@@ -56,7 +56,7 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
       yade_tan_(p.boolean("yade_friction_angle")),
       one_lane_(p.boolean("one_at_a_time")),
       split_rows_(split_rows(p.integer("split_reduction_rows"))) {
-  c_.add(s.contacts);
+  c_.add(s.contacts, contact::Columns::kNoForceColumns);  // its forces go in row_forces_
   energy_.publish(s, p, k_, c_);
 }
 
@@ -94,6 +94,7 @@ struct BatchInputs {
   double mu_value;         // (tan(atan µ) with yade_friction_angle)
   const double* mu_slide;  // static/dynamic only
   const double* cohesion;  // or null: none
+  double* rows;            // row k's (fx, fy, t1, t2) at rows + 4k (ForceReduction::apply_rows)
 };
 
 // What the law needs of a pair's two particles (or particle and flat wall).
@@ -328,16 +329,14 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   }
   if (L::any(is_new)) contact::add_to_lanes<L>(b.s_onset, i, L::select(is_new, half * kn * delta * delta, zero));
   if constexpr (Dashpot::needs_mass) contact::add_to_lanes<L>(b.s_viscous, i, L::select(touch, visc, zero));
-  // Forces on particle 1 and the torques, zero for a pair not in contact.
+  // Forces on particle 1 and the torques, zero for a pair not in contact,
+  // as the row's record (a 4x4 transpose in the four-lane form).
   const V fx = -fn * nx - sx, fy = -fn * ny - sy;
   const V cross = nx * fy - ny * fx;
   const V arm1 = L::load(b.g_arm1 + i), arm2 = L::load(b.g_arm2 + i);
   const V fx_c = L::select(touch, fx, zero), fy_c = L::select(touch, fy, zero);
   const V t2_c = L::select(touch, arm2 * cross, zero);
-  L::store(c.fx + k, fx_c);
-  L::store(c.fy + k, fy_c);
-  L::store(c.t1 + k, L::select(touch, arm1 * cross, zero));
-  L::store(c.t2 + k, t2_c);
+  L::store_rows4(in.rows + 4 * k, fx_c, fy_c, L::select(touch, arm1 * cross, zero), t2_c);
   if (in.split) {
     L::scatter(in.f2x, in.pos2 + k, fx_c);
     L::scatter(in.f2y, in.pos2 + k, fy_c);
@@ -452,8 +451,9 @@ void CundallStrack::step(Scene& s) {
     for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
     mu_rows = mu_tan_.data();
   }
+  row_forces_.resize(4 * m);
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
-                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col};
+                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, row_forces_.data()};
 
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
                                                                                 contact::EnergySums& es) {
@@ -466,9 +466,9 @@ void CundallStrack::step(Scene& s) {
   });
 
   if (split)
-    reduction_.split_apply(s, c.fx, c.fy, c.t1);
+    reduction_.split_apply_rows(s, row_forces_.data());
   else
-    reduction_.apply(s, c.fx, c.fy, c.t1, c.t2);
+    reduction_.apply_rows(s, row_forces_.data());
   energy_.add(s, e);
 }
 

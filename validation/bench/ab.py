@@ -46,6 +46,8 @@ ap.add_argument("--threads", type=int, default=1)
 ap.add_argument("--steps", type=int, default=0)
 ap.add_argument("--warm", type=int, default=20000)
 ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
+ap.add_argument("--dropped", default="", help="comma-separated datasets (contact columns) B no longer writes: "
+                "not a difference (same_bits.py)")
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -85,7 +87,8 @@ for r in range(args.rounds):
                              for k, v in t.items() if k.endswith("seconds")})
         print("round %d  %s  %.3f s" % (r, side, times[side][-1]["stepping_seconds"]),
               flush=True)
-diff = same_bits.first_difference(os.path.join(args.out, "run_A.h5"), os.path.join(args.out, "run_B.h5"))
+diff = same_bits.first_difference(os.path.join(args.out, "run_A.h5"), os.path.join(args.out, "run_B.h5"),
+                                  tuple(x for x in args.dropped.split(",") if x))
 print("results: " + ("the same bits (snapshots and series of the last A and B runs)" if diff is None
                      else "DIFFERENT: " + diff))
 print("%s disks, %d thread(s), %d steps, %d rounds (medians, s)" % (count, args.threads, steps, args.rounds))

@@ -3,7 +3,7 @@
 reports a speed-up (a faster build must compute the same thing, or say
 where it first differs), and runnable alone:
 
-    same_bits.py A.h5 B.h5
+    same_bits.py A.h5 B.h5 [--dropped f_x,f_y]
 """
 import sys
 
@@ -11,9 +11,11 @@ import h5py
 import numpy as np
 
 
-def first_difference(a_path, b_path):
+def first_difference(a_path, b_path, dropped=()):
     """None when the two files' snapshots and series are bit for bit the
-    same; else a sentence naming the first dataset and element that differ."""
+    same; else a sentence naming the first dataset and element that differ.
+    `dropped`: dataset names (the last part of the path: a contact column
+    such as f_x) that B may no longer have; A's are skipped if B lacks them."""
     with h5py.File(a_path, "r") as a, h5py.File(b_path, "r") as b:
         names = []
         for top in ("snapshots", "series"):
@@ -22,6 +24,8 @@ def first_difference(a_path, b_path):
         if not names:
             return "%s has no snapshots or series to compare" % a_path
         for name in sorted(names):
+            if name not in b and name.rsplit("/", 1)[-1] in dropped:
+                continue
             if name not in b:
                 return "%s is in %s but not in %s" % (name, a_path, b_path)
             x, y = a[name][()], b[name][()]
@@ -39,6 +43,7 @@ def first_difference(a_path, b_path):
 
 
 if __name__ == "__main__":
-    d = first_difference(sys.argv[1], sys.argv[2])
+    dropped = sys.argv[sys.argv.index("--dropped") + 1].split(",") if "--dropped" in sys.argv else ()
+    d = first_difference(sys.argv[1], sys.argv[2], dropped)
     print("same bits" if d is None else d)
     sys.exit(0 if d is None else 1)

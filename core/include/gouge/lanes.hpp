@@ -41,6 +41,8 @@ struct S {
   static M load_mask(const double* p) { return *p != 0.0; }
   static V set(double x) { return x; }
   static V gather(const double* base, const std::int32_t* idx) { return base[idx[0]]; }
+  // Row l's record of four, out[4l .. 4l + 3] = (a, b, c, d) of lane l.
+  static void store_rows4(double* out, V a, V b, V c, V d) { out[0] = a, out[1] = b, out[2] = c, out[3] = d; }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = f(0); }
   static V sqrt(V x) { return __builtin_sqrt(x); }
@@ -97,6 +99,12 @@ struct P2 {
   static void store_mask(double* p, M m) { _mm_storeu_pd(p, m.m); }
   static M load_mask(const double* p) { return {_mm_cmpneq_pd(_mm_loadu_pd(p), _mm_setzero_pd())}; }
   static V gather(const double* base, const std::int32_t* idx) { return _mm_set_pd(base[idx[1]], base[idx[0]]); }
+  static void store_rows4(double* out, V a, V b, V c, V d) {
+    _mm_storeu_pd(out, _mm_unpacklo_pd(a.v, b.v));
+    _mm_storeu_pd(out + 2, _mm_unpacklo_pd(c.v, d.v));
+    _mm_storeu_pd(out + 4, _mm_unpackhi_pd(a.v, b.v));
+    _mm_storeu_pd(out + 6, _mm_unpackhi_pd(c.v, d.v));
+  }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm_set_pd(f(1), f(0)); }
   static V sqrt(V x) { return _mm_sqrt_pd(x.v); }
@@ -169,6 +177,16 @@ struct P4 {
 #else
     return load4(base, idx[0], idx[1], idx[2], idx[3]);
 #endif
+  }
+  // A 4x4 transpose: four 256-bit stores, one per row.
+  static void store_rows4(double* out, V a, V b, V c, V d) { transpose_store(out, a.v, b.v, c.v, d.v); }
+  static void transpose_store(double* out, __m256d a, __m256d b, __m256d c, __m256d d) {
+    const __m256d ab02 = _mm256_unpacklo_pd(a, b), ab13 = _mm256_unpackhi_pd(a, b);  // a0 b0 a2 b2, a1 b1 a3 b3
+    const __m256d cd02 = _mm256_unpacklo_pd(c, d), cd13 = _mm256_unpackhi_pd(c, d);
+    _mm256_storeu_pd(out, _mm256_permute2f128_pd(ab02, cd02, 0x20));
+    _mm256_storeu_pd(out + 4, _mm256_permute2f128_pd(ab13, cd13, 0x20));
+    _mm256_storeu_pd(out + 8, _mm256_permute2f128_pd(ab02, cd02, 0x31));
+    _mm256_storeu_pd(out + 12, _mm256_permute2f128_pd(ab13, cd13, 0x31));
   }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm256_set_pd(f(3), f(2), f(1), f(0)); }
@@ -259,6 +277,13 @@ struct P8 {
   }
   static V gather(const double* base, const std::int32_t* idx) {
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), kAll, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+  }
+  // Two 4x4 transposes of the halves (AVX-512 has AVX2's shuffles).
+  static void store_rows4(double* out, V a, V b, V c, V d) {
+    P4::transpose_store(out, _mm512_castpd512_pd256(a.v), _mm512_castpd512_pd256(b.v), _mm512_castpd512_pd256(c.v),
+                        _mm512_castpd512_pd256(d.v));
+    P4::transpose_store(out + 16, _mm512_extractf64x4_pd(a.v, 1), _mm512_extractf64x4_pd(b.v, 1),
+                        _mm512_extractf64x4_pd(c.v, 1), _mm512_extractf64x4_pd(d.v, 1));
   }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm512_set_pd(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0)); }

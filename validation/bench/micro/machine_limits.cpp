@@ -1,10 +1,16 @@
 // The machine's limits for docs/performance.md's roofline: streaming memory
 // bandwidth (STREAM triad over arrays far larger than the caches), the
 // arithmetic rate of independent multiply-adds on cache-resident data, and
-// the throughput of the divisions and square roots a contact costs.
+// the throughput of the divisions and square roots a contact costs, and the
+// time for one cache line to go from one core to another and back.
 #include <benchmark/benchmark.h>
+#include <pthread.h>
+#include <sched.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -72,5 +78,45 @@ void BM_SqrtRate(benchmark::State& st) {
   element_rate(st, "sqrt", [](double x) { return std::sqrt(x) + x; });
 }
 BENCHMARK(BM_SqrtRate);
+
+void pin_to(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  pthread_setaffinity_np(pthread_self(), sizeof set, &set);
+}
+
+// One cache line bounced between CPU 0 and CPU 1: each round trip is two
+// transfers between the cores' caches, what a barrier or a line written by
+// one thread and read by the other costs. On a VM it depends on where the
+// host put the two vCPUs at that moment (docs/performance.md: 78-177 ns or
+// 429-578 ns on the AMD EPYC VM, minutes apart), which is what decides how
+// much two threads on one run gain; run it beside a two-thread timing.
+void BM_CoreToCoreRoundTrip(benchmark::State& st) {
+  constexpr int kTrips = 100000;
+  alignas(64) std::atomic<int> turn{0};
+  for (auto _ : st) {
+    turn.store(0);
+    std::thread other([&] {
+      pin_to(1);
+      for (int i = 0; i < kTrips; ++i) {
+        while (turn.load(std::memory_order_acquire) != 2 * i + 1) {
+        }
+        turn.store(2 * i + 2, std::memory_order_release);
+      }
+    });
+    pin_to(0);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kTrips; ++i) {
+      turn.store(2 * i + 1, std::memory_order_release);
+      while (turn.load(std::memory_order_acquire) != 2 * i + 2) {
+      }
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    other.join();
+    st.SetIterationTime(std::chrono::duration<double>(t1 - t0).count() / kTrips);
+  }
+}
+BENCHMARK(BM_CoreToCoreRoundTrip)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(5);
 
 }  // namespace

@@ -25,9 +25,14 @@ namespace gouge::contact {
 struct Columns {
   ColumnId<std::int32_t> real, sliding;
   ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
-  ColumnId<double> fx, fy, t1, t2;                      // scratch, per step
+  ColumnId<double> fx, fy, t1, t2;                      // scratch, per step (kForceColumns)
 
-  void add(Table& C) {
+  // Whether the per-step forces are table columns (a law one contact at a
+  // time: lifecycle.hpp, ForceReduction::apply) or the law's own row records
+  // (cundall_strack: ForceReduction::apply_rows).
+  static constexpr bool kForceColumns = true, kNoForceColumns = false;
+
+  void add(Table& C, bool force_columns = kForceColumns) {
     auto i32 = [&](const char* n, const char* doc) {
       return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true});
     };
@@ -45,6 +50,7 @@ struct Columns {
     kn = real_col("kn", "N/m", "normal tangent stiffness dFn/dδ (a linear law's: fixed when the contact formed)");
     ks = real_col("ks", "N/m", "shear tangent stiffness dFs/dus (a linear law's: fixed when the contact formed)");
     slip = real_col("slip", "m", "plastic slip this step");
+    if (!force_columns) return;
     fx = real_col("f_x", "N", "contact force on particle 1, x (scratch)", false);
     fy = real_col("f_y", "N", "contact force on particle 1, y (scratch)", false);
     t1 = real_col("torque1", "N m", "torque on particle 1 (scratch)", false);
@@ -52,7 +58,8 @@ struct Columns {
   }
 };
 
-// Raw pointers to the pair and the common columns, fetched once per step.
+// Raw pointers to the pair and the common columns, fetched once per step
+// (fx, fy, t1, t2 null without the force columns).
 struct ColumnPointers {
   const std::int32_t *id1, *id2, *shx, *shy;
   std::int32_t *real, *sliding;
@@ -72,10 +79,10 @@ struct ColumnPointers {
         kn(s.contacts.col(c.kn).data()),
         ks(s.contacts.col(c.ks).data()),
         slip(s.contacts.col(c.slip).data()),
-        fx(s.contacts.col(c.fx).data()),
-        fy(s.contacts.col(c.fy).data()),
-        t1(s.contacts.col(c.t1).data()),
-        t2(s.contacts.col(c.t2).data()) {}
+        fx(c.fx.valid() ? s.contacts.col(c.fx).data() : nullptr),
+        fy(c.fy.valid() ? s.contacts.col(c.fy).data() : nullptr),
+        t1(c.t1.valid() ? s.contacts.col(c.t1).data() : nullptr),
+        t2(c.t2.valid() ? s.contacts.col(c.t2).data() : nullptr) {}
 };
 
 // Marks a pair whose contact opened this step; erase_opened() then resets it.

@@ -93,37 +93,61 @@ class ForceReduction {
   double* id2_force_y() { return f2y_.data(); }
   double* id2_torque() { return t2_.data(); }
 
-  // apply() for a law that filled the id2 arrays: the same sums in the same
-  // order, so the same bits.
-  void split_apply(Scene& s, const double* cfx, const double* cfy, const double* ct1) const {
-    if (!split_) throw Error("ForceReduction::split_apply after refresh(s, false): call refresh(s, true)");
+  // apply_rows() for a law that also filled the id2 arrays: the id1 part
+  // from the row records, the id2 part from those arrays in order. The same
+  // sums in the same order, so the same bits.
+  void split_apply_rows(Scene& s, const double* rows) const {
+    if (!split_) throw Error("ForceReduction::split_apply_rows after refresh(s, false): call refresh(s, true)");
     if (sorted_by_id1_)
-      sum_streams(s, cfx, cfy, ct1);
+      sum_streams(s, rows);
     else
-      sum(s, cfx, cfy, ct1, f2x_.data(), f2y_.data(), t2_.data(), nullptr);
+      sum(s, rows, rows + 1, rows + 2, 4, f2x_.data(), f2y_.data(), t2_.data(), nullptr);
+  }
+
+  // apply() for a law that stores row k's force on particle 1 and the two
+  // torques as one record, rows[4k .. 4k + 3] = (fx, fy, t1, t2): a row's
+  // four numbers are one load from one cache line, not four columns' (at
+  // 1e4 disks the id2 part's gathers, three lines per entry, missed the L2).
+  // The same sums in the same order as apply, so the same bits.
+  void apply_rows(Scene& s, const double* rows) const {
+    if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
+    const Sums t = sums(s);
+    const std::int32_t* a2 = as2_.data();
+#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
+    for (std::size_t p = 0; p < t.n; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    walls_sum(s, rows, rows + 1, 4);
   }
 
   // Adds the contacts' forces and torques to the particles (and flat walls).
   void apply(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* ct2) const {
     if (split_) throw Error("ForceReduction::apply after refresh(s, true): call refresh(s, false)");
-    sum(s, cfx, cfy, ct1, cfx, cfy, ct2, as2_.data());
+    sum(s, cfx, cfy, ct1, 1, cfx, cfy, ct2, as2_.data());
   }
 
  private:
-  // The id1 part from rows k of (cfx, cfy, ct1); the id2 part from rows
-  // a2[e] of (gx, gy, gt), or, with a2 null, from entries e themselves.
-  void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, const double* gx, const double* gy,
-           const double* gt, const std::int32_t* a2) const {
-    double* fx = s.particles.col(s.p.fx).data();
-    double* fy = s.particles.col(s.p.fy).data();
-    double* tq = s.particles.col(s.p.torque).data();
-    const std::size_t n = s.size();
-    const std::int32_t* f1 = first1_.data();
-    const std::int32_t* f2 = first2_.data();
-    const std::int32_t* a1 = sorted_by_id1_ ? nullptr : as1_.data();
-#pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
-    for (std::size_t p = 0; p < n; ++p) sum_one(p, f1, f2, a1, a2, cfx, cfy, ct1, gx, gy, gt, fx, fy, tq);
-    walls_sum(s, cfx, cfy);
+  // The id1 part from rows k of (cfx, cfy, ct1), entry stride1 k of each
+  // (4: the row records); the id2 part from rows a2[e] of (gx, gy, gt), or,
+  // with a2 null, from entries e themselves.
+  void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, std::size_t stride1, const double* gx,
+           const double* gy, const double* gt, const std::int32_t* a2) const {
+    const Sums t = sums(s);
+#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
+    for (std::size_t p = 0; p < t.n; ++p)
+      sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
+    walls_sum(s, cfx, cfy, stride1);
+  }
+
+  // What every form's loop over particles adds to and reads.
+  struct Sums {
+    double *fx, *fy, *tq;           // the particles' forces and torques
+    std::size_t n;                  // particles
+    const std::int32_t *f1, *f2;    // each particle's first entry as particle 1, as particle 2
+    const std::int32_t* a1;         // the id1 entries' rows, or null: the entries are the rows
+  };
+  Sums sums(Scene& s) const {
+    return {s.particles.col(s.p.fx).data(), s.particles.col(s.p.fy).data(), s.particles.col(s.p.torque).data(),
+            s.size(),                       first1_.data(),                 first2_.data(),
+            sorted_by_id1_ ? nullptr : as1_.data()};
   }
 
   // Particle p's sum, one entry at a time: its run as particle 1 (rows
@@ -131,10 +155,11 @@ class ForceReduction {
   // gx/gy/gt, or e).
   static void sum_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
                       const std::int32_t* a2, const double* cfx, const double* cfy, const double* ct1,
-                      const double* gx, const double* gy, const double* gt, double* fx, double* fy, double* tq) {
+                      std::size_t stride1, const double* gx, const double* gy, const double* gt, double* fx,
+                      double* fy, double* tq) {
     double sx = 0, sy = 0, st = 0;
     for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
-      const std::int32_t k = a1 ? a1[e] : e;
+      const std::size_t k = stride1 * static_cast<std::size_t>(a1 ? a1[e] : e);
       sx += cfx[k];
       sy += cfy[k];
       st += ct1[k];
@@ -150,6 +175,42 @@ class ForceReduction {
     tq[p] += st;
   }
 
+  // sum_one from row records: (sx, sy, st) as three lanes of one register,
+  // each lane the scalar sum's operations (x - y is x + (-y) in IEEE
+  // arithmetic, so the id2 part adds the record with fx and fy negated and
+  // t2 moved to the torque's lane).
+  static void sum_rows_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
+                           const std::int32_t* a2, const double* rows, double* fx, double* fy, double* tq) {
+    auto row = [rows](std::int32_t k) { return rows + 4 * static_cast<std::size_t>(k); };
+#if defined(__AVX2__)
+    __m256d acc = _mm256_setzero_pd();  // sx, sy, st, (t2 of the id1 rows: unused)
+    for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) acc = _mm256_add_pd(acc, _mm256_loadu_pd(row(a1 ? a1[e] : e)));
+    const __m256d flip = _mm256_set_pd(0.0, 0.0, -0.0, -0.0);
+    for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
+      const __m256d r = _mm256_permute_pd(_mm256_loadu_pd(row(a2[e])), 0b0110);  // fx fy t2 t1
+      acc = _mm256_add_pd(acc, _mm256_xor_pd(r, flip));
+    }
+    alignas(32) double out[4];
+    _mm256_store_pd(out, acc);
+    fx[p] += out[0];
+    fy[p] += out[1];
+    tq[p] += out[2];
+#else
+    double sx = 0, sy = 0, st = 0;
+    for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
+      const double* r = row(a1 ? a1[e] : e);
+      sx += r[0], sy += r[1], st += r[2];
+    }
+    for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
+      const double* r = row(a2[e]);
+      sx -= r[0], sy -= r[1], st += r[3];
+    }
+    fx[p] += sx;
+    fy[p] += sy;
+    tq[p] += st;
+#endif
+  }
+
   // split_apply on a table sorted by id1: both parts of every particle's
   // sum are runs of consecutive entries, summed for lanes::W particles at a
   // time. Lane l adds its particle's run entry by entry, in order, as sum()
@@ -157,7 +218,7 @@ class ForceReduction {
   // +0.0 (a sum that starts at +0.0 never is -0.0, so x + 0.0 is x: the
   // same bits). One loop exit to mispredict per group and part, instead of
   // two per particle (the branchy loops cost a third of the step at 1e4).
-  void sum_streams(Scene& s, const double* cfx, const double* cfy, const double* ct1) const {
+  void sum_streams(Scene& s, const double* rows) const {
     using W = lanes::W;
     using V = W::V;
     constexpr int w = W::width;
@@ -172,11 +233,13 @@ class ForceReduction {
     for (std::size_t g = 0; g < groups; ++g) {
       const std::size_t p = g * w;
       V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
-      auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, bool minus) {
+      // Entry e of a part at stride * e of a, b, c (4: the row records).
+      auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, std::int32_t stride,
+                      bool minus) {
         std::int32_t idx[w], most = 0;
         double len[w];
         for (int l = 0; l < w; ++l) {
-          idx[l] = first[p + l];
+          idx[l] = stride * first[p + l];
           len[l] = first[p + l + 1] - first[p + l];
           most = std::max(most, first[p + l + 1] - first[p + l]);
         }
@@ -192,26 +255,28 @@ class ForceReduction {
             sy = sy + vb;
           }
           st = st + vc;
-          for (int l = 0; l < w; ++l) ++idx[l];
+          for (int l = 0; l < w; ++l) idx[l] += stride;
         }
       };
-      part(f1, cfx, cfy, ct1, false);
-      part(f2, gx, gy, gt, true);
+      part(f1, rows, rows + 1, rows + 2, 4, false);
+      part(f2, gx, gy, gt, 1, true);
       W::store(fx + p, W::load(fx + p) + sx);
       W::store(fy + p, W::load(fy + p) + sy);
       W::store(tq + p, W::load(tq + p) + st);
     }
-    for (std::size_t p = groups * w; p < n; ++p) sum_one(p, f1, f2, nullptr, nullptr, cfx, cfy, ct1, gx, gy, gt, fx, fy, tq);
-    walls_sum(s, cfx, cfy);
+    for (std::size_t p = groups * w; p < n; ++p)
+      sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
+    walls_sum(s, rows, rows + 1, 4);
   }
 
-  void walls_sum(Scene& s, const double* cfx, const double* cfy) const {
+  // Row k's force at stride * k of cfx and cfy.
+  void walls_sum(Scene& s, const double* cfx, const double* cfy, std::size_t stride) const {
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
     for (auto& W : s.flat_walls) W.force[0] = W.force[1] = 0.0;
     for (std::int32_t k : walls_) {
       FlatWall& W = s.flat_walls[static_cast<std::size_t>(-id2[k] - 1)];
-      W.force[0] -= cfx[k];
-      W.force[1] -= cfy[k];
+      W.force[0] -= cfx[stride * static_cast<std::size_t>(k)];
+      W.force[1] -= cfy[stride * static_cast<std::size_t>(k)];
     }
   }
 
