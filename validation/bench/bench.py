@@ -166,6 +166,22 @@ for n in ([] if args.summarize else sizes):
           flush=True)
 
 
+def core_to_core_ns():
+    """The two vCPUs' cache-line round trip now (gouge_microbench's
+    BM_CoreToCoreRoundTrip), or None without the benchmark binary: on a VM
+    it changes by 3-6x as the host moves the vCPUs, and decides what a
+    second thread gains (docs/performance.md, "Two threads on this VM")."""
+    micro = os.path.join(os.path.dirname(gouge), "gouge_microbench")
+    if not os.path.exists(micro):
+        return None
+    out_json = subprocess.run([micro, "--benchmark_filter=CoreToCore", "--benchmark_format=json"],
+                              capture_output=True, text=True)
+    try:
+        return float(json.loads(out_json.stdout)["benchmarks"][0]["real_time"])
+    except (ValueError, KeyError, IndexError):
+        return None
+
+
 def run_gouge(n, th, k):
     p = prep[n]
     name = os.path.join(out, "run_gouge_%s_t%d_%d" % (p["tag"], th, k))
@@ -232,7 +248,9 @@ with open(os.devnull if args.summarize else results_path, "a") as log:
             order = combos[k % len(combos):] + combos[:k % len(combos)]  # rotate: interleaved A/B/C
             for code, th in order:
                 t0 = time.time()
+                c2c = core_to_core_ns() if th > 1 else None
                 r = runners[code](n, th, k)
+                r["core_to_core_ns"] = c2c
                 r.update(size=n, round=k, code_name=code, stamp=time.strftime("%Y-%m-%dT%H:%M:%S"))
                 r["particle_steps_per_s"] = r["particles"] * r["steps"] / r["seconds"]
                 results.append(r)
@@ -317,6 +335,11 @@ for (n, code, th), w in sorted(work.items()):
             tag(n), th, key, code, w[key], ref[key], 100 * d, "ok" if ok else "**DIFFERENT WORK**"))
         if not ok:
             unfair.append("%s %s %d thread(s): %s per disk %.3f against gouge's %.3f" % (tag(n), code, th, key, w[key], ref[key]))
+c2c = [(r["round"], tag(r["size"]), r["code_name"], r["core_to_core_ns"]) for r in results if r.get("core_to_core_ns")]
+if c2c:
+    lines += ["", "The vCPUs' cache-line round trip just before each two-thread run (gouge_microbench, ns; "
+              "78-177 and 429-578 were both seen on the AMD EPYC VM):", ""]
+    lines.append("- " + ", ".join("round %d %s %s %.0f" % c for c in c2c))
 lines += ["", "gouge time by engine (median run, 1 thread):", ""]
 for n in sizes:
     rows = sorted([r for r in results if r["size"] == n and r["code_name"] == "gouge" and r["threads"] == 1],
