@@ -106,9 +106,10 @@ class ForceReduction {
 
   // apply() for a law that stores row k's force on particle 1 and the two
   // torques as one record, rows[4k .. 4k + 3] = (fx, fy, t1, t2): a row's
-  // four numbers are one load from one cache line, not four columns' (at
-  // 1e4 disks the id2 part's gathers, three lines per entry, missed the L2).
-  // The same sums in the same order as apply, so the same bits.
+  // numbers are one load from one cache line, where the id2 part's gathers
+  // from three columns took three (the law 0.887x at 1e4 disks with it,
+  // docs/performance.md). The same sums in the same order as apply, so the
+  // same bits.
   void apply_rows(Scene& s, const double* rows) const {
     if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
     const Sums t = sums(s);
@@ -211,7 +212,7 @@ class ForceReduction {
 #endif
   }
 
-  // split_apply on a table sorted by id1: both parts of every particle's
+  // split_apply_rows on a table sorted by id1: both parts of every particle's
   // sum are runs of consecutive entries, summed for lanes::W particles at a
   // time. Lane l adds its particle's run entry by entry, in order, as sum()
   // does; a lane whose run is shorter than the longest of the group adds
