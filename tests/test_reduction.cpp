@@ -169,6 +169,25 @@ TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnAnUnsortedTable) {
   check_layer(L);
 }
 
+// No contacts: the rows forms take the empty record array's data() (null)
+// and add nothing, and the flat walls' forces are zero.
+TEST(ForceReduction, TheRowsFormsTakeAnEmptyTable) {
+  Layer L = make_layer(5, 50, true);
+  L.s.contacts.resize(0);
+  L.s.flat_walls[0].force[0] = 7.0;
+  contact::ForceReduction red;
+  for (bool split : {false, true}) {
+    reset_forces(L);
+    red.refresh(L.s, split);
+    if (split)
+      red.split_apply_rows(L.s, nullptr);
+    else
+      red.apply_rows(L.s, nullptr);
+    EXPECT_TRUE(same_bits(L.s.particles.col(L.s.p.fx), L.fx0)) << (split ? "split" : "gathered");
+    EXPECT_EQ(L.s.flat_walls[0].force[0], 0.0);
+  }
+}
+
 // A law that calls the form its refresh did not build is refused, not left
 // to read arrays that were never filled.
 TEST(ForceReduction, AFormItsRefreshDidNotBuildIsRefused) {

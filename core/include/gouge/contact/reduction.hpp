@@ -98,6 +98,7 @@ class ForceReduction {
   // sums in the same order, so the same bits.
   void split_apply_rows(Scene& s, const double* rows) const {
     if (!split_) throw Error("ForceReduction::split_apply_rows after refresh(s, false): call refresh(s, true)");
+    if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     if (sorted_by_id1_)
       sum_streams(s, rows);
     else
@@ -112,6 +113,7 @@ class ForceReduction {
   // same bits.
   void apply_rows(Scene& s, const double* rows) const {
     if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
+    if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     const Sums t = sums(s);
     const std::int32_t* a2 = as2_.data();
 #pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
