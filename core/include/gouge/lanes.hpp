@@ -278,13 +278,15 @@ struct P8 {
   static V gather(const double* base, const std::int32_t* idx) {
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), kAll, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
   }
-  // Two 4x4 transposes of the halves (AVX-512 has AVX2's shuffles).
+  // Two 4x4 transposes of the halves (AVX-512 has AVX2's shuffles), each
+  // half through the masked extract (GCC 12's cast and unmasked extract warn
+  // of an uninitialized variable of their own: bug 105593, as kAll says).
   static void store_rows4(double* out, V a, V b, V c, V d) {
-    P4::transpose_store(out, _mm512_castpd512_pd256(a.v), _mm512_castpd512_pd256(b.v), _mm512_castpd512_pd256(c.v),
-                        _mm512_castpd512_pd256(d.v));
-    P4::transpose_store(out + 16, _mm512_extractf64x4_pd(a.v, 1), _mm512_extractf64x4_pd(b.v, 1),
-                        _mm512_extractf64x4_pd(c.v, 1), _mm512_extractf64x4_pd(d.v, 1));
+    P4::transpose_store(out, half<0>(a.v), half<0>(b.v), half<0>(c.v), half<0>(d.v));
+    P4::transpose_store(out + 16, half<1>(a.v), half<1>(b.v), half<1>(c.v), half<1>(d.v));
   }
+  template <int H>
+  static __m256d half(__m512d v) { return _mm512_mask_extractf64x4_pd(_mm256_setzero_pd(), 0xF, v, H); }
   template <class F>
   static void for_lanes(V& v, F&& f) { v = _mm512_set_pd(f(7), f(6), f(5), f(4), f(3), f(2), f(1), f(0)); }
   static V sqrt(V x) { return _mm512_mask_sqrt_pd(_mm512_setzero_pd(), kAll, x.v); }
