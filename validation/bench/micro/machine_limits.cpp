@@ -93,8 +93,14 @@ void pin_to(int cpu) {
 // 429-578 ns on the AMD EPYC VM, minutes apart), which is what decides how
 // much two threads on one run gain; run it beside a two-thread timing.
 void BM_CoreToCoreRoundTrip(benchmark::State& st) {
+  if (std::thread::hardware_concurrency() < 2) {  // one CPU: the spinning pair would only take turns
+    st.SkipWithError("needs two CPUs");
+    return;
+  }
   constexpr int kTrips = 100000;
   alignas(64) std::atomic<int> turn{0};
+  cpu_set_t was;  // the benchmarks after this one run where they ran before
+  pthread_getaffinity_np(pthread_self(), sizeof was, &was);
   for (auto _ : st) {
     turn.store(0);
     std::thread other([&] {
@@ -116,6 +122,7 @@ void BM_CoreToCoreRoundTrip(benchmark::State& st) {
     other.join();
     st.SetIterationTime(std::chrono::duration<double>(t1 - t0).count() / kTrips);
   }
+  pthread_setaffinity_np(pthread_self(), sizeof was, &was);
 }
 BENCHMARK(BM_CoreToCoreRoundTrip)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(5);
 
