@@ -3,6 +3,7 @@
 // change only what happens next (velocity program, healing law, outputs).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -133,6 +134,34 @@ TEST(Branch, ChangingTheStateIsRefusedNamingTheParameter) {
                                  LoadMode::Resume, r.dir.file("bad2.h5"));
   ASSERT_FALSE(m2.empty()) << "a resume with another program was accepted";
   EXPECT_NE(m2.find("--from"), std::string::npos) << m2;
+}
+
+// Checkpoints written before cundall_strack with a constant kn stopped
+// storing kn and ks per contact carry them as contact columns: read, checked
+// against the law's constants (0 for a pair not in contact), and dropped;
+// other values are refused, naming the column.
+TEST(Branch, AnOlderCheckpointsConstantStiffnessColumnsAreCheckedAndDropped) {
+  Runs r;
+  const double kn = 8e10;  // scenes/shear_healing.yaml: kn 8e10 N/m, ks_ratio 1
+  auto with_columns = [&](const std::string& name, double wrong) {
+    const std::string copy = r.dir.file(name);
+    std::filesystem::copy_file(ckpt(r.base), copy);
+    h5::Id f = h5::open_file(copy, true);
+    h5::Id g = h5::open_group(f, "contacts");
+    const std::vector<std::int32_t> real = h5::read_array<std::int32_t>(g, "real");
+    std::vector<double> k(real.size());
+    for (std::size_t i = 0; i < k.size(); ++i) k[i] = real[i] > 0 ? kn : 0.0;
+    EXPECT_GT(std::count(real.begin(), real.end(), 1), 100);
+    h5::write_array(g, "kn", k);
+    if (wrong != 0.0) k[static_cast<std::size_t>(std::find(real.begin(), real.end(), 1) - real.begin())] = wrong;
+    h5::write_array(g, "ks", k);
+    return copy;
+  };
+  const std::vector<std::string> same = {"engines.wall.program=[{velocity: 0.1 um/s}]"};
+  EXPECT_EQ(refusal(with_columns("old.ckpt.h5", 0.0), same, LoadMode::Branch, r.dir.file("a.h5")), "");
+  const std::string m = refusal(with_columns("odd.ckpt.h5", 7e10), same, LoadMode::Branch, r.dir.file("b.h5"));
+  EXPECT_NE(m.find("contacts/ks"), std::string::npos) << m;
+  EXPECT_NE(m.find("constant"), std::string::npos) << m;
 }
 
 // A ramped stop (the holds of docs/reproduction.md): the branch's first

@@ -171,8 +171,9 @@ TEST(ContactMemory, ScenesWithoutMemoryCarryNoMemoryColumns) {
   auto cols = contact_columns(plain.scene());
   for (const char* c : {"age", "mu", "mu_slide", "cohesion", "theta", "slip_since_reset"})
     EXPECT_EQ(std::count(cols.begin(), cols.end(), c), 0) << c;
-  const std::vector<std::string> expected = {"fn", "fs_x", "fs_y", "id1",     "id2",     "kn",      "ks",
-                                             "nx", "ny",   "real", "shift_x", "shift_y", "sliding", "slip"};
+  // (a constant kn: no kn, ks columns, Scene::uniform_stiffness)
+  const std::vector<std::string> expected = {"fn",   "fs_x",    "fs_y",    "id1",     "id2", "nx",
+                                             "ny",   "real",    "shift_x", "shift_y", "sliding", "slip"};
   EXPECT_EQ(cols, expected);
   Sim healing(held_contact(kHealing));
   auto hcols = contact_columns(healing.scene());

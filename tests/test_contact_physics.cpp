@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "gouge/contact/stiffness_view.hpp"
 #include "gouge/error.hpp"
 #include "gouge/random.hpp"
 #include "physics_util.hpp"
@@ -231,10 +232,10 @@ run: {steps: 1}
     double e = 0;
     for (std::size_t u = 0; u < n; ++u) e += 0.5 * s.mass(u) * (vx_old[u] * s.vx(u) + vy_old[u] * s.vy(u));
     const auto& fn = s.creal("fn");
-    const auto& kn = s.creal("kn");
+    const contact::StiffnessView stiff(s.scene(), contact::StiffnessColumns::find(s.scene()));
     const auto& real = s.cint("real");
     for (std::size_t k = 0; k < fn.size(); ++k)
-      if (real[k] == 1) e += 0.5 * fn[k] * fn[k] / kn[k];
+      if (real[k] == 1) e += 0.5 * fn[k] * fn[k] / stiff.kn(k);
     return e;
   };
   double e0 = 0, emax_dev = 0;
@@ -327,9 +328,9 @@ run: {steps: 1}
   const double floor_work = q[s.scene().find_quantity("floor.work")].value;
   double elastic = 0;
   const auto& fn = s.creal("fn");
-  const auto& kn = s.creal("kn");
+  const contact::StiffnessView stiff(s.scene(), contact::StiffnessColumns::find(s.scene()));
   for (std::size_t k = 0; k < fn.size(); ++k)
-    if (s.cint("real")[k] == 1) elastic += 0.5 * fn[k] * fn[k] / kn[k];
+    if (s.cint("real")[k] == 1) elastic += 0.5 * fn[k] * fn[k] / stiff.kn(k);
   const double ke = 0.5 * s.mass(0) * (s.vx(0) * s.vx(0) + s.vy(0) * s.vy(0));
   const double viscous = q[s.scene().find_quantity("cundall_strack.viscous_dissipation")].value;
   EXPECT_GT(elastic, 1e-4);

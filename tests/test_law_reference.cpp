@@ -58,7 +58,10 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
   cols.nx = T.find<double>("nx"), cols.ny = T.find<double>("ny"), cols.fn = T.find<double>("fn");
   cols.fsx = T.find<double>("fs_x"), cols.fsy = T.find<double>("fs_y");
   cols.kn = T.find<double>("kn"), cols.ks = T.find<double>("ks"), cols.slip = T.find<double>("slip");
-  const char* doubles[] = {"nx", "ny", "fn", "fs_x", "fs_y", "kn", "ks", "slip"};
+  // kn and ks are columns only where the law keeps them per contact
+  // (young); with a constant kn both forms read the law's constants.
+  std::vector<const char*> doubles = {"nx", "ny", "fn", "fs_x", "fs_y", "slip"};
+  if (cols.kn.valid()) doubles.insert(doubles.end(), {"kn", "ks"});
   auto particle_forces = [&sc] {
     return std::vector<std::vector<double>>{sc.particles.col(sc.p.fx), sc.particles.col(sc.p.fy),
                                             sc.particles.col(sc.p.torque)};
@@ -175,6 +178,7 @@ TEST(LawReference, DiskWallLayerWithPerContactMuMatchesBitForBit) {
   EXPECT_GT(seen.opened, 10u);
   EXPECT_GT(seen.slid, 100u);
   EXPECT_GT(seen.periodic, 100u);
+  EXPECT_FALSE(s.scene().contacts.has("kn")) << "a constant kn is declared once, not stored per contact";
 }
 
 // Disks between two flat walls, one moving in, under gravity: YADE's
@@ -210,6 +214,7 @@ run: {steps: 1}
   EXPECT_GT(seen.slid, 20u);
   EXPECT_GT(seen.formed + seen.opened, 5u);
   EXPECT_GT(seen.periodic, 10u);
+  EXPECT_TRUE(s.scene().contacts.has("kn")) << "young: kn per contact";
 }
 
 // Static/dynamic friction (µ and µ_slide per contact from

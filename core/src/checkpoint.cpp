@@ -45,7 +45,21 @@ void write_table(hid_t parent, const Table& t) {
   }
 }
 
-void read_table(hid_t parent, Table& t, const std::string& file) {
+// A checkpoint written before cundall_strack with a constant kn stopped
+// storing kn and ks per contact (Scene::uniform_stiffness) carries them as
+// contact columns: read, checked to hold the law's constants (or 0, a pair
+// not in contact), and dropped.
+void drop_uniform_stiffness(hid_t g, const std::string& name, const Scene::UniformStiffness& u, const std::string& file) {
+  const double value = name == "kn" ? u.kn : u.ks;
+  for (double v : h5::read_array<double>(g, name))
+    if (v != 0.0 && v != value)
+      throw InputError(SourceLoc{file, 0, 0}, "contacts/" + name,
+                       "the checkpoint's contacts have " + name + " = " + std::to_string(v) +
+                           " N/m, the scene's contact law a constant " + std::to_string(value) +
+                           " N/m: was it written by another scene?");
+}
+
+void read_table(hid_t parent, Table& t, const std::string& file, const Scene::UniformStiffness* uniform = nullptr) {
   h5::Id g = h5::open_group(parent, t.name());
   std::int64_t rows = h5::read_attr_int(g, "rows");
   if (t.name() == "particles" && rows != static_cast<std::int64_t>(t.size()))
@@ -70,9 +84,14 @@ void read_table(hid_t parent, Table& t, const std::string& file) {
         t.storage(i));
   }
   for (const auto& name : present)
-    if (!t.has(name))
+    if (!t.has(name)) {
+      if (uniform && uniform->set && (name == "kn" || name == "ks")) {
+        drop_uniform_stiffness(g, name, *uniform, file);
+        continue;
+      }
       throw InputError(SourceLoc{file, 0, 0}, t.name() + "/" + name,
                        "checkpoint has a column the scene does not use: was it written by another scene?");
+    }
 }
 
 std::vector<std::string> split_lines(const std::string& s) {
@@ -204,6 +223,9 @@ void fsync_path(const std::string& path, bool must = false) {
 }
 
 void write_checkpoint_file(const std::string& tmp, const Simulation& sim, const CheckpointInfo& info) {
+  // Between steps the workspace (the law's force records) is dead: its
+  // memory goes back rather than sit beside the engines' saved state.
+  sim.scene.workspace.release();
   {
     h5::Id f = h5::create_file(tmp);
     h5::attr(f, "format", std::string("gouge-checkpoint"));
@@ -311,7 +333,7 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     std::vector<std::string> groups = h5::read_strings(f, "groups");
     if (groups != sim.scene.group_names) throw InputError(where, "groups", "particle groups differ from the scene's");
     read_table(f, sim.scene.particles, path);
-    read_table(f, sim.scene.contacts, path);
+    read_table(f, sim.scene.contacts, path, &sim.scene.uniform_stiffness);
     validate_state(sim.scene, where);
     // The rows may come back in another order than the scene built them
     // (the collider sorts them): engines keeping rows must find them again.

@@ -205,6 +205,9 @@ void H5Output::snapshot(const Scene& scene, double wall_seconds) { flush(wall_se
 // copy of every column, held until the next flush, was 400 B per disk at
 // 1e6 disks: the run's peak; docs/performance.md).
 void H5Output::write_snapshot(const Scene& scene) {
+  // Between steps the workspace (the law's force records) is dead: its
+  // memory goes back rather than sit beside the column copies.
+  scene.workspace.release();
   h5::Id snaps = h5::open_group(file_, "snapshots");
   h5::Id g = h5::create_group(snaps, std::to_string(snapshots_));
   h5::attr(g, "step", static_cast<std::int64_t>(scene.step));

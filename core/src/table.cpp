@@ -96,20 +96,60 @@ void Table::permute(const std::vector<std::int32_t>& order) {
           v.swap(out);
         },
         d);
+  spare_.release();
 }
 
+namespace {
+
+// Whether remap(from) can rewrite each column in place: the rows it keeps
+// are old rows in increasing order, all below the old size.
+bool kept_rows_in_order(const std::vector<std::int32_t>& from, std::size_t old_size) {
+  std::int64_t last = -1;
+  for (std::int32_t f : from) {
+    if (f < 0) continue;
+    if (f <= last || static_cast<std::size_t>(f) >= old_size) return false;
+    last = f;
+  }
+  return true;
+}
+
+// New row j = old row from[j] in place, for `from` increasing over its kept
+// rows. A row that moves down (from[j] > j) is copied in a forward pass: the
+// rows it overwrites are old rows below from[j], which no later kept row
+// reads. A row that moves up (from[j] < j) is copied in a backward pass: it
+// reads a row no earlier copy wrote (an increasing map that moves row a down
+// onto row b < a cannot also move b up). New rows get `init` last.
+template <class T>
+void remap_in_place(std::vector<T>& v, const std::vector<std::int32_t>& from, T init) {
+  const std::size_t m = from.size();
+  if (m > v.capacity()) v.reserve(m + m / 64);  // a little room: the list grows and shrinks by a few rows per rebuild
+  if (m > v.size()) v.resize(m);
+  for (std::size_t j = 0; j < m; ++j)
+    if (from[j] > static_cast<std::int64_t>(j)) v[j] = v[static_cast<std::size_t>(from[j])];
+  for (std::size_t j = m; j-- > 0;)
+    if (from[j] >= 0 && from[j] < static_cast<std::int64_t>(j)) v[j] = v[static_cast<std::size_t>(from[j])];
+  for (std::size_t j = 0; j < m; ++j)
+    if (from[j] < 0) v[j] = init;
+  v.resize(m);
+}
+
+}  // namespace
+
 void Table::remap(const std::vector<std::int32_t>& from) {
+  const bool in_place = kept_rows_in_order(from, size_);
   for (std::size_t c = 0; c < data_.size(); ++c)
     std::visit(
         [&](auto& v) {
           using V = std::remove_reference_t<decltype(v)>;
           const auto init = static_cast<typename V::value_type>(specs_[c].initial);
+          if (in_place) return remap_in_place(v, from, init);
           V& out = spare_.of<V>();
           out.resize(from.size());
           for (std::size_t j = 0; j < from.size(); ++j) out[j] = from[j] >= 0 ? v[static_cast<std::size_t>(from[j])] : init;
           v.swap(out);
         },
         data_[c]);
+  spare_.release();
   size_ = from.size();
 }
 

@@ -329,6 +329,20 @@ std::size_t PairSearchScratch::bytes() const {
   return sum;
 }
 
+void PairSearchScratch::release() {
+  const bool dense = dense_allowed;
+  const std::size_t found = last_found;
+  *this = PairSearchScratch();
+  dense_allowed = dense;
+  last_found = found;
+}
+
+void PairSearchScratch::release_grid() {
+  free_vector(cx), free_vector(cy), free_vector(kx), free_vector(ky), free_vector(start), free_vector(fill);
+  free_vector(items), free_vector(kinematic), free_vector(cell_x), free_vector(cell_y), free_vector(slots);
+  free_vector(cell_of), free_vector(links);
+}
+
 namespace {
 
 // Every candidate pair of the binned particles, into the per-thread lists
@@ -359,8 +373,11 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
   {
   std::vector<Pair>& found = local[static_cast<std::size_t>(omp_get_thread_num())];
   found.clear();
-  // A dense 2D packing lists ~2.5 pairs per disk: reserve, do not regrow.
-  found.reserve(3 * n / local.size() + 16);
+  // Reserved, not regrown (a doubling is 16 B per pair more at the rebuild's
+  // peak): as many as the last search found and a little room, or, the
+  // first time, 3 per disk (a dense 2D packing lists ~2.5).
+  const std::size_t expect = ws.last_found > 0 ? ws.last_found + ws.last_found / 32 : 3 * n;
+  found.reserve(expect / local.size() + 16);
 #pragma omp for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (int t = 0; t < st.size; ++t) {
@@ -390,13 +407,18 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
 }
 
 // The order of the threads' lists by key (read in place: no concatenated
-// copy).
+// copy). The grid's arrays are dead by then and go first, so that they and
+// the order's are not held at once.
 void order_lists(std::size_t n, PairSearchScratch& ws) {
   const auto& local = ws.local;
   ws.offset.assign(local.size() + 1, 0);
   for (std::size_t t = 0; t < local.size(); ++t) ws.offset[t + 1] = ws.offset[t] + local[t].size();
+  ws.last_found = ws.offset.back();
+  ws.release_grid();
   order_by_pair(ws.offset.back(), n, [&](std::size_t k) -> const Pair& { return ws.found(k); }, ws.order, ws.start,
                 ws.fill);
+  free_vector(ws.start);  // order_by_pair's counts, dead now
+  free_vector(ws.fill);
 }
 
 }  // namespace

@@ -34,9 +34,9 @@ struct CellLink {
   std::int16_t ox, oy;
 };
 
-// The search's working arrays, kept by the collider from one rebuild to the
-// next: at a million disks, fresh arrays cost more in page faults and
-// zero-filling than the search itself.
+// The search's working arrays. The collider releases them after each
+// rebuild (release()): kept, they added ~100 B per disk at 1e6 disks to
+// every step's memory, the contact law's included.
 struct PairSearchScratch {
   std::vector<int> cx, cy;  // dense grid: each particle's cell
   std::vector<std::int32_t> kx, ky, start, fill, items, order;
@@ -63,7 +63,15 @@ struct PairSearchScratch {
   std::size_t cells = 0;
   bool dense_allowed = true;  // false: the sparse grid whatever the scene (for tests)
   std::size_t bytes() const;  // the arrays' allocated capacity
+  std::size_t last_found = 0;  // entries the last search found (its lists' reserve)
+  void release();              // frees every array (keeps dense_allowed, last_found)
+  void release_grid();         // frees the binning's arrays (once the pairs are listed)
 };
+
+template <class V>
+void free_vector(V& v) {
+  V().swap(v);
+}
 
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
 // `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy),

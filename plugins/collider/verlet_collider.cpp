@@ -90,6 +90,11 @@ void VerletCollider::sort_particles(Scene& s) {
 }
 
 void VerletCollider::rebuild(Scene& s) {
+  // The workspace (the contact law's force records) is dead between steps:
+  // its memory goes back before the search's arrays are allocated, and those
+  // go back at the end, so that the run's peak holds one or the other, not
+  // both.
+  s.workspace.release();
   if (sort_every_ > 0 && rebuilds_ % sort_every_ == 0) sort_particles(s);
   ++rebuilds_;
   search_pairs(s, skin_, scratch_);
@@ -102,6 +107,7 @@ void VerletCollider::rebuild(Scene& s) {
   // Both lists are sorted by key: merge to find where each new pair was.
   std::vector<std::int32_t>& from = from_;
   from.clear();
+  from.reserve(scratch_.order.size());  // the pairs found, a few more than the new rows: no doubling
   std::size_t k = 0;
   for_each_found(scratch_, [&](const Pair& p) {
     while (k < old_n && Pair{o1[k], o2[k], osx[k], osy[k]} < p) ++k;
@@ -121,6 +127,8 @@ void VerletCollider::rebuild(Scene& s) {
     ++j;
   });
   ++s.contacts_generation;
+  scratch_.release();
+  std::vector<std::int32_t>().swap(from);
   ref_x_ = s.particles.col(s.p.x);
   ref_y_ = s.particles.col(s.p.y);
   ref_walls_.clear();

@@ -56,7 +56,15 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
       yade_tan_(p.boolean("yade_friction_angle")),
       one_lane_(p.boolean("one_at_a_time")),
       split_rows_(split_rows(p.integer("split_reduction_rows"))) {
-  c_.add(s.contacts, contact::Columns::kNoForceColumns);  // its forces go in row_forces_
+  // Its forces go in the scene's workspace; with a constant kn, every
+  // contact's kn and ks are declared once instead of stored per pair.
+  c_.add(s.contacts, contact::Columns::kNoForceColumns,
+         k_.young ? contact::Columns::kStiffnessColumns : contact::Columns::kStiffnessUniform);
+  if (!k_.young) {
+    if (s.uniform_stiffness.set && (s.uniform_stiffness.kn != k_.kn || s.uniform_stiffness.ks != k_.ks_ratio * k_.kn))
+      throw p.error("kn", "another contact law of this scene declared other constant stiffnesses");
+    s.uniform_stiffness = {true, k_.kn, k_.ks_ratio * k_.kn};
+  }
   energy_.publish(s, p, k_, c_);
 }
 
@@ -120,13 +128,17 @@ struct WithFlatWalls {  // gathered per batch, a wall pair made to look like a d
 
 // Stiffness: kn of a contact that forms now (YADE's Ip2 runs once), in
 // contact::Stiffness::normal's operations.
+// per_contact: whether kn and ks are contact columns (else every contact's
+// are K.kn and ks_ratio·K.kn, declared once in Scene::uniform_stiffness).
 struct ConstantKn {
+  static constexpr bool per_contact = false;
   template <class L>
   static typename L::V onset_kn(const contact::Stiffness& K, const PairInputs<L>&) {
     return L::set(K.kn);
   }
 };
 struct YoungKn {  // kn = 2 E r1 r2/(r1 + r2); a wall: 2 E r
+  static constexpr bool per_contact = true;
   template <class L>
   static typename L::V onset_kn(const contact::Stiffness& K, const PairInputs<L>& q) {
     const typename L::V E2 = L::set(2.0 * K.E);
@@ -265,7 +277,7 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
   L::store(b.g_delta + i, g.delta);
   L::store(b.g_arm1 + i, g.arm1);
   L::store(b.g_arm2 + i, g.arm2);
-  L::store(b.g_kn_new + i, Stiffness::template onset_kn<L>(K, q));
+  if constexpr (Stiffness::per_contact) L::store(b.g_kn_new + i, Stiffness::template onset_kn<L>(K, q));
   L::store_mask(b.g_touch + i, touch);
   L::store_mask(b.g_was_real + i, was_real);
 }
@@ -274,7 +286,7 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
 // operations (the same bits) as the one-contact reference form,
 // reference_law.hpp (tests/test_law_reference.cpp compares them on sheared
 // layers), whatever the width.
-template <class L, class Dashpot, class Friction>
+template <class L, class Stiffness, class Dashpot, class Friction>
 inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size_t i, const BatchInputs& in,
                      const contact::Stiffness& K, double dt, contact::PairBatch& b) {
   using V = typename L::V;
@@ -282,19 +294,29 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const std::size_t k = k0 + i;
   const V zero = L::set(0.0), one = L::set(1.0), half = L::set(0.5), vdt = L::set(dt);
   const V nx = L::load(b.g_nx + i), ny = L::load(b.g_ny + i), delta = L::load(b.g_delta + i);
-  const V vrx = L::load(b.g_vrx + i), vry = L::load(b.g_vry + i), kn_new = L::load(b.g_kn_new + i);
+  const V vrx = L::load(b.g_vrx + i), vry = L::load(b.g_vry + i);
   const M touch = L::load_mask(b.g_touch + i), was_real = L::load_mask(b.g_was_real + i);
   // A pair not in contact holds its reset state (zeros: erase_opened), so
   // fn and slip need not be read: a pair that does not touch stores 0.
   const V nx_old = L::load(c.nx + k), ny_old = L::load(c.ny + k);
   const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
-  const V kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k);
   const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
   const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
   const V sliding_old = L::load_i32(c.sliding + k);
   const M is_new = L::and_(touch, L::not_(was_real));
-  const V kn = L::select(is_new, kn_new, kn_old);
-  const V ks = L::select(is_new, L::set(K.ks_ratio) * kn_new, ks_old);
+  // A new contact's springs, or the ones it formed with; with a constant kn
+  // the same values for all (the same bits either way for a pair in contact,
+  // the only rows whose kn and ks reach a result).
+  V kn, ks, kn_old = zero, ks_old = zero;
+  if constexpr (Stiffness::per_contact) {
+    const V kn_new = L::load(b.g_kn_new + i);
+    kn_old = L::load(c.kn + k), ks_old = L::load(c.ks + k);
+    kn = L::select(is_new, kn_new, kn_old);
+    ks = L::select(is_new, L::set(K.ks_ratio) * kn_new, ks_old);
+  } else {
+    kn = L::set(K.kn);
+    ks = L::set(K.ks_ratio) * kn;
+  }
   // The shear force, rotated with the contact frame (o = n_old × n), then
   // incremented by -ks Δus from the tangential relative velocity.
   const V o = L::select(is_new, zero, nx_old * ny - ny_old * nx);
@@ -350,10 +372,11 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const M opened = L::and_(was_real, L::not_(touch));
   if (L::any(L::or_(is_new, opened)))
     L::store_i32(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
-  if (L::any(is_new)) {
-    L::store(c.kn + k, L::select(touch, kn, kn_old));
-    L::store(c.ks + k, L::select(touch, ks, ks_old));
-  }
+  if constexpr (Stiffness::per_contact)
+    if (L::any(is_new)) {
+      L::store(c.kn + k, L::select(touch, kn, kn_old));
+      L::store(c.ks + k, L::select(touch, ks, ks_old));
+    }
   L::store_i32(c.sliding + k, L::select(touch, L::select(at_limit, one, zero), sliding_old));
   L::store(c.nx + k, L::select(touch, nx, nx_old));
   L::store(c.ny + k, L::select(touch, ny, ny_old));
@@ -391,8 +414,9 @@ void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c,
     geometry_rows<S, Stiffness, Dashpot>(c, k0, i, q, K, b);
   }
   bool opened = false;
-  for (i = 0; i + W::width <= n; i += W::width) opened |= law_rows<W, Dashpot, Friction>(c, k0, i, in, K, dt, b);
-  for (; i < n; ++i) opened |= law_rows<S, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  for (i = 0; i + W::width <= n; i += W::width)
+    opened |= law_rows<W, Stiffness, Dashpot, Friction>(c, k0, i, in, K, dt, b);
+  for (; i < n; ++i) opened |= law_rows<S, Stiffness, Dashpot, Friction>(c, k0, i, in, K, dt, b);
   // The contacts that opened forget their history now, while the batch's
   // rows are in cache (contact::erase_opened, on this batch's rows only).
   if (opened) contact::erase_opened_rows(*in.contacts, c.real, *in.history, k0, k0 + n);
@@ -451,9 +475,12 @@ void CundallStrack::step(Scene& s) {
     for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
     mu_rows = mu_tan_.data();
   }
-  row_forces_.resize(4 * m);
+  // The force records (fx, fy, t1, t2) per row, dead once the reduction
+  // below has read them: the scene's workspace, which the collider hands
+  // back to the system before it rebuilds (workspace.hpp).
+  double* const rows = s.workspace.doubles(4 * m);
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
-                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, row_forces_.data()};
+                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows};
 
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
                                                                                 contact::EnergySums& es) {
@@ -466,9 +493,9 @@ void CundallStrack::step(Scene& s) {
   });
 
   if (split)
-    reduction_.split_apply_rows(s, row_forces_.data());
+    reduction_.split_apply_rows(s, rows);
   else
-    reduction_.apply_rows(s, row_forces_.data());
+    reduction_.apply_rows(s, rows);
   energy_.add(s, e);
 }
 

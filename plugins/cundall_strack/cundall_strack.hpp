@@ -10,8 +10,8 @@
 //   shear     Fs rotated with the contact frame, Fs -= ks Δus, capped at µ Fn (+ cohesion)
 //   forces    on particle 1: f = -Fn n - Fs; on 2: -f; torques (r - δ/2)(n × f)
 //
-// Forces are written per contact (one record of fx, fy, t1, t2 per row, the
-// law's own array), then summed per particle in contact order
+// Forces are written per contact (one record of fx, fy, t1, t2 per row, in
+// the scene's workspace), then summed per particle in contact order
 // (ForceReduction::apply_rows): the result does not depend on the thread
 // count. Disk-wall contacts (flat
 // walls) go through the same law.
@@ -52,7 +52,6 @@ class CundallStrack final : public Engine {
   std::vector<std::size_t> history_columns_;               // erased when a contact opens
   contact::ForceReduction reduction_;
   std::vector<contact::EnergySums> energy_blocks_;  // for_each_batch's per-block sums
-  std::vector<double> row_forces_;                  // (fx, fy, t1, t2) per row (ForceReduction::apply_rows)
   std::vector<double> mu_tan_;                      // tan(atan µ) per contact (yade_friction_angle)
   contact::EnergyQuantities energy_;
 };

@@ -37,7 +37,8 @@ inline void reference_contact(const contact::ColumnPointers& c, std::size_t k, c
   double o = 0.0;
   // Geometry; a new contact gets its stiffness, an old one its rotation o.
   if (!contact::begin_contact(c, k, P, K, g, o, e)) return;
-  const double kn = c.kn[k], ks = c.ks[k];
+  // The springs it formed with: its columns, or the law's constants.
+  const double kn = c.kn ? c.kn[k] : K.kn, ks = c.ks ? c.ks[k] : K.ks_ratio * K.kn;
   // The shear force, rotated with the contact frame, then incremented by
   // -ks Δus from the tangential relative velocity.
   double sx = c.fsx[k], sy = c.fsy[k];

@@ -120,11 +120,12 @@ void WallController::setup(Scene& s) {
   double* pvx = s.particles.col(s.p.vx).data();
   for (std::int32_t i : wall_) pvx[i] = program_.velocity();
   vx_prev_ = program_.velocity();
-  kn_ = s.contacts.find<double>("kn");
+  stiffness_ = contact::StiffnessColumns::find(s);
   fn_ = s.contacts.find<double>("fn");
   real_ = s.contacts.find<std::int32_t>("real");
-  if (servo_ && (!kn_.valid() || !real_.valid()))
-    throw Error("the servo needs a contact law that provides contact columns `kn` and `real` (e.g. cundall_strack)");
+  if (servo_ && !real_.valid())
+    throw Error("the servo needs a contact law that provides contact column `real` (e.g. cundall_strack)");
+  if (servo_) stiffness_.require("the servo");
   // Whether the law has a viscous dashpot shows in its viscous dissipation
   // (`<law label>.viscous_dissipation`, exactly 0 without one); the law is
   // the owner of `contact_law.kn_typical`. A law without these quantities
@@ -155,7 +156,8 @@ void WallController::find_members(const Scene& s) const {
 // it this step (the controller runs after the law, before the integrator
 // moves anything). On particle 1 the normal force acts as -fn n, on 2 as
 // +fn n; `wall_is_1` says which one is the wall's disk.
-double WallController::viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1) const {
+double WallController::viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1,
+                                       const contact::StiffnessView& stiff) const {
   const auto& P = s.particles;
   const auto& C = s.contacts;
   const std::int32_t i = C.col(s.c.id1)[k], j = C.col(s.c.id2)[k];
@@ -165,7 +167,7 @@ double WallController::viscous_force_y(const Scene& s, std::size_t k, bool wall_
   const double dx = x[j] + C.col(s.c.shift_x)[k] * s.cell.period[0] - x[i];
   const double dy = y[j] + C.col(s.c.shift_y)[k] * s.cell.period[1] - y[i];
   const double d = std::sqrt(dx * dx + dy * dy);
-  const double f_viscous = C.col(fn_)[k] - C.col(kn_)[k] * ((r[i] + r[j]) - d);
+  const double f_viscous = C.col(fn_)[k] - stiff.kn(k) * ((r[i] + r[j]) - d);
   const double ny = dy / d;
   return wall_is_1 ? -f_viscous * ny : f_viscous * ny;
 }
@@ -233,7 +235,7 @@ void WallController::step(Scene& s) {
     const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
     const std::int32_t* real = s.contacts.col(real_).data();
-    const double* kn = s.contacts.col(kn_).data();
+    const contact::StiffnessView stiff(s, stiffness_);
     const std::int32_t* grp = P.col(s.p.group).data();
     // The pairs that join the wall to the layer change only when the contact
     // list is rebuilt: found then, in row order (the sum's order).
@@ -246,8 +248,8 @@ void WallController::step(Scene& s) {
     }
     for (const std::int32_t k : wall_rows_) {
       if (real[k] <= 0) continue;
-      K += kn[k];
-      if (dashpot) D += viscous_force_y(s, k, grp[id1[k]] == wall_group_);
+      K += stiff.kn(k);
+      if (dashpot) D += viscous_force_y(s, k, grp[id1[k]] == wall_group_, stiff);
     }
     // Without a dashpot: N - target as it always was (the same bits).
     const double error = dashpot ? (N - target) - direction_ * D : N - target;

@@ -1,6 +1,7 @@
 // Rough walls and the wall controller of a sheared layer.
 #pragma once
 
+#include "gouge/contact/stiffness_view.hpp"
 #include "gouge/engine.hpp"
 #include "gouge/generator.hpp"
 #include "velocity_program.hpp"
@@ -46,7 +47,7 @@ class WallController final : public Engine {
 
  private:
   double mean_y(const Scene& s, const std::vector<std::int32_t>& members) const;
-  double viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1) const;
+  double viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1, const contact::StiffnessView& stiff) const;
   void find_members(const Scene& s) const;
   std::string label_;
   std::int32_t wall_group_, base_group_;
@@ -66,7 +67,8 @@ class WallController final : public Engine {
   // State
   bool started_ = false;
   double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0, vx_prev_ = 0;
-  ColumnId<double> kn_, fn_;
+  ColumnId<double> fn_;
+  contact::StiffnessColumns stiffness_;
   ColumnId<std::int32_t> real_;
   std::size_t viscous_q_ = Scene::npos;  // the contact law's viscous dissipation, if it publishes one
   struct Q {

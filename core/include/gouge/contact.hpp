@@ -14,6 +14,8 @@
 //                  own elastic energy, flat walls' work)
 //   timestep.hpp   the critical timestep from the tangent stiffnesses
 //   stiffness.hpp  the linear stiffness rule of the built-in laws
+//   stiffness_view.hpp  the contacts' kn and ks for the engines that read
+//                  them: per-contact columns, or one uniform pair of values
 // A scalar law to copy: plugins/rate_state/rate_state.cpp (in the tree) or
 // docs/examples/hertz_mindlin/hertz_mindlin.cpp (out of the tree).
 #pragma once
@@ -25,4 +27,5 @@
 #include "gouge/contact/lifecycle.hpp"
 #include "gouge/contact/reduction.hpp"
 #include "gouge/contact/stiffness.hpp"
+#include "gouge/contact/stiffness_view.hpp"
 #include "gouge/contact/timestep.hpp"

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gouge/table.hpp"
+#include "gouge/workspace.hpp"
 
 namespace gouge {
 
@@ -84,6 +85,18 @@ class Scene {
   // them in space), so engines that keep particle rows can refresh them.
   // A particle's identity is its `uid`; outputs are written in uid order.
   std::uint64_t particles_generation = 0;
+  // Set by a contact law whose contacts all have the same tangent
+  // stiffnesses (cundall_strack with a constant kn: ks = ratio kn) instead
+  // of storing them in contact columns kn and ks (16 B per pair);
+  // contact::StiffnessView reads whichever the law provides.
+  struct UniformStiffness {
+    bool set = false;
+    double kn = 0.0, ks = 0.0;  // N/m
+  } uniform_stiffness;
+  // Working memory for whoever is running (workspace.hpp); mutable because
+  // it is not the scene's state: const readers between steps (the critical
+  // timestep) use it too.
+  mutable Workspace workspace;
   // Set by an engine to end the run after this step (e.g. the end of a wall
   // velocity program); the reason is printed and stored.
   std::string stop_request;

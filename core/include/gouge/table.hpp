@@ -83,9 +83,13 @@ class Table {
   // Reorders every column: new row i is old row order[i] (a permutation).
   void permute(const std::vector<std::int32_t>& order);
   // Replaces the rows: new row j is old row from[j], or a row of initial
-  // values where from[j] < 0. One column at a time, so the extra memory is
-  // one column, not a copy of the table.
+  // values where from[j] < 0. Where the rows kept stay in order (from[j]
+  // strictly increasing over its rows >= 0: the collider's merge of two
+  // sorted lists), every column is rewritten in place; otherwise one column
+  // at a time through a spare, so the extra memory is one column at most,
+  // never a copy of the table.
   void remap(const std::vector<std::int32_t>& from);
+
 
   std::size_t column_count() const { return specs_.size(); }
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }
@@ -105,9 +109,9 @@ class Table {
   std::vector<ColumnSpec> specs_;
   std::vector<Storage> data_;
   std::size_t size_ = 0;
-  // One spare column per type for permute() and remap(), kept between calls:
-  // fresh memory costs page faults, which dominate a reorder at a million
-  // rows. Not part of the table's value: copies start without one.
+  // One spare column per type for permute() and a remap() out of order,
+  // released after the call (kept, it was 29 B per disk of the run's peak at
+  // 1e6). Not part of the table's value: copies start without one.
   struct Spares {
     std::vector<double> d;
     std::vector<std::int32_t> i32;
@@ -123,6 +127,7 @@ class Table {
       else if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) return i32;
       else return i64;
     }
+    void release() { *this = Spares(); }
   } spare_;
 };
 

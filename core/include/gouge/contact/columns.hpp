@@ -6,9 +6,12 @@
 //   nx, ny, fn, fs_* the contact force (measurements, the servo)
 //   kn, ks           the TANGENT stiffnesses dFn/dδ and dFs/dus at the
 //                    current state: the servo's wall stiffness and the
-//                    critical timestep read them. A linear law's are its
-//                    springs, fixed when the contact forms; a nonlinear law
-//                    updates them every step.
+//                    critical timestep read them (stiffness_view.hpp). A
+//                    linear law's are its springs, fixed when the contact
+//                    forms; a nonlinear law updates them every step. A law
+//                    whose kn is one constant for every contact declares it
+//                    once (Scene::uniform_stiffness) instead: kStiffness-
+//                    Uniform, no columns.
 //   slip             the plastic slip this step (healing's reset rule)
 // The elastic energy is not computed from these columns: every law
 // publishes its own (energy.hpp).
@@ -31,8 +34,11 @@ struct Columns {
   // time: lifecycle.hpp, ForceReduction::apply) or the law's own row records
   // (cundall_strack: ForceReduction::apply_rows).
   static constexpr bool kForceColumns = true, kNoForceColumns = false;
+  // Whether kn and ks are columns, or one pair of values the law declares in
+  // Scene::uniform_stiffness (then kn and ks stay invalid ids).
+  static constexpr bool kStiffnessColumns = true, kStiffnessUniform = false;
 
-  void add(Table& C, bool force_columns = kForceColumns) {
+  void add(Table& C, bool force_columns = kForceColumns, bool stiffness_columns = kStiffnessColumns) {
     auto i32 = [&](const char* n, const char* doc) {
       return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true});
     };
@@ -47,8 +53,10 @@ struct Columns {
                   "normal force (repulsive > 0; slightly negative only with viscous damping as a contact opens)");
     fsx = real_col("fs_x", "N", "shear force on particle 2, x (YADE's shearForce)");
     fsy = real_col("fs_y", "N", "shear force on particle 2, y");
-    kn = real_col("kn", "N/m", "normal tangent stiffness dFn/dδ (a linear law's: fixed when the contact formed)");
-    ks = real_col("ks", "N/m", "shear tangent stiffness dFs/dus (a linear law's: fixed when the contact formed)");
+    if (stiffness_columns) {
+      kn = real_col("kn", "N/m", "normal tangent stiffness dFn/dδ (a linear law's: fixed when the contact formed)");
+      ks = real_col("ks", "N/m", "shear tangent stiffness dFs/dus (a linear law's: fixed when the contact formed)");
+    }
     slip = real_col("slip", "m", "plastic slip this step");
     if (!force_columns) return;
     fx = real_col("f_x", "N", "contact force on particle 1, x (scratch)", false);
@@ -59,7 +67,8 @@ struct Columns {
 };
 
 // Raw pointers to the pair and the common columns, fetched once per step
-// (fx, fy, t1, t2 null without the force columns).
+// (fx, fy, t1, t2 null without the force columns; kn, ks null without the
+// stiffness columns).
 struct ColumnPointers {
   const std::int32_t *id1, *id2, *shx, *shy;
   std::int32_t *real, *sliding;
@@ -76,8 +85,8 @@ struct ColumnPointers {
         fn(s.contacts.col(c.fn).data()),
         fsx(s.contacts.col(c.fsx).data()),
         fsy(s.contacts.col(c.fsy).data()),
-        kn(s.contacts.col(c.kn).data()),
-        ks(s.contacts.col(c.ks).data()),
+        kn(c.kn.valid() ? s.contacts.col(c.kn).data() : nullptr),
+        ks(c.ks.valid() ? s.contacts.col(c.ks).data() : nullptr),
         slip(s.contacts.col(c.slip).data()),
         fx(c.fx.valid() ? s.contacts.col(c.fx).data() : nullptr),
         fy(c.fy.valid() ? s.contacts.col(c.fy).data() : nullptr),

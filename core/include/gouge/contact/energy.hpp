@@ -10,6 +10,7 @@
 #include "gouge/contact/blocks.hpp"
 #include "gouge/contact/columns.hpp"
 #include "gouge/contact/stiffness.hpp"
+#include "gouge/contact/stiffness_view.hpp"
 #include "gouge/params.hpp"
 #include "gouge/reduce.hpp"
 #include "gouge/scene.hpp"
@@ -81,12 +82,12 @@ inline double EnergyQuantities::linear_elastic_energy(const Scene& s, const Colu
   const double* fn = C.col(c.fn).data();
   const double* fsx = C.col(c.fsx).data();
   const double* fsy = C.col(c.fsy).data();
-  const double* kn = C.col(c.kn).data();
-  const double* ks = C.col(c.ks).data();
+  const StiffnessView k_of(s, StiffnessColumns{c.kn, c.ks, !c.kn.valid()});
   return fixed_order_sum(C.size(), [&](std::size_t k) {
     if (real[k] <= 0) return 0.0;
-    double e = kn[k] > 0.0 ? 0.5 * fn[k] * fn[k] / kn[k] : 0.0;
-    if (ks[k] > 0.0) e += 0.5 * (fsx[k] * fsx[k] + fsy[k] * fsy[k]) / ks[k];
+    const double kn = k_of.kn(k), ks = k_of.ks(k);
+    double e = kn > 0.0 ? 0.5 * fn[k] * fn[k] / kn : 0.0;
+    if (ks > 0.0) e += 0.5 * (fsx[k] * fsx[k] + fsy[k] * fsy[k]) / ks;
     return e;
   });
 }

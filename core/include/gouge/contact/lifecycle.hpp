@@ -39,15 +39,19 @@ inline bool touch(const ColumnPointers& c, std::size_t k, const ParticleView& P,
 }
 
 // touch() for the linear laws: a new contact gets its springs (fixed for
-// its life, YADE's Ip2 runs once) and its onset energy ½ kn δ² counted.
+// its life, YADE's Ip2 runs once; stored where the law has stiffness
+// columns) and its onset energy ½ kn δ² counted.
 inline bool begin_contact(const ColumnPointers& c, std::size_t k, const ParticleView& P, const Stiffness& K,
                           Geometry& g, double& o, EnergySums& e) {
   bool formed = false;
   if (!touch(c, k, P, g, o, formed)) return false;
   if (formed) {
-    c.kn[k] = K.normal(P.r[c.id1[k]], g.r2, g.wall);
-    c.ks[k] = K.ks_ratio * c.kn[k];
-    e.onset += 0.5 * c.kn[k] * g.delta * g.delta;
+    const double kn = K.normal(P.r[c.id1[k]], g.r2, g.wall);
+    if (c.kn) {
+      c.kn[k] = kn;
+      c.ks[k] = K.ks_ratio * kn;
+    }
+    e.onset += 0.5 * kn * g.delta * g.delta;
   }
   return true;
 }

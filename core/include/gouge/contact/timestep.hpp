@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <vector>
 
 #include "gouge/contact/columns.hpp"
 #include "gouge/contact/stiffness.hpp"
+#include "gouge/contact/stiffness_view.hpp"
 #include "gouge/scene.hpp"
 
 namespace gouge::contact {
@@ -17,29 +17,34 @@ namespace gouge::contact {
 // convention), and at least `floor(r)` (N/m) per contact of 4 (times
 // 1 + ks_ratio for translation), so a loose packing that will densify is
 // not given a timestep it cannot keep. `floor(r)`: the normal stiffness of
-// a contact with an equal disk of radius r.
+// a contact with an equal disk of radius r. Called between steps: the
+// per-particle sums live in the scene's workspace (three arrays of n doubles
+// were 24 B per disk of the run's peak at 1e6 disks).
 template <class Floor>
 inline double critical_timestep(const Scene& s, const Columns& c, double ks_ratio, Floor&& floor) {
   const auto& P = s.particles;
   const auto& C = s.contacts;
   const std::size_t n = s.size(), m = C.size();
-  std::vector<double> kx(n, 0.0), ky(n, 0.0), kr(n, 0.0);
+  double* const kx = s.workspace.doubles(3 * n);
+  double* const ky = kx + n;
+  double* const kr = ky + n;
+  std::fill(kx, kx + 3 * n, 0.0);
   const auto& id1 = C.col(s.c.id1);
   const auto& id2 = C.col(s.c.id2);
   const auto& real = C.col(c.real);
   const auto& cnx = C.col(c.nx);
   const auto& cny = C.col(c.ny);
-  const auto& ckn = C.col(c.kn);
-  const auto& cks = C.col(c.ks);
+  const StiffnessView k_of(s, StiffnessColumns{c.kn, c.ks, !c.kn.valid()});
   const auto& r = P.col(s.p.radius);
   for (std::size_t q = 0; q < m; ++q) {
     if (real[q] <= 0) continue;
     const double nx2 = cnx[q] * cnx[q], ny2 = cny[q] * cny[q];
+    const double kn = k_of.kn(q), ks = k_of.ks(q);
     for (std::int32_t p : {id1[q], id2[q]}) {
       if (p < 0) continue;
-      kx[p] += ckn[q] * nx2 + cks[q] * ny2;
-      ky[p] += ckn[q] * ny2 + cks[q] * nx2;
-      kr[p] += cks[q] * r[p] * r[p];
+      kx[p] += kn * nx2 + ks * ny2;
+      ky[p] += kn * ny2 + ks * nx2;
+      kr[p] += ks * r[p] * r[p];
     }
   }
   const auto& mass = P.col(s.p.mass);
