@@ -137,17 +137,21 @@ void WallController::setup(Scene& s) {
 }
 
 // Member rows in uid order, so the sums over a wall come out the same
-// whichever order the collider keeps the rows in.
+// whichever order the collider keeps the rows in. The members are found in
+// row order and sorted by uid: no array of every particle's row (4 B per
+// disk of the run's peak at 1e6, while the law's workspace is held).
 void WallController::find_members(const Scene& s) const {
-  const auto& grp = s.particles.col(s.p.group);
-  const std::vector<std::int32_t> rows = s.rows_by_uid();
+  const std::int32_t* grp = s.particles.col(s.p.group).data();
+  const std::int32_t* uid = s.particles.col(s.p.uid).data();
   wall_.clear();
   base_.clear();
-  for (std::size_t u = 0; u < s.size(); ++u) {
-    const std::int32_t i = rows.empty() ? static_cast<std::int32_t>(u) : rows[u];
-    if (grp[i] == wall_group_) wall_.push_back(i);
-    if (grp[i] == base_group_) base_.push_back(i);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (grp[i] == wall_group_) wall_.push_back(static_cast<std::int32_t>(i));
+    if (grp[i] == base_group_) base_.push_back(static_cast<std::int32_t>(i));
   }
+  const auto by_uid = [uid](std::int32_t a, std::int32_t b) { return uid[a] < uid[b]; };
+  std::sort(wall_.begin(), wall_.end(), by_uid);
+  std::sort(base_.begin(), base_.end(), by_uid);
   members_generation_ = s.particles_generation;
 }
 
