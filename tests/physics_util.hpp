@@ -45,6 +45,10 @@ struct Sim {
   const std::vector<std::int32_t>& cint(const std::string& name) {
     return scene().contacts.col(scene().contacts.find<std::int32_t>(name));
   }
+  // The one-byte contact flags (`real`, `sliding`).
+  const std::vector<std::int8_t>& cflag(const std::string& name) {
+    return scene().contacts.col(scene().contacts.find<std::int8_t>(name));
+  }
   void step(std::int64_t n = 1) {
     for (std::int64_t k = 0; k < n; ++k) sim->step();
   }

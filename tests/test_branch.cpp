@@ -148,7 +148,7 @@ TEST(Branch, AnOlderCheckpointsConstantStiffnessColumnsAreCheckedAndDropped) {
     std::filesystem::copy_file(ckpt(r.base), copy);
     h5::Id f = h5::open_file(copy, true);
     h5::Id g = h5::open_group(f, "contacts");
-    const std::vector<std::int32_t> real = h5::read_array<std::int32_t>(g, "real");
+    const std::vector<std::int8_t> real = h5::read_array<std::int8_t>(g, "real");
     std::vector<double> k(real.size());
     for (std::size_t i = 0; i < k.size(); ++i) k[i] = real[i] > 0 ? kn : 0.0;
     EXPECT_GT(std::count(real.begin(), real.end(), 1), 100);

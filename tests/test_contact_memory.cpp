@@ -61,7 +61,7 @@ TEST(ContactMemory, HeldContactHealsAsLogOfItsAge) {
     const double expected = mu0 + b * std::log(n * dt / t0);
     EXPECT_NEAR(s.creal("mu")[0], expected, 1e-12 * expected) << "after " << n << " steps";
   }
-  EXPECT_EQ(s.cint("sliding")[0], 0);
+  EXPECT_EQ(s.cflag("sliding")[0], 0);
 }
 
 TEST(ContactMemory, SlidingResetsTheAgeAndHealingStartsAgain) {
@@ -113,7 +113,7 @@ TEST(ContactMemory, SmoothFormAndNeverResetVariants) {
   EXPECT_NEAR(s.creal("mu")[0], 0.3 + 0.01 * std::log1p(dt / 1e-4), 1e-15);
   s.vx(0) = 1e-3;  // sliding does not reset the age with reset: never
   s.step(6000);
-  EXPECT_EQ(s.cint("sliding")[0], 1);
+  EXPECT_EQ(s.cflag("sliding")[0], 1);
   EXPECT_NEAR(s.creal("age")[0], 6001 * dt, 1e-12);
 }
 
@@ -134,7 +134,7 @@ TEST(ContactMemory, StaticDynamicSwitchesAtTheOnsetOfSlipAndWhenSticking) {
   for (int k = 0; k < 8000; ++k) {
     s.step();
     const double fs = std::fabs(s.creal("fs_x")[0]);
-    if (onset < 0 && s.cint("sliding")[0]) onset = k;
+    if (onset < 0 && s.cflag("sliding")[0]) onset = k;
     if (onset < 0) peak = std::max(peak, fs);
   }
   ASSERT_GE(onset, 0);
@@ -142,18 +142,18 @@ TEST(ContactMemory, StaticDynamicSwitchesAtTheOnsetOfSlipAndWhenSticking) {
   EXPECT_NEAR(peak, 0.5 * N, ks * v * dt * 1.001);
   EXPECT_GT(peak, 0.5 * N - ks * v * dt * 1.001);
   EXPECT_NEAR(std::fabs(s.creal("fs_x")[0]), 0.3 * N, 1e-9);
-  EXPECT_EQ(s.cint("sliding")[0], 1);
+  EXPECT_EQ(s.cflag("sliding")[0], 1);
   // Stop: the contact sticks at µd N ...
   s.vx(0) = 0.0;
   s.step(10);
-  EXPECT_EQ(s.cint("sliding")[0], 0);
+  EXPECT_EQ(s.cflag("sliding")[0], 0);
   EXPECT_NEAR(std::fabs(s.creal("fs_x")[0]), 0.3 * N, 1e-9);
   // ... and dragged again it sticks until the shear force is back at µs N.
   s.vx(0) = v;
   int resumed = -1;
   for (int k = 0; k < 8000 && resumed < 0; ++k) {
     s.step();
-    if (s.cint("sliding")[0]) resumed = k;
+    if (s.cflag("sliding")[0]) resumed = k;
   }
   ASSERT_GE(resumed, 0);
   EXPECT_NEAR(resumed * ks * v * dt, 0.2 * N, 2 * ks * v * dt);

@@ -43,7 +43,7 @@ TEST(ContactPhysics, HeadOnCollisionDurationAndElasticRestitution) {
   std::int64_t in_contact = 0;
   for (int k = 0; k < 6000; ++k) {
     s.step();
-    if (!s.cint("real").empty() && s.cint("real")[0] == 1) ++in_contact;
+    if (!s.cflag("real").empty() && s.cflag("real")[0] == 1) ++in_contact;
   }
   EXPECT_NEAR(in_contact * dt, tc, 0.005 * tc);
   // No damping: the disks separate with the speeds they came with.
@@ -93,11 +93,11 @@ run: {steps: 1}
     EXPECT_NEAR(fn, N, 1e-6 * N) << "ratio " << ratio;
     if (ratio < 1) {
       EXPECT_NEAR(fs, T, 1e-6 * T) << "ratio " << ratio;
-      EXPECT_EQ(s.cint("sliding")[0], 0);
+      EXPECT_EQ(s.cflag("sliding")[0], 0);
       EXPECT_LT(std::fabs(s.vx(0)), 1e-9);
     } else {
       EXPECT_NEAR(fs, mu * N, 1e-9 * N) << "ratio " << ratio;
-      EXPECT_EQ(s.cint("sliding")[0], 1);
+      EXPECT_EQ(s.cflag("sliding")[0], 1);
       EXPECT_GT(s.vx(0), 0.0);
     }
   }
@@ -135,7 +135,7 @@ run: {steps: 1}
       // Stuck: only the undamped oscillation on the shear spring (~1e-8 m)
       // remains; sliding would move it ~0.1 m in this time.
       EXPECT_LT(std::fabs(s.x(0) - x1), 1e-7) << theta_deg << " deg";
-      EXPECT_EQ(s.cint("sliding")[0], 0) << theta_deg << " deg";
+      EXPECT_EQ(s.cflag("sliding")[0], 0) << theta_deg << " deg";
     } else {
       const double expected = g * (std::sin(th) - mu * std::cos(th));
       EXPECT_NEAR(a, expected, 0.01 * expected) << theta_deg << " deg";
@@ -233,7 +233,7 @@ run: {steps: 1}
     for (std::size_t u = 0; u < n; ++u) e += 0.5 * s.mass(u) * (vx_old[u] * s.vx(u) + vy_old[u] * s.vy(u));
     const auto& fn = s.creal("fn");
     const contact::StiffnessView stiff(s.scene(), contact::StiffnessColumns::find(s.scene()));
-    const auto& real = s.cint("real");
+    const auto& real = s.cflag("real");
     for (std::size_t k = 0; k < fn.size(); ++k)
       if (real[k] == 1) e += 0.5 * fn[k] * fn[k] / stiff.kn(k);
     return e;
@@ -249,12 +249,12 @@ run: {steps: 1}
     const double e = energy();
     if (k == 0) {
       e0 = e;
-      for (auto re : s.cint("real")) contacts0 += re == 1;
+      for (auto re : s.cflag("real")) contacts0 += re == 1;
     }
     emax_dev = std::max(emax_dev, std::fabs(e - e0) / ke0);
   }
   std::size_t contacts = 0;
-  for (auto re : s.cint("real")) contacts += re == 1;
+  for (auto re : s.cflag("real")) contacts += re == 1;
   *contacts0_out = contacts0;
   *contacts_out = contacts;
   *n_out = n;
@@ -330,7 +330,7 @@ run: {steps: 1}
   const auto& fn = s.creal("fn");
   const contact::StiffnessView stiff(s.scene(), contact::StiffnessColumns::find(s.scene()));
   for (std::size_t k = 0; k < fn.size(); ++k)
-    if (s.cint("real")[k] == 1) elastic += 0.5 * fn[k] * fn[k] / stiff.kn(k);
+    if (s.cflag("real")[k] == 1) elastic += 0.5 * fn[k] * fn[k] / stiff.kn(k);
   const double ke = 0.5 * s.mass(0) * (s.vx(0) * s.vx(0) + s.vy(0) * s.vy(0));
   const double viscous = q[s.scene().find_quantity("cundall_strack.viscous_dissipation")].value;
   EXPECT_GT(elastic, 1e-4);

@@ -136,6 +136,18 @@ TYPED_TEST(Lanes, GatherAndIntegerColumnsRoundTrip) {
   for (int l = 0; l < w; ++l) EXPECT_EQ(out[1 + l], l - 1);
   EXPECT_EQ(out[w + 1], 5);
   EXPECT_EQ(S::load_i32(flags + w), 7.0);
+  // The one-byte flags (a contact's real: -1, 0, 1; sliding: 0, 1): each
+  // lane's value, w bytes written and no more.
+  std::int8_t b[w + 1], bout[w + 2];
+  for (int l = 0; l < w; ++l) b[l] = static_cast<std::int8_t>(l % 3 - 1);
+  b[w] = 9;
+  const typename P2::V bv = P2::load_i8(b);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(lane<P2>(bv, l), static_cast<double>(l % 3 - 1)) << "lane " << l;
+  for (int l = 0; l < w + 2; ++l) bout[l] = 5;
+  P2::store_i8(bout + 1, bv);
+  EXPECT_EQ(bout[0], 5);
+  for (int l = 0; l < w; ++l) EXPECT_EQ(bout[1 + l], l % 3 - 1) << "lane " << l;
+  EXPECT_EQ(bout[w + 1], 5);
   typename P2::V f;
   P2::for_lanes(f, [&](int l) { return 0.5 * l; });
   for (int l = 0; l < w; ++l) EXPECT_EQ(lane<P2>(f, l), 0.5 * l);

@@ -53,8 +53,8 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
   EXPECT_LT(law_slot, s.sim->engines.size());
   contact::Columns cols;
   const Table& T = sc.contacts;
-  cols.real = T.find<std::int32_t>("real");
-  cols.sliding = T.find<std::int32_t>("sliding");
+  cols.real = T.find<std::int8_t>("real");
+  cols.sliding = T.find<std::int8_t>("sliding");
   cols.nx = T.find<double>("nx"), cols.ny = T.find<double>("ny"), cols.fn = T.find<double>("fn");
   cols.fsx = T.find<double>("fs_x"), cols.fsy = T.find<double>("fs_y");
   cols.kn = T.find<double>("kn"), cols.ks = T.find<double>("ks"), cols.slip = T.find<double>("slip");
@@ -94,14 +94,14 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
       const contact::ParticleView P(sc);
       const contact::ColumnPointers c(sc, cols);
       contact::EnergySums es;
-      const std::int32_t* real_before = before.col(before.find<std::int32_t>("real")).data();
+      const std::int8_t* real_before = before.col(before.find<std::int8_t>("real")).data();
       for (std::size_t k = 0; k < sc.contacts.size(); ++k)
         cundall::reference_contact(c, k, P, K, sc.dt, friction_of(before, k, mu_law), es);
       // Compare. A contact that opened is left marked by both forms; the
       // engine has then erased its history (erase_opened), so only that
       // is compared for it.
-      const auto& areal = after.col(after.find<std::int32_t>("real"));
-      const auto& asl = after.col(after.find<std::int32_t>("sliding"));
+      const auto& areal = after.col(after.find<std::int8_t>("real"));
+      const auto& asl = after.col(after.find<std::int8_t>("sliding"));
       const auto& shx = before.col(sc.c.shift_x);
       const auto& id2 = before.col(sc.c.id2);
       int reported = 0;

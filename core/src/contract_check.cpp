@@ -97,8 +97,8 @@ bool modifies(Access a) {
 bool only_opened_rows_changed(const Table& before, const Table& after, const std::string& name) {
   const std::size_t i = after.index_of(name), r = after.index_of("real");
   if (i == Table::npos || r == Table::npos || before.size() != after.size() || before.index_of(name) != i) return false;
-  const auto& real0 = std::get<std::vector<std::int32_t>>(before.storage(r));
-  const auto& real1 = std::get<std::vector<std::int32_t>>(after.storage(r));
+  const auto& real0 = std::get<std::vector<std::int8_t>>(before.storage(r));
+  const auto& real1 = std::get<std::vector<std::int8_t>>(after.storage(r));
   const double init = after.spec(i).initial;
   bool ok = true;
   std::visit(

@@ -120,6 +120,8 @@ template <>
 hid_t mem_type<std::int32_t>() { return H5T_NATIVE_INT32; }
 template <>
 hid_t mem_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <>
+hid_t mem_type<std::int8_t>() { return H5T_NATIVE_INT8; }
 Id string_type() {
   hid_t t = H5Tcopy(H5T_C_S1);
   H5Tset_size(t, H5T_VARIABLE);
@@ -266,9 +268,11 @@ std::vector<T> read_array(hid_t loc, const std::string& name) {
 template void write_array<double>(hid_t, const std::string&, const std::vector<double>&);
 template void write_array<std::int32_t>(hid_t, const std::string&, const std::vector<std::int32_t>&);
 template void write_array<std::int64_t>(hid_t, const std::string&, const std::vector<std::int64_t>&);
+template void write_array<std::int8_t>(hid_t, const std::string&, const std::vector<std::int8_t>&);
 template std::vector<double> read_array<double>(hid_t, const std::string&);
 template std::vector<std::int32_t> read_array<std::int32_t>(hid_t, const std::string&);
 template std::vector<std::int64_t> read_array<std::int64_t>(hid_t, const std::string&);
+template std::vector<std::int8_t> read_array<std::int8_t>(hid_t, const std::string&);
 
 void write_strings(hid_t loc, const std::string& name, const std::vector<std::string>& data) {
   remove(loc, name);

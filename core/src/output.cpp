@@ -301,9 +301,9 @@ void H5Output::close(double wall_seconds, const std::string& status) {
   h5::attr(t, "particles", static_cast<std::int64_t>(sim_.scene.particles.size()));
   h5::attr(t, "contacts", static_cast<std::int64_t>(sim_.scene.contacts.size()));
   // Pairs in touch, if a contact law keeps the `real` flag (the list holds more).
-  if (auto real = sim_.scene.contacts.find<std::int32_t>("real"); real.valid()) {
+  if (auto real = sim_.scene.contacts.find<std::int8_t>("real"); real.valid()) {
     std::int64_t touching = 0;
-    for (std::int32_t v : sim_.scene.contacts.col(real)) touching += v != 0;
+    for (std::int8_t v : sim_.scene.contacts.col(real)) touching += v != 0;
     h5::attr(t, "real_contacts", touching);
   }
   h5::attr(t, "particle_row_bytes", static_cast<std::int64_t>(sim_.scene.particles.bytes_per_row()));

@@ -11,6 +11,7 @@ const char* to_string(ColumnType t) {
     case ColumnType::Real: return "real";
     case ColumnType::Int32: return "int32";
     case ColumnType::Int64: return "int64";
+    case ColumnType::Int8: return "int8";
   }
   return "?";
 }
@@ -34,6 +35,7 @@ std::size_t Table::add_any(const ColumnSpec& spec) {
     case ColumnType::Real: data_.emplace_back(std::vector<double>(size_, spec.initial)); break;
     case ColumnType::Int32: data_.emplace_back(std::vector<std::int32_t>(size_, static_cast<std::int32_t>(spec.initial))); break;
     case ColumnType::Int64: data_.emplace_back(std::vector<std::int64_t>(size_, static_cast<std::int64_t>(spec.initial))); break;
+    case ColumnType::Int8: data_.emplace_back(std::vector<std::int8_t>(size_, static_cast<std::int8_t>(spec.initial))); break;
   }
   return specs_.size() - 1;
 }
@@ -49,6 +51,7 @@ ColumnId<T> Table::require(const std::string& name, const std::string& who) cons
 template ColumnId<double> Table::require<double>(const std::string&, const std::string&) const;
 template ColumnId<std::int32_t> Table::require<std::int32_t>(const std::string&, const std::string&) const;
 template ColumnId<std::int64_t> Table::require<std::int64_t>(const std::string&, const std::string&) const;
+template ColumnId<std::int8_t> Table::require<std::int8_t>(const std::string&, const std::string&) const;
 
 void Table::resize(std::size_t n) {
   for (std::size_t i = 0; i < data_.size(); ++i) {
@@ -155,7 +158,7 @@ void Table::remap(const std::vector<std::int32_t>& from) {
 
 std::size_t Table::bytes_per_row() const {
   std::size_t b = 0;
-  for (const auto& s : specs_) b += s.type == ColumnType::Int32 ? 4 : 8;
+  for (const auto& s : specs_) b += s.type == ColumnType::Int8 ? 1 : s.type == ColumnType::Int32 ? 4 : 8;
   return b;
 }
 

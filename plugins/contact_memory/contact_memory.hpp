@@ -38,7 +38,7 @@ class ContactHealing final : public Engine {
   Form form_;
   Reset reset_;
   ColumnId<double> age_, mu_, slip_acc_, cohesion_;
-  ColumnId<std::int32_t> real_;
+  ColumnId<std::int8_t> real_;
   ColumnId<double> slip_;
 };
 

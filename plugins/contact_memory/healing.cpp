@@ -63,7 +63,7 @@ Contract ContactHealing::contract() const {
 
 void ContactHealing::setup(Scene& s) {
   auto& C = s.contacts;
-  real_ = C.require<std::int32_t>("real", "contact_healing");
+  real_ = C.require<std::int8_t>("real", "contact_healing");
   slip_ = C.require<double>("slip", "contact_healing");
 }
 
@@ -82,12 +82,12 @@ inline double heal_law(ContactHealing::Form form, double t0, double base, double
 // exactly (L is finite and >= 0), so the no-healing control needs no
 // logarithm.
 template <class L>
-inline void advance(ContactHealing::Reset reset, std::size_t k, const std::int32_t* real, const double* slip,
+inline void advance(ContactHealing::Reset reset, std::size_t k, const std::int8_t* real, const double* slip,
                     double* acc, double* age, double dclock, double dist, double* fixed_mu, double mu0) {
   using V = typename L::V;
   using M = typename L::M;
   const V zero = L::set(0.0);
-  const M live = L::not_(L::ne(L::load_i32(real + k), L::set(1.0)));
+  const M live = L::not_(L::ne(L::load_i8(real + k), L::set(1.0)));
   const V a = L::load(age + k), next = a + L::set(dclock);
   V out = next;
   switch (reset) {
@@ -114,7 +114,7 @@ double ContactHealing::healed(double base, double rate, double age) const { retu
 void ContactHealing::step(Scene& s) {
   auto& C = s.contacts;
   const std::size_t m = C.size();
-  const std::int32_t* real = C.col(real_).data();
+  const std::int8_t* real = C.col(real_).data();
   double* age = C.col(age_).data();
   double* mu = C.col(mu_).data();
   double* acc = slip_acc_.valid() ? C.col(slip_acc_).data() : nullptr;

@@ -258,7 +258,7 @@ inline void geometry_rows(const contact::ColumnPointers& c, std::size_t k0, std:
   using M = typename L::M;
   const std::size_t k = k0 + i;
   const V zero = L::set(0.0);
-  const M was_real = L::ne(L::load_i32(c.real + k), zero);
+  const M was_real = L::ne(L::load_i8(c.real + k), zero);
   const contact::PairGeometry<L> g =
       contact::pair_geometry<L>(q.dx, q.dy, q.R, q.r1, q.r2, q.h, q.wnx, q.wny, q.dvx, q.dvy, q.rw, q.wall);
   // A pair becomes a contact when (r1 + r2)² - |d|² >= 0 (a wall: δ >= 0)
@@ -302,7 +302,7 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V fsx_old = L::load(c.fsx + k), fsy_old = L::load(c.fsy + k);
   const V mu = in.mu ? L::load(in.mu + k) : L::set(in.mu_value);
   const V coh = in.cohesion ? L::load(in.cohesion + k) : zero;
-  const V sliding_old = L::load_i32(c.sliding + k);
+  const V sliding_old = L::load_i8(c.sliding + k);
   const M is_new = L::and_(touch, L::not_(was_real));
   // A new contact's springs, or the ones it formed with; with a constant kn
   // the same values for all (the same bits either way for a pair in contact,
@@ -371,13 +371,13 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   // step. Returns whether a contact opened in these rows.
   const M opened = L::and_(was_real, L::not_(touch));
   if (L::any(L::or_(is_new, opened)))
-    L::store_i32(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
+    L::store_i8(c.real + k, L::select(touch, one, L::select(was_real, L::set(contact::kOpened), zero)));
   if constexpr (Stiffness::per_contact)
     if (L::any(is_new)) {
       L::store(c.kn + k, L::select(touch, kn, kn_old));
       L::store(c.ks + k, L::select(touch, ks, ks_old));
     }
-  L::store_i32(c.sliding + k, L::select(touch, L::select(at_limit, one, zero), sliding_old));
+  L::store_i8(c.sliding + k, L::select(touch, L::select(at_limit, one, zero), sliding_old));
   L::store(c.nx + k, L::select(touch, nx, nx_old));
   L::store(c.ny + k, L::select(touch, ny, ny_old));
   L::store(c.fn + k, L::select(touch, fn, zero));

@@ -24,7 +24,7 @@ ContactAverage::ContactAverage(const Params& p, const Scene&) : prefix_(p.str("p
 }
 
 void ContactAverage::setup(const Scene& s) {
-  real_ = s.contacts.find<std::int32_t>("real");
+  real_ = s.contacts.find<std::int8_t>("real");
   if (!real_.valid()) throw InputError(where_, "columns", "contact_average needs a contact law (contact column `real`)");
   for (const auto& n : names_) {
     ColumnId<double> id = s.contacts.find<double>(n);

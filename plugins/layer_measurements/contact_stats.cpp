@@ -16,8 +16,8 @@ ContactStats::ContactStats(const Params& p, const Scene& s)
     : prefix_(p.str("prefix")), wall_(resolve_group(p, s, "wall", true)), base_(resolve_group(p, s, "base", true)) {}
 
 void ContactStats::setup(const Scene& s) {
-  real_ = s.contacts.find<std::int32_t>("real");
-  sliding_ = s.contacts.find<std::int32_t>("sliding");
+  real_ = s.contacts.find<std::int8_t>("real");
+  sliding_ = s.contacts.find<std::int8_t>("sliding");
   if (!real_.valid() || !sliding_.valid())
     throw Error(std::string("contact_stats needs the contact column") +
                 (real_.valid() || sliding_.valid() ? std::string(" `") + (real_.valid() ? "sliding" : "real") + "`"
@@ -40,8 +40,8 @@ void ContactStats::sample(const Scene& s, double* out) const {
   const std::int32_t* g = P.col(s.p.group).data();
   const std::int32_t* id1 = C.col(s.c.id1).data();
   const std::int32_t* id2 = C.col(s.c.id2).data();
-  const std::int32_t* real = C.col(real_).data();
-  const std::int32_t* sliding = C.col(sliding_).data();
+  const std::int8_t* real = C.col(real_).data();
+  const std::int8_t* sliding = C.col(sliding_).data();
   const std::int32_t wall = wall_, base = base_;
   auto layer = [&](std::int32_t i) { return i >= 0 && g[i] != wall && g[i] != base; };
   std::size_t n_layer = 0;

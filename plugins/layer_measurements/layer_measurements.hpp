@@ -147,7 +147,7 @@ class ContactStats final : public Measurement {
  private:
   std::string prefix_;
   std::int32_t wall_, base_;  // -1: none
-  ColumnId<std::int32_t> real_, sliding_;
+  ColumnId<std::int8_t> real_, sliding_;
 };
 
 class SpinEnergy final : public Measurement {
@@ -212,7 +212,7 @@ class ContactAverage final : public Measurement {
   std::vector<std::string> names_;
   std::vector<ColumnId<double>> cols_;
   std::vector<SeriesSpec> specs_;
-  ColumnId<std::int32_t> real_;
+  ColumnId<std::int8_t> real_;
   SourceLoc where_;
 };
 

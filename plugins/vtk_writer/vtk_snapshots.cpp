@@ -96,9 +96,9 @@ class VtkSnapshots final : public Writer {
       v.uid.push_back(P.col(s.p.uid)[i]);
     }
     const auto& C = s.contacts;
-    const auto real = C.find<std::int32_t>("real");
+    const auto real = C.find<std::int8_t>("real");
     const auto fn = C.find<double>("fn"), fsx = C.find<double>("fs_x"), fsy = C.find<double>("fs_y");
-    const auto sliding = C.find<std::int32_t>("sliding");
+    const auto sliding = C.find<std::int8_t>("sliding");
     if (contacts_ && real.valid() && fn.valid() && fsx.valid() && fsy.valid()) {
       const auto& uid = P.col(s.p.uid);
       for (std::size_t k = 0; k < C.size(); ++k) {

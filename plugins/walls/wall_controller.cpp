@@ -122,7 +122,7 @@ void WallController::setup(Scene& s) {
   vx_prev_ = program_.velocity();
   stiffness_ = contact::StiffnessColumns::find(s);
   fn_ = s.contacts.find<double>("fn");
-  real_ = s.contacts.find<std::int32_t>("real");
+  real_ = s.contacts.find<std::int8_t>("real");
   if (servo_ && !real_.valid())
     throw Error("the servo needs a contact law that provides contact column `real` (e.g. cundall_strack)");
   if (servo_) stiffness_.require("the servo");
@@ -238,7 +238,7 @@ void WallController::step(Scene& s) {
     double K = 0, D = 0;
     const std::int32_t* id1 = s.contacts.col(s.c.id1).data();
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
-    const std::int32_t* real = s.contacts.col(real_).data();
+    const std::int8_t* real = s.contacts.col(real_).data();
     const contact::StiffnessView stiff(s, stiffness_);
     const std::int32_t* grp = P.col(s.p.group).data();
     // The pairs that join the wall to the layer change only when the contact

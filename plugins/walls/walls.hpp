@@ -69,7 +69,7 @@ class WallController final : public Engine {
   double h0_ = 0, displacement_ = 0, work_ = 0, v_normal_ = 0, vx_prev_ = 0;
   ColumnId<double> fn_;
   contact::StiffnessColumns stiffness_;
-  ColumnId<std::int32_t> real_;
+  ColumnId<std::int8_t> real_;
   std::size_t viscous_q_ = Scene::npos;  // the contact law's viscous dissipation, if it publishes one
   struct Q {
     std::size_t fx, fy, base_fx, base_fy, displacement, thickness, strain, work, v_shear, v_normal, segment, sigma_target,

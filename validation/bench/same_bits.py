@@ -1,5 +1,6 @@
 """Whether two gouge outputs hold the same bits: every dataset under
-/snapshots and /series, compared as raw bytes. Used by ab.py before it
+/snapshots and /series, compared as raw bytes (integer datasets whose
+type only narrowed or widened, by value). Used by ab.py before it
 reports a speed-up (a faster build must compute the same thing, or say
 where it first differs), and runnable alone:
 
@@ -29,6 +30,11 @@ def first_difference(a_path, b_path, dropped=()):
             if name not in b:
                 return "%s is in %s but not in %s" % (name, a_path, b_path)
             x, y = a[name][()], b[name][()]
+            if x.shape == y.shape and x.dtype != y.dtype and x.dtype.kind in "iu" and y.dtype.kind in "iu":
+                # An integer column stored narrower (the contact flags as
+                # int8 where they were int32): the same values are the same
+                # result.
+                x, y = x.astype(np.int64), y.astype(np.int64)
             if x.shape != y.shape or x.dtype != y.dtype:
                 return "%s: shape/type %s %s against %s %s" % (name, x.shape, x.dtype, y.shape, y.dtype)
             xb, yb = np.ascontiguousarray(x).view(np.uint8), np.ascontiguousarray(y).view(np.uint8)

@@ -37,6 +37,9 @@ struct S {
   static void store(double* p, V v) { *p = v; }
   static V load_i32(const std::int32_t* p) { return static_cast<double>(*p); }
   static void store_i32(std::int32_t* p, V v) { *p = static_cast<std::int32_t>(v); }
+  // One-byte flags (a contact's real, sliding): small integers only.
+  static V load_i8(const std::int8_t* p) { return static_cast<double>(*p); }
+  static void store_i8(std::int8_t* p, V v) { *p = static_cast<std::int8_t>(v); }
   static void store_mask(double* p, M m) { *p = m ? 1.0 : 0.0; }
   static M load_mask(const double* p) { return *p != 0.0; }
   static V set(double x) { return x; }
@@ -92,6 +95,12 @@ struct P2 {
   static void store_i32(std::int32_t* p, V v) {
     const std::int64_t two = _mm_cvtsi128_si64(_mm_cvttpd_epi32(v.v));
     std::memcpy(p, &two, sizeof two);
+  }
+  static V load_i8(const std::int8_t* p) { return _mm_set_pd(static_cast<double>(p[1]), static_cast<double>(p[0])); }
+  static void store_i8(std::int8_t* p, V v) {
+    const __m128i i = _mm_cvttpd_epi32(v.v);
+    p[0] = static_cast<std::int8_t>(_mm_cvtsi128_si32(i));
+    p[1] = static_cast<std::int8_t>(_mm_cvtsi128_si32(_mm_srli_si128(i, 4)));
   }
   static V set(double x) { return _mm_set1_pd(x); }
   // A mask kept in memory as its bit pattern (all ones or all zeros per
@@ -159,6 +168,16 @@ struct P4 {
   }
   static void store_i32(std::int32_t* p, V v) {
     _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm256_cvttpd_epi32(v.v));
+  }
+  static V load_i8(const std::int8_t* p) {
+    std::int32_t four;
+    std::memcpy(&four, p, sizeof four);
+    return _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(four)));
+  }
+  static void store_i8(std::int8_t* p, V v) {  // saturating packs: exact for the flags' -1, 0, 1
+    const __m128i w = _mm_packs_epi32(_mm256_cvttpd_epi32(v.v), _mm_setzero_si128());
+    const std::int32_t four = _mm_cvtsi128_si32(_mm_packs_epi16(w, _mm_setzero_si128()));
+    std::memcpy(p, &four, sizeof four);
   }
   static V set(double x) { return _mm256_set1_pd(x); }
   static void store_mask(double* p, M m) { _mm256_storeu_pd(p, m.m); }
@@ -266,6 +285,17 @@ struct P8 {
   }
   static void store_i32(std::int32_t* p, V v) {
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm512_mask_cvttpd_epi32(_mm256_setzero_si256(), kAll, v.v));
+  }
+  static V load_i8(const std::int8_t* p) {
+    std::int64_t eight;
+    std::memcpy(&eight, p, sizeof eight);
+    return _mm512_mask_cvtepi32_pd(_mm512_setzero_pd(), kAll, _mm256_cvtepi8_epi32(_mm_cvtsi64_si128(eight)));
+  }
+  static void store_i8(std::int8_t* p, V v) {  // saturating packs: exact for the flags' -1, 0, 1
+    const __m256i i = _mm512_mask_cvttpd_epi32(_mm256_setzero_si256(), kAll, v.v);
+    const __m128i w = _mm_packs_epi32(_mm256_castsi256_si128(i), _mm256_extracti128_si256(i, 1));
+    const std::int64_t eight = _mm_cvtsi128_si64(_mm_packs_epi16(w, _mm_setzero_si128()));
+    std::memcpy(p, &eight, sizeof eight);
   }
   static V set(double x) { return _mm512_set1_pd(x); }
   static void store_mask(double* p, M m) {

@@ -14,7 +14,9 @@
 
 namespace gouge {
 
-enum class ColumnType : std::uint8_t { Real, Int32, Int64 };
+// Int8: a flag or small state (a contact's `real`, `sliding`: 0, 1 or -1),
+// one byte per row where four were 2.4 x 6 B per disk at 1e6 disks.
+enum class ColumnType : std::uint8_t { Real, Int32, Int64, Int8 };
 const char* to_string(ColumnType t);
 
 template <class T>
@@ -30,6 +32,10 @@ struct ColumnTypeOf<std::int32_t> {
 template <>
 struct ColumnTypeOf<std::int64_t> {
   static constexpr ColumnType value = ColumnType::Int64;
+};
+template <>
+struct ColumnTypeOf<std::int8_t> {
+  static constexpr ColumnType value = ColumnType::Int8;
 };
 
 struct ColumnSpec {
@@ -94,7 +100,8 @@ class Table {
   std::size_t column_count() const { return specs_.size(); }
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }
   std::size_t index_of(const std::string& name) const;
-  using Storage = std::variant<std::vector<double>, std::vector<std::int32_t>, std::vector<std::int64_t>>;
+  using Storage =
+      std::variant<std::vector<double>, std::vector<std::int32_t>, std::vector<std::int64_t>, std::vector<std::int8_t>>;
   const Storage& storage(std::size_t i) const { return data_[i]; }
   Storage& storage(std::size_t i) { return data_[i]; }
   std::size_t bytes_per_row() const;
@@ -116,6 +123,7 @@ class Table {
     std::vector<double> d;
     std::vector<std::int32_t> i32;
     std::vector<std::int64_t> i64;
+    std::vector<std::int8_t> i8;
     Spares() = default;
     Spares(const Spares&) {}
     Spares& operator=(const Spares&) { return *this; }
@@ -125,6 +133,7 @@ class Table {
     V& of() {
       if constexpr (std::is_same_v<V, std::vector<double>>) return d;
       else if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) return i32;
+      else if constexpr (std::is_same_v<V, std::vector<std::int8_t>>) return i8;
       else return i64;
     }
     void release() { *this = Spares(); }

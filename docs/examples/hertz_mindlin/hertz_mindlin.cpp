@@ -115,7 +115,7 @@ class HertzMindlin final : public Engine {
   // δ^0.5 = kn/(1.5 kn_h) from the tangent stiffness the step left.
   double elastic(const Scene& s) const {
     const auto& C = s.contacts;
-    const std::int32_t* real = C.col(c_.real).data();
+    const std::int8_t* real = C.col(c_.real).data();
     const double *kn = C.col(c_.kn).data(), *fsx = C.col(c_.fsx).data(), *fsy = C.col(c_.fsy).data();
     return fixed_order_sum(C.size(), [&](std::size_t k) {
       if (real[k] <= 0) return 0.0;

@@ -26,7 +26,7 @@
 namespace gouge::contact {
 
 struct Columns {
-  ColumnId<std::int32_t> real, sliding;
+  ColumnId<std::int8_t> real, sliding;  // one byte each (Table's Int8)
   ColumnId<double> nx, ny, fn, fsx, fsy, kn, ks, slip;  // history and state
   ColumnId<double> fx, fy, t1, t2;                      // scratch, per step (kForceColumns)
 
@@ -39,14 +39,12 @@ struct Columns {
   static constexpr bool kStiffnessColumns = true, kStiffnessUniform = false;
 
   void add(Table& C, bool force_columns = kForceColumns, bool stiffness_columns = kStiffnessColumns) {
-    auto i32 = [&](const char* n, const char* doc) {
-      return C.add<std::int32_t>({n, ColumnType::Int32, "", doc, true});
-    };
+    auto i8 = [&](const char* n, const char* doc) { return C.add<std::int8_t>({n, ColumnType::Int8, "", doc, true}); };
     auto real_col = [&](const char* n, const char* unit, const char* doc, bool ckpt = true) {
       return C.add<double>({n, ColumnType::Real, unit, doc, ckpt});
     };
-    real = i32("real", "1 while the pair is in contact (overlap >= 0), 0 otherwise");
-    sliding = i32("sliding", "1 if the contact slid this step (see the law for the criterion)");
+    real = i8("real", "1 while the pair is in contact (overlap >= 0), 0 otherwise");
+    sliding = i8("sliding", "1 if the contact slid this step (see the law for the criterion)");
     nx = real_col("nx", "", "contact normal x, from particle 1 to 2");
     ny = real_col("ny", "", "contact normal y");
     fn = real_col("fn", "N",
@@ -71,7 +69,7 @@ struct Columns {
 // stiffness columns).
 struct ColumnPointers {
   const std::int32_t *id1, *id2, *shx, *shy;
-  std::int32_t *real, *sliding;
+  std::int8_t *real, *sliding;
   double *nx, *ny, *fn, *fsx, *fsy, *kn, *ks, *slip, *fx, *fy, *t1, *t2;
   ColumnPointers(Scene& s, const Columns& c)
       : id1(s.contacts.col(s.c.id1).data()),
@@ -95,7 +93,7 @@ struct ColumnPointers {
 };
 
 // Marks a pair whose contact opened this step; erase_opened() then resets it.
-inline constexpr std::int32_t kOpened = -1;
+inline constexpr std::int8_t kOpened = -1;
 
 // Columns reset when a contact opens: everything but the pair and its image,
 // and the per-step scratch. Call in setup(), after every plugin added its own.
@@ -114,7 +112,7 @@ inline std::vector<std::size_t> history_columns(const Table& C) {
 // rows [lo, hi) (cundall_strack calls it per batch, in its own loop), or
 // erase_opened on the whole table. Rows are independent: in parallel
 // (serial, it would cap two threads' speed-up at 1e4 disks).
-inline void erase_opened_rows(Table& C, std::int32_t* real, const std::vector<std::size_t>& history, std::size_t lo,
+inline void erase_opened_rows(Table& C, std::int8_t* real, const std::vector<std::size_t>& history, std::size_t lo,
                               std::size_t hi) {
   for (std::size_t k = lo; k < hi; ++k) {
     if (real[k] != kOpened) continue;
@@ -122,7 +120,7 @@ inline void erase_opened_rows(Table& C, std::int32_t* real, const std::vector<st
     real[k] = 0;
   }
 }
-inline void erase_opened(Table& C, std::int32_t* real, const std::vector<std::size_t>& history) {
+inline void erase_opened(Table& C, std::int8_t* real, const std::vector<std::size_t>& history) {
   const std::size_t m = C.size();
 #pragma omp parallel for schedule(static) if (worth_threads(m))
   for (std::size_t k = 0; k < m; ++k) erase_opened_rows(C, real, history, k, k + 1);

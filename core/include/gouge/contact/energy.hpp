@@ -78,7 +78,7 @@ struct EnergyQuantities {
 // energy of linear springs (kn, ks constant over the contact's life).
 inline double EnergyQuantities::linear_elastic_energy(const Scene& s, const Columns& c) {
   const auto& C = s.contacts;
-  const std::int32_t* real = C.col(c.real).data();
+  const std::int8_t* real = C.col(c.real).data();
   const double* fn = C.col(c.fn).data();
   const double* fsx = C.col(c.fsx).data();
   const double* fsy = C.col(c.fsy).data();
