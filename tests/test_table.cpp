@@ -103,13 +103,13 @@ TEST(Workspace, GrowsToTheSizeAskedAndReleases) {
     for (std::size_t k = 0; k < n; ++k) p[k] = static_cast<double>(k);  // all writable (ASan)
     most = std::max(most, n);
     EXPECT_GE(w.bytes(), n * sizeof(double));
-    EXPECT_LE(w.bytes(), (most + most / 64) * sizeof(double)) << "after asking for " << n;
+    EXPECT_LE(w.bytes(), (most + most / 256 + 64) * sizeof(double)) << "after asking for " << n;
   }
   w.doubles(1100);
   w.release();
   EXPECT_EQ(w.bytes(), 0u);
   w.doubles(1100);
-  EXPECT_LE(w.bytes(), (1100u + 1100u / 64) * sizeof(double));
+  EXPECT_LE(w.bytes(), (1100u + 1100u / 256 + 64) * sizeof(double));
 }
 
 }  // namespace

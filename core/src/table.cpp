@@ -125,7 +125,7 @@ bool kept_rows_in_order(const std::vector<std::int32_t>& from, std::size_t old_s
 template <class T>
 void remap_in_place(std::vector<T>& v, const std::vector<std::int32_t>& from, T init) {
   const std::size_t m = from.size();
-  if (m > v.capacity()) v.reserve(m + m / 64);  // a little room: the list grows and shrinks by a few rows per rebuild
+  if (m > v.capacity()) v.reserve(m + m / 256 + 64);  // a little room: the list grows and shrinks by a few rows per rebuild
   if (m > v.size()) v.resize(m);
   for (std::size_t j = 0; j < m; ++j)
     if (from[j] > static_cast<std::int64_t>(j)) v[j] = v[static_cast<std::size_t>(from[j])];

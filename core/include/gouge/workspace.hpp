@@ -28,7 +28,7 @@ class Workspace {
   double* doubles(std::size_t count) {
     if (count > v_.capacity()) {
       std::vector<double>().swap(v_);  // the old contents are dead: no copy
-      v_.reserve(count + count / 64);
+      v_.reserve(count + count / 256 + 64);
     }
     if (count > v_.size()) v_.resize(count);
     return v_.data();
