@@ -9,9 +9,9 @@
 //                    critical timestep read them (stiffness_view.hpp). A
 //                    linear law's are its springs, fixed when the contact
 //                    forms; a nonlinear law updates them every step. A law
-//                    whose kn is one constant for every contact declares it
-//                    once (Scene::uniform_stiffness) instead: kStiffness-
-//                    Uniform, no columns.
+//                    whose kn is one constant for every contact declares
+//                    both values once instead (Scene::uniform_stiffness,
+//                    Columns::kStiffnessUniform) and has no such columns.
 //   slip             the plastic slip this step (healing's reset rule)
 // The elastic energy is not computed from these columns: every law
 // publishes its own (energy.hpp).
