@@ -128,7 +128,7 @@ void VerletCollider::rebuild(Scene& s) {
   });
   ++s.contacts_generation;
   scratch_.release();
-  std::vector<std::int32_t>().swap(from);
+  free_vector(from);
   ref_x_ = s.particles.col(s.p.x);
   ref_y_ = s.particles.col(s.p.y);
   ref_walls_.clear();

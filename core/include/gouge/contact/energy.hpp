@@ -82,7 +82,7 @@ inline double EnergyQuantities::linear_elastic_energy(const Scene& s, const Colu
   const double* fn = C.col(c.fn).data();
   const double* fsx = C.col(c.fsx).data();
   const double* fsy = C.col(c.fsy).data();
-  const StiffnessView k_of(s, StiffnessColumns{c.kn, c.ks, !c.kn.valid()});
+  const StiffnessView k_of(s, StiffnessColumns::of(c.kn, c.ks));
   return fixed_order_sum(C.size(), [&](std::size_t k) {
     if (real[k] <= 0) return 0.0;
     const double kn = k_of.kn(k), ks = k_of.ks(k);

@@ -18,12 +18,12 @@ struct StiffnessColumns {
   ColumnId<double> kn, ks;
   bool uniform = false;
   static StiffnessColumns find(const Scene& s) {
-    StiffnessColumns c;
-    c.kn = s.contacts.find<double>("kn");
-    c.ks = s.contacts.find<double>("ks");
-    c.uniform = !c.kn.valid() && s.uniform_stiffness.set;
+    StiffnessColumns c = of(s.contacts.find<double>("kn"), s.contacts.find<double>("ks"));
+    c.uniform = c.uniform && s.uniform_stiffness.set;
     return c;
   }
+  // A law's own columns (contact::Columns' kn, ks): uniform where it has none.
+  static StiffnessColumns of(ColumnId<double> kn, ColumnId<double> ks) { return {kn, ks, !kn.valid()}; }
   bool available() const { return uniform || (kn.valid() && ks.valid()); }
   // Throws, naming `who`, if the scene's law gives neither.
   void require(const std::string& who) const {

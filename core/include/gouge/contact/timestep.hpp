@@ -34,7 +34,7 @@ inline double critical_timestep(const Scene& s, const Columns& c, double ks_rati
   const auto& real = C.col(c.real);
   const auto& cnx = C.col(c.nx);
   const auto& cny = C.col(c.ny);
-  const StiffnessView k_of(s, StiffnessColumns{c.kn, c.ks, !c.kn.valid()});
+  const StiffnessView k_of(s, StiffnessColumns::of(c.kn, c.ks));
   const auto& r = P.col(s.p.radius);
   for (std::size_t q = 0; q < m; ++q) {
     if (real[q] <= 0) continue;
