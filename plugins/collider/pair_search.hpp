@@ -68,11 +68,6 @@ struct PairSearchScratch {
   void release_grid();         // frees the binning's arrays (once the pairs are listed)
 };
 
-template <class V>
-void free_vector(V& v) {
-  V().swap(v);
-}
-
 // Every disk pair (and disk-wall pair) whose surfaces are closer than
 // `skin`: |x2 + shift - x1| < r1 + r2 + skin, sorted by (id1, id2, sx, sy),
 // except pairs of two kinematic particles (x, y and rotation all blocked).

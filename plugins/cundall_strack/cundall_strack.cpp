@@ -61,9 +61,10 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
   c_.add(s.contacts, contact::Columns::kNoForceColumns,
          k_.young ? contact::Columns::kStiffnessColumns : contact::Columns::kStiffnessUniform);
   if (!k_.young) {
-    if (s.uniform_stiffness.set && (s.uniform_stiffness.kn != k_.kn || s.uniform_stiffness.ks != k_.ks_ratio * k_.kn))
+    const Scene::UniformStiffness mine{true, k_.kn, k_.ks_ratio * k_.kn};
+    if (s.uniform_stiffness.set && (s.uniform_stiffness.kn != mine.kn || s.uniform_stiffness.ks != mine.ks))
       throw p.error("kn", "another contact law of this scene declared other constant stiffnesses");
-    s.uniform_stiffness = {true, k_.kn, k_.ks_ratio * k_.kn};
+    s.uniform_stiffness = mine;
   }
   energy_.publish(s, p, k_, c_);
 }

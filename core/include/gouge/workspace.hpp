@@ -13,6 +13,12 @@
 
 namespace gouge {
 
+// Gives a vector's memory back to the system (clear() keeps the capacity).
+template <class V>
+void free_vector(V& v) {
+  V().swap(v);
+}
+
 class Workspace {
  public:
   Workspace() = default;
@@ -27,14 +33,14 @@ class Workspace {
   // doubling: at a million disks one doubling is 77 B per disk.
   double* doubles(std::size_t count) {
     if (count > v_.capacity()) {
-      std::vector<double>().swap(v_);  // the old contents are dead: no copy
+      free_vector(v_);  // the old contents are dead: no copy
       v_.reserve(count + count / 256 + 64);
     }
     if (count > v_.size()) v_.resize(count);
     return v_.data();
   }
   // Returns the memory to the system.
-  void release() { std::vector<double>().swap(v_); }
+  void release() { free_vector(v_); }
   std::size_t bytes() const { return v_.capacity() * sizeof(double); }
 
  private:

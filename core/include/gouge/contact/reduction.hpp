@@ -51,16 +51,15 @@ class ForceReduction {
     // as2_[e]: the row of entry e of the id2 lists (apply). pos2_[k]: where
     // row k's force goes in the id2-ordered arrays (split_apply; a wall row:
     // the spare slot at the end, never read).
-    auto drop = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
     if (split) {
-      drop(as2_);
+      free_vector(as2_);
       pos2_.assign(m + (m % 16 ? 16 - m % 16 : 0), static_cast<std::int32_t>(m2));
       f2x_.assign(m2 + 1, 0.0);
       f2y_.assign(m2 + 1, 0.0);
       t2_.assign(m2 + 1, 0.0);
     } else {
       as2_.assign(m2, 0);
-      drop(pos2_), drop(f2x_), drop(f2y_), drop(t2_);
+      free_vector(pos2_), free_vector(f2x_), free_vector(f2y_), free_vector(t2_);
     }
     std::vector<std::int32_t> fill(first2_.begin(), first2_.end() - 1);
     walls_.clear();
