@@ -1,5 +1,5 @@
 // Same inputs give the same bits whatever the thread count: the sheared
-// 2000-disk layer run with 1 and 2 threads, every series and the final
+// 2000-disk layer run with 1 to 4 threads, every series and the final
 // snapshot compared bit for bit. And the collider's spatial sort of the
 // particle rows changes nothing but round-off.
 #include <gtest/gtest.h>
@@ -59,17 +59,24 @@ void expect_same_bits(const std::string& a, const std::string& b, const std::str
     EXPECT_TRUE(same_bits(h5::read_array<double>(ca, c), h5::read_array<double>(cb, c))) << c << ": " << what;
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveTheSameBits) {
+// 1 to 4 threads: with two or more the engines run as one thread team
+// (gouge/team.hpp), whose static split of the fixed blocks changes with the
+// count; the bits must not. (3 and 4 oversubscribe a 2-core machine: slow,
+// still the same bits.)
+TEST(Determinism, OneToFourThreadsGiveTheSameBits) {
   test::TempDir dir;
-  const std::string a = dir.file("t1.h5"), b = dir.file("t2.h5");
-  run(a, 1);
-  run(b, 2);
-  {
-    h5::Id fa = h5::open_file(a, false), fb = h5::open_file(b, false);
-    EXPECT_EQ(h5::read_attr_int(fa, "threads"), 1);
-    EXPECT_EQ(h5::read_attr_int(fb, "threads"), 2);
+  const std::string one = dir.file("t1.h5");
+  run(one, 1);
+  for (int t : {2, 3, 4}) {
+    const std::string other = dir.file("t" + std::to_string(t) + ".h5");
+    run(other, t);
+    {
+      h5::Id fa = h5::open_file(one, false), fb = h5::open_file(other, false);
+      EXPECT_EQ(h5::read_attr_int(fa, "threads"), 1);
+      EXPECT_EQ(h5::read_attr_int(fb, "threads"), t);
+    }
+    expect_same_bits(one, other, "1 and " + std::to_string(t) + " threads");
   }
-  expect_same_bits(a, b, "1 and 2 threads");
 }
 
 // The contact law's two forms of the force reduction (its rows' forces
