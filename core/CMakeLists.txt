@@ -28,7 +28,6 @@ add_library(gouge_core SHARED
   src/run_loop.cpp
   src/memory.cpp
   src/reduce.cpp
-  src/team.cpp
   src/vtk.cpp
 )
 add_dependencies(gouge_core gouge_git_commit)

@@ -5,22 +5,19 @@
 // gather through the id2 index from the force columns (apply) or from row
 // records (apply_rows) and the in-order copy the law fills for large tables
 // (split_apply_rows), must give that sum's bits, on a table sorted by id1
-// (from the collider) and on one that is not, for one to three threads, also
-// inside a thread team; the
+// (from the collider) and on one that is not, for one to three threads; the
 // flat walls get minus their rows' forces.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cstring>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "gouge/contact/columns.hpp"
 #include "gouge/contact/reduction.hpp"
 #include "gouge/random.hpp"
-#include "gouge/team.hpp"
 
 namespace {
 using namespace gouge;
@@ -129,47 +126,36 @@ std::vector<double> row_records(const contact::ColumnPointers& c, std::size_t m)
   return rows;
 }
 
-// Every form on one layer, switching between them on the same table, on
-// 1 to 3 threads, in parallel regions of its own and inside a thread team
-// (gouge/team.hpp, as cundall_strack calls it in a team step).
+// Every form on one layer, switching between them on the same table.
 void check_layer(Layer& L) {
   const Expected e = plain_sum(L);
   contact::ForceReduction red;
   const contact::ColumnPointers c(L.s, L.c);
   const std::vector<double> rows = row_records(c, L.s.contacts.size());
-  for (int threads : {1, 2, 3})
-    for (bool in_team : {false, true}) {
-      omp_set_num_threads(threads);
-      const std::string how = std::to_string(threads) + " thread(s)" + (in_team ? " in a team" : "");
-      auto call = [&](const std::function<void()>& f) {
-        if (in_team)
-          team::run(f);
-        else
-          f();
-      };
-      reset_forces(L);
-      red.refresh(L.s, false);
-      call([&] { red.apply(L.s, c.fx, c.fy, c.t1, c.t2); });
-      expect_sums(L, e, ("apply, " + how).c_str());
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    reset_forces(L);
+    red.refresh(L.s, false);
+    red.apply(L.s, c.fx, c.fy, c.t1, c.t2);
+    expect_sums(L, e, (std::string("apply, ") + std::to_string(threads) + " thread(s)").c_str());
 
-      reset_forces(L);
-      call([&] { red.apply_rows(L.s, rows.data()); });
-      expect_sums(L, e, ("apply_rows, " + how).c_str());
+    reset_forces(L);
+    red.apply_rows(L.s, rows.data());
+    expect_sums(L, e, (std::string("apply_rows, ") + std::to_string(threads) + " thread(s)").c_str());
 
-      // What the law does in the split form: each disk row's force and
-      // particle 2's torque also at pos2()[k] (a wall row's slot is a spare).
-      reset_forces(L);
-      red.refresh(L.s, true);
-      for (std::size_t k = 0; k < L.s.contacts.size(); ++k) {
-        const std::int32_t e2 = red.pos2()[k];
-        red.id2_force_x()[e2] = c.fx[k];
-        red.id2_force_y()[e2] = c.fy[k];
-        red.id2_torque()[e2] = c.t2[k];
-      }
-      call([&] { red.split_apply_rows(L.s, rows.data()); });
-      expect_sums(L, e, ("split_apply_rows, " + how).c_str());
+    // What the law does in the split form: each disk row's force and
+    // particle 2's torque also at pos2()[k] (a wall row's slot is a spare).
+    reset_forces(L);
+    red.refresh(L.s, true);
+    for (std::size_t k = 0; k < L.s.contacts.size(); ++k) {
+      const std::int32_t e2 = red.pos2()[k];
+      red.id2_force_x()[e2] = c.fx[k];
+      red.id2_force_y()[e2] = c.fy[k];
+      red.id2_torque()[e2] = c.t2[k];
     }
-  omp_set_num_threads(1);
+    red.split_apply_rows(L.s, rows.data());
+    expect_sums(L, e, (std::string("split_apply_rows, ") + std::to_string(threads) + " thread(s)").c_str());
+  }
 }
 
 TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnASortedTable) {

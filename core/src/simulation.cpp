@@ -9,7 +9,6 @@
 #include <limits>
 
 #include "gouge/reduce.hpp"
-#include "gouge/team.hpp"
 #include "gouge/units.hpp"
 
 namespace gouge {
@@ -471,7 +470,6 @@ void Simulation::read_settings(const LoadOptions& options) {
   run.guard.energy_factor = r.real("energy_guard");
   scene.threads = run.threads;
   omp_set_num_threads(run.threads);
-  omp_set_max_active_levels(1);  // a team's single runs nested regions on one thread (team.hpp)
   set_parallel_min_items(static_cast<std::size_t>(r.integer("parallel_min_items")));
 
   const Params& o = core.section("output");
@@ -584,41 +582,13 @@ void Simulation::step() {
   // (two readings per engine were 1-2 % of a step at 1e3 disks).
   const double t_step = omp_get_wtime();
   double t0 = t_step;
-  auto due = [&](const EngineSlot& e) { return !e.dead && scene.step % e.every == 0; };
-  auto timed = [&](EngineSlot& e) {
+  for (auto& e : engines) {
+    if (e.dead || scene.step % e.every != 0) continue;
+    e.engine->step(scene);
     const double t1 = omp_get_wtime();
     e.seconds += t1 - t0;
     t0 = t1;
     ++e.calls;
-  };
-  // A team for runs of consecutive team engines (gouge/team.hpp), when
-  // there is a second thread and the scene is large enough that a region
-  // pays (the same threshold as a parallel loop's).
-  const bool teams = scene.threads > 1 && scene.size() >= parallel_min_items();
-  for (std::size_t i = 0; i < engines.size();) {
-    if (!due(engines[i])) {
-      ++i;
-      continue;
-    }
-    if (!teams || !engines[i].engine->runs_in_team()) {
-      engines[i].engine->step(scene);
-      timed(engines[i]);
-      ++i;
-      continue;
-    }
-    std::size_t end = i;
-    while (end < engines.size() && (!due(engines[end]) || engines[end].engine->runs_in_team())) ++end;
-    team::run([&] {
-      for (std::size_t k = i; k < end; ++k) {
-        if (!due(engines[k])) continue;
-        engines[k].engine->step(scene);
-        // Every team engine's step ends at a barrier (team.hpp): the
-        // engine is done on every thread when the first thread gets here.
-#pragma omp master
-        timed(engines[k]);
-      }
-    });
-    i = end;
   }
   scene.time += scene.dt;
   scene.step += 1;

@@ -6,7 +6,6 @@
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
-#include "gouge/team.hpp"
 #include "gouge/units.hpp"
 
 namespace gouge::collider {
@@ -44,38 +43,26 @@ void VerletCollider::setup(Scene& s) {
                   "), or a disk would touch its own image");
 }
 
-// Marks each kSumBlock block of particles, walls included, of which one
-// moved more than skin/2 since the last build (it may now touch one it was
-// not paired with), as an OR of 0/1 flags: the same answer for any thread
-// count, and a loop without a branch, which vectorizes (the logical OR with
-// its early exit did not: 3 % of a step at 1e3 disks). In a team the blocks
-// are shared out. Only when the particles are those of the last build.
-void VerletCollider::mark_moved(const Scene& s, bool comparable) {
+bool VerletCollider::needs_rebuild(const Scene& s) const {
+  if (!built_ || ref_x_.size() != s.size() || ref_walls_.size() != 2 * s.flat_walls.size()) return true;
   const double* x = s.particles.col(s.p.x).data();
   const double* y = s.particles.col(s.p.y).data();
-  const double* rx = ref_x_.data();
-  const double* ry = ref_y_.data();
   const double lim2 = 0.25 * skin_ * skin_;
   const std::size_t n = s.size();
-  int* moved = moved_.data();
-  team::for_each(comparable ? moved_.size() : 0, worth_threads_light(n), [&](std::size_t b) {
-    const std::size_t lo = b * kSumBlock, hi = std::min(n, lo + kSumBlock);
-    int m = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double dx = x[i] - rx[i], dy = y[i] - ry[i];
-      m |= dx * dx + dy * dy > lim2;
-    }
-    moved[b] = m;
-  });
-}
-
-// After mark_moved: whether the list must be rebuilt.
-bool VerletCollider::needs_rebuild(const Scene& s, bool comparable) const {
-  if (!comparable) return true;
+  // Any particle, walls included, that moved more than skin/2 may now touch
+  // one it was not paired with.
+  const double* rx = ref_x_.data();
+  const double* ry = ref_y_.data();
+  // Whether any moved that far, as an OR of 0/1 flags: the same answer for
+  // any thread count, and a loop without a branch, which vectorizes (the
+  // logical OR with its early exit did not: 3 % of a step at 1e3 disks).
   int moved = 0;
-  for (int m : moved_) moved |= m;
+#pragma omp parallel for schedule(static) reduction(| : moved) if (worth_threads_light(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
+    moved |= dx * dx + dy * dy > lim2;
+  }
   if (moved) return true;
-  const double lim2 = 0.25 * skin_ * skin_;
   for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
     const double dx = s.flat_walls[w].point[0] - ref_walls_[2 * w], dy = s.flat_walls[w].point[1] - ref_walls_[2 * w + 1];
     if (dx * dx + dy * dy > lim2) return true;
@@ -83,15 +70,8 @@ bool VerletCollider::needs_rebuild(const Scene& s, bool comparable) const {
   return false;
 }
 
-// On every thread of a team (team.hpp): `comparable` is read before the
-// first construct, and only the single below writes what it reads.
 void VerletCollider::step(Scene& s) {
-  const bool comparable = built_ && ref_x_.size() == s.size() && ref_walls_.size() == 2 * s.flat_walls.size() &&
-                          moved_.size() == sum_blocks(s.size());
-  mark_moved(s, comparable);
-  team::single([&] {
-    if (needs_rebuild(s, comparable)) rebuild(s);
-  });
+  if (needs_rebuild(s)) rebuild(s);
 }
 
 // Re-sorts the particles in space, then the contact rows (renamed to the new
@@ -156,7 +136,6 @@ void VerletCollider::rebuild(Scene& s) {
     ref_walls_.push_back(w.point[0]);
     ref_walls_.push_back(w.point[1]);
   }
-  moved_.assign(sum_blocks(ref_x_.size()), 0);
   built_ = true;
   s.quantities[rebuilds_q_].value += 1.0;
 }
@@ -183,11 +162,10 @@ void VerletCollider::load_state(const StateStore& st) {
   // one is a corrupt file, and refusing it keeps ++rebuilds_ from overflowing.
   if (rebuilds_ < 0 || rebuilds_ > (std::int64_t{1} << 53))
     throw Error("verlet_collider: rebuild count " + std::to_string(rebuilds_) + " is outside [0, 2^53]");
-  // mark_moved() and needs_rebuild() reads ref_x and ref_y side by side, ref_walls in pairs.
+  // needs_rebuild() reads ref_x and ref_y side by side, ref_walls in pairs.
   if (ref_x_.size() != ref_y_.size() || ref_walls_.size() % 2 != 0)
     throw Error("verlet_collider: reference positions of inconsistent lengths (ref_x " + std::to_string(ref_x_.size()) +
                 ", ref_y " + std::to_string(ref_y_.size()) + ", ref_walls " + std::to_string(ref_walls_.size()) + ")");
-  moved_.assign(sum_blocks(ref_x_.size()), 0);
 }
 
 }  // namespace gouge::collider

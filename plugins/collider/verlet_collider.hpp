@@ -26,7 +26,6 @@ class VerletCollider final : public Engine {
   }
   void setup(Scene& s) override;
   void step(Scene& s) override;
-  bool runs_in_team() const override { return true; }
   void report(const Scene& s, Report& r) const override;
   void save_state(StateStore& st) const override;
   void load_state(const StateStore& st) override;
@@ -35,13 +34,11 @@ class VerletCollider final : public Engine {
   void rebuild(Scene& s);
 
  private:
-  void mark_moved(const Scene& s, bool comparable);
-  bool needs_rebuild(const Scene& s, bool comparable) const;
+  bool needs_rebuild(const Scene& s) const;
   void sort_particles(Scene& s);
   double skin_ = 0.0, skin_factor_ = 0.5;
   std::int64_t sort_every_ = 10, rebuilds_ = 0;
   std::vector<double> ref_x_, ref_y_, ref_walls_;
-  std::vector<int> moved_;  // per kSumBlock block of particles since the last build: moved more than skin/2
   // Reused from one rebuild to the next (see PairSearchScratch).
   PairSearchScratch scratch_;
   std::vector<std::int32_t> from_;  // rows fit in int32 (the pair columns are int32)

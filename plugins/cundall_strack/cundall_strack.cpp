@@ -7,7 +7,6 @@
 #include "gouge/lanes.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
-#include "gouge/team.hpp"
 
 namespace gouge::cundall {
 
@@ -455,6 +454,7 @@ void CundallStrack::step(Scene& s) {
   // a third of the step at 1e4 disks on the Intel machine); a smaller table
   // is gathered. The same sums in the same order either way.
   const bool split = split_rows_ > 0 && m >= split_rows_;
+  reduction_.refresh(s, split);
   const double dt = s.dt;
   const contact::ParticleView P(s);
   const contact::ColumnPointers c(s, c_);
@@ -468,23 +468,18 @@ void CundallStrack::step(Scene& s) {
   const LawBatch law = pick<>(Either<Wide, OneLane>{one_lane_}, Either<DiskPairs, WithFlatWalls>{!s.flat_walls.empty()},
                               Either<ConstantKn, YoungKn>{K.young},
                               Either<NoDashpot, LinearDashpot>{damped}, Either<Coulomb, StaticDynamicCoulomb>{mu_slide_col != nullptr});
-  // In a team (team.hpp) every thread runs this step: what it sizes or
-  // fills for the contact loop, on one thread first. The force records
-  // (fx, fy, t1, t2) per row, dead once the reduction below has read them:
-  // the scene's workspace, which the collider hands back to the system
-  // before it rebuilds (workspace.hpp). µ per contact: the friction
-  // plugin's column (through tan(atan µ) for YADE's rounding, into a
-  // scratch column), or the law's constant.
-  double* const rows = team::single_value<double*>([&] {
-    reduction_.refresh(s, split);
-    energy_blocks_.resize(contact::contact_blocks(m));
-    if (mu_col && yade_tan) {
-      mu_tan_.resize(m);
-      for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
-    }
-    return s.workspace.doubles(4 * m);
-  });
-  const double* mu_rows = mu_col && yade_tan ? mu_tan_.data() : mu_col;
+  // µ per contact: the friction plugin's column (through tan(atan µ) for
+  // YADE's rounding, into a scratch column), or the law's constant.
+  const double* mu_rows = mu_col;
+  if (mu_col && yade_tan) {
+    mu_tan_.resize(m);
+    for (std::size_t k = 0; k < m; ++k) mu_tan_[k] = std::tan(std::atan(mu_col[k]));
+    mu_rows = mu_tan_.data();
+  }
+  // The force records (fx, fy, t1, t2) per row, dead once the reduction
+  // below has read them: the scene's workspace, which the collider hands
+  // back to the system before it rebuilds (workspace.hpp).
+  double* const rows = s.workspace.doubles(4 * m);
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
                        &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows};
 
@@ -502,7 +497,7 @@ void CundallStrack::step(Scene& s) {
     reduction_.split_apply_rows(s, rows);
   else
     reduction_.apply_rows(s, rows);
-  team::single([&] { energy_.add(s, e); });
+  energy_.add(s, e);
 }
 
 void CundallStrack::report(const Scene&, Report& r) const {

@@ -37,7 +37,6 @@ class CundallStrack final : public Engine {
   Contract contract() const override;
   void setup(Scene& s) override;
   void step(Scene& s) override;
-  bool runs_in_team() const override { return true; }
   double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
   double stored_energy(const Scene& s) const override { return s.quantity_value(energy_.elastic); }
   void report(const Scene& s, Report& r) const override;

@@ -12,7 +12,6 @@ class ForceResetter final : public Engine {
   ForceResetter(const Params&, Scene&) {}
   Contract contract() const override { return {{res::force, Access::Reset}}; }
   void step(Scene& s) override;
-  bool runs_in_team() const override { return true; }
 };
 
 }  // namespace gouge::integrator

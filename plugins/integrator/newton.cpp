@@ -6,7 +6,6 @@
 #include "gouge/checkpoint.hpp"
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
-#include "gouge/team.hpp"
 
 namespace gouge::integrator {
 
@@ -150,11 +149,7 @@ void Newton::step(Scene& s) {
   const std::int32_t rg = rolling_group_;
   auto restricted = [&](std::size_t i) { return f < 1.0 && (rg < 0 || grp[i] == rg); };
   const bool flow = !flow_groups_.empty();
-  // In a team (team.hpp) every thread runs this; the serial parts on one.
-  team::single([&] {
-    if (flow) update_flow(s);
-    block_sums_.resize(sum_blocks(n));
-  });
+  if (flow) update_flow(s);
   const double y0 = flow_y_[0], span = flow_y_[1] - flow_y_[0];
   // The mean flow's velocity at height yi (0 in the absolute frame).
   auto ref = [&](double yi, const double* v_walls) {
@@ -201,7 +196,7 @@ void Newton::step(Scene& s) {
   // group's first is (the bulk of a layer); the rest of the group (a wall's
   // disks, say) go one at a time. Each block sums its particles' energies in particle
   // order, as one at a time would.
-  const double removed = fixed_order_block_sum(n, block_sums_.data(), [&](std::size_t lo, std::size_t hi) {
+  const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
     double e[kSumBlock];
     std::size_t i = lo;
     for (; i + W::width <= hi; i += W::width) {
@@ -253,14 +248,12 @@ void Newton::step(Scene& s) {
     for (; i < hi; ++i) e[i - lo] = one(i);
     return lane_sum(e, hi - lo);
   });
-  team::single([&] {
-    s.quantities[dissipation_q_].value += removed;
-    // Flat walls move rigidly with their imposed velocity.
-    for (auto& fw : s.flat_walls) {
-      fw.point[0] += dt * fw.velocity[0];
-      fw.point[1] += dt * fw.velocity[1];
-    }
-  });
+  s.quantities[dissipation_q_].value += removed;
+  // Flat walls move rigidly with their imposed velocity.
+  for (auto& fw : s.flat_walls) {
+    fw.point[0] += dt * fw.velocity[0];
+    fw.point[1] += dt * fw.velocity[1];
+  }
 }
 
 void Newton::report(const Scene&, Report& r) const {

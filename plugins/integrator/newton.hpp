@@ -36,7 +36,6 @@ class Newton final : public Engine {
   Newton(const Params& p, Scene& s);
   Contract contract() const override;
   void step(Scene& s) override;
-  bool runs_in_team() const override { return true; }
   void report(const Scene& s, Report& r) const override;
   void save_state(StateStore& st) const override;
   void load_state(const StateStore& st) override;
@@ -55,7 +54,6 @@ class Newton final : public Engine {
   std::uint64_t members_generation_ = ~std::uint64_t{0};
   double flow_y_[2] = {0, 0}, flow_vx_[2] = {0, 0}, flow_vy_[2] = {0, 0};
   std::size_t dissipation_q_ = 0;
-  std::vector<double> block_sums_;  // the energy's per-block sums (fixed_order_block_sum), shared in a team
 };
 
 }  // namespace gouge::integrator

@@ -3,7 +3,6 @@
 
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
-#include "gouge/team.hpp"
 #include "walls.hpp"
 
 namespace gouge::walls {
@@ -184,13 +183,7 @@ double WallController::mean_y(const Scene& s, const std::vector<std::int32_t>& m
   return members.empty() ? 0.0 : sum / static_cast<double>(members.size());
 }
 
-// In a team (team.hpp) the controller runs on one thread: a few hundred
-// wall disks' sums, less than a region would cost.
 void WallController::step(Scene& s) {
-  team::single([&] { control(s); });
-}
-
-void WallController::control(Scene& s) {
   if (members_generation_ != s.particles_generation) find_members(s);
   auto& P = s.particles;
   const double dt = s.dt;

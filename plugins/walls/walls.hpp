@@ -38,7 +38,6 @@ class WallController final : public Engine {
   Contract contract() const override;
   void setup(Scene& s) override;
   void step(Scene& s) override;
-  bool runs_in_team() const override { return true; }
   void report(const Scene& s, Report& r) const override;
   bool may_stop_run() const override { return stop_at_end_; }
   double progress(const Scene& s) const override;
@@ -47,7 +46,6 @@ class WallController final : public Engine {
   void branch(Scene& s) override;
 
  private:
-  void control(Scene& s);  // step()'s work, on one thread
   double mean_y(const Scene& s, const std::vector<std::int32_t>& members) const;
   double viscous_force_y(const Scene& s, std::size_t k, bool wall_is_1, const contact::StiffnessView& stiff) const;
   void find_members(const Scene& s) const;

@@ -73,13 +73,6 @@ class Engine : public Component {
   // guard's energy account (stability_guard.hpp) adds it to the kinetic
   // energy; an engine that stores none keeps the default.
   virtual double stored_energy(const Scene&) const { return 0.0; }
-  // True if step() may be called on every thread of a team at once, its
-  // loops shared out with team::for_each and its serial parts in
-  // team::single (gouge/team.hpp's rules). Consecutive such engines then run
-  // in one parallel region per step instead of one region per loop. An
-  // engine that keeps the default runs on its own, its loops in regions of
-  // their own, as before.
-  virtual bool runs_in_team() const { return false; }
   // True if this engine may end the run by setting Scene::stop_request.
   virtual bool may_stop_run() const { return false; }
   // How far this engine has got towards ending the run, 0..1; < 0 if it does

@@ -7,8 +7,6 @@
 #include <cstddef>
 #include <vector>
 
-#include "gouge/team.hpp"
-
 namespace gouge {
 
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
@@ -48,35 +46,23 @@ inline double lane_sum(const double* a, std::size_t n) {
   return lane_partials_total(s);
 }
 
-// The number of kSumBlock blocks over n indices.
-inline std::size_t sum_blocks(std::size_t n) { return (n + kSumBlock - 1) / kSumBlock; }
-
 // Σ over [0, n) of block(lo, hi), the in-order sum of one fixed block
-// [lo, hi) of kSumBlock indices: the blocks in parallel, their sums kept in
-// partial[0, sum_blocks(n)) and added in block order. In a team
-// (team.hpp) the blocks are shared out over it and every thread returns the
-// same total; `partial` is then shared and sized beforehand, in a single.
-template <class Block>
-double fixed_order_block_sum(std::size_t n, double* partial, Block&& block) {
-  const std::size_t blocks = sum_blocks(n);
-  team::for_each(blocks, worth_threads(n), [&](std::size_t b) {
-    const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
-    partial[b] = block(lo, hi);
-  });
-  double s = 0.0;
-  for (std::size_t b = 0; b < blocks; ++b) s += partial[b];
-  return s;
-}
-
-// The same with block sums of its own. In a team (which would need them
-// shared) on one thread, as outside one.
+// [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
+// block order. For kernels that work on a block at a time (two lanes, say)
+// and sum their per-index values in index order themselves.
 template <class Block>
 double fixed_order_block_sum(std::size_t n, Block&& block) {
-  if (team::here()) return team::single_value<double>([&] { return fixed_order_block_sum(n, block); });
-  const std::size_t blocks = sum_blocks(n);
+  const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
   if (blocks <= 1) return block(std::size_t{0}, n);
   std::vector<double> partial(blocks, 0.0);
-  return fixed_order_block_sum(n, partial.data(), block);
+#pragma omp parallel for schedule(static) if (worth_threads(n))
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
+    partial[b] = block(lo, hi);
+  }
+  double s = 0.0;
+  for (double p : partial) s += p;
+  return s;
 }
 
 // Σ f(i) for i in [0, n), deterministic for any thread count.

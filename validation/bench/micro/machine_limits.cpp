@@ -2,7 +2,8 @@
 // bandwidth (STREAM triad over arrays far larger than the caches), the
 // arithmetic rate of independent multiply-adds on cache-resident data, and
 // the throughput of the divisions and square roots a contact costs, and the
-// time for one cache line to go from one core to another and back.
+// time for one cache line to go from one core to another and back, and what
+// an OpenMP region and a barrier cost.
 #include <benchmark/benchmark.h>
 #include <pthread.h>
 #include <sched.h>
@@ -125,5 +126,41 @@ void BM_CoreToCoreRoundTrip(benchmark::State& st) {
   pthread_setaffinity_np(pthread_self(), sizeof was, &was);
 }
 BENCHMARK(BM_CoreToCoreRoundTrip)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(5);
+
+// What a synchronisation of two threads costs: an OpenMP region opened and
+// joined (what a parallel loop of an engine pays) against a barrier inside
+// one region (what a loop of an engine run inside a region shared by the
+// step's engines would pay). On the AMD EPYC VM, at a 155 ns round trip:
+// 1.56 µs and 0.73 µs; a step of five engines needs four or five such
+// synchronisations either way (docs/performance.md, "A region per step").
+void BM_OpenMPRegion(benchmark::State& st) {
+  volatile int sink = 0;
+  for (auto _ : st) {
+#pragma omp parallel num_threads(2)
+    { sink = 1; }
+  }
+  benchmark::DoNotOptimize(sink);
+}
+BENCHMARK(BM_OpenMPRegion)->Unit(benchmark::kNanosecond);
+
+void BM_OpenMPBarrier(benchmark::State& st) {  // time per barrier
+  constexpr int kBarriers = 10000;
+  for (auto _ : st) {
+    double seconds = 0.0;
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp barrier
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < kBarriers; ++i) {
+#pragma omp barrier
+      }
+#pragma omp master
+      seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    st.SetIterationTime(seconds / kBarriers);
+  }
+}
+// Fixed iterations: each reports a barrier's time but takes 10000 of them.
+BENCHMARK(BM_OpenMPBarrier)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(50);
 
 }  // namespace

@@ -7,9 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
-#include "gouge/team.hpp"
 
 namespace gouge::contact {
 
@@ -26,26 +24,22 @@ struct EnergySums {
 // bits for any number of threads. The energies never go through per-contact
 // columns (memory traffic the loop does not need).
 inline constexpr std::size_t kContactBlock = 512;
-inline std::size_t contact_blocks(std::size_t m) { return (m + kContactBlock - 1) / kContactBlock; }
-// In a team (team.hpp) the blocks are shared out and `partial` is shared:
-// size it to contact_blocks(m) beforehand, in a single. Every thread
-// returns the same total.
 template <class Block>
 EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block) {
-  const std::size_t blocks = contact_blocks(m);
-  if (!team::here()) partial.resize(blocks);
-  if (partial.size() < blocks) throw Error("contact::for_each_block in a team: the block sums were not sized");
+  const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
+  partial.assign(blocks, EnergySums{});
   EnergySums* part = partial.data();
-  team::for_each(blocks, worth_threads(m), [&](std::size_t b) {
+#pragma omp parallel for schedule(static) if (worth_threads(m))
+  for (std::size_t b = 0; b < blocks; ++b) {
     EnergySums e;
     block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
     part[b] = e;
-  });
+  }
   EnergySums total;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    total.friction += part[b].friction;
-    total.viscous += part[b].viscous;
-    total.onset += part[b].onset;
+  for (const EnergySums& e : partial) {
+    total.friction += e.friction;
+    total.viscous += e.viscous;
+    total.onset += e.onset;
   }
   return total;
 }

@@ -10,7 +10,6 @@
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
 #include "gouge/scene.hpp"
-#include "gouge/team.hpp"
 
 namespace gouge::contact {
 
@@ -98,7 +97,7 @@ class ForceReduction {
   // sums in the same order, so the same bits.
   void split_apply_rows(Scene& s, const double* rows) const {
     if (!split_) throw Error("ForceReduction::split_apply_rows after refresh(s, false): call refresh(s, true)");
-    if (!rows) return walls_only(s);  // no contacts (an empty array's data()): nothing to add
+    if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     if (sorted_by_id1_)
       sum_streams(s, rows);
     else
@@ -113,12 +112,12 @@ class ForceReduction {
   // same bits.
   void apply_rows(Scene& s, const double* rows) const {
     if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
-    if (!rows) return walls_only(s);  // no contacts (an empty array's data()): nothing to add
+    if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     const Sums t = sums(s);
     const std::int32_t* a2 = as2_.data();
-    team::for_each(t.n, worth_threads(t.n + s.contacts.size()),
-                   [&](std::size_t p) { sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq); });
-    team::single([&] { walls_sum(s, rows, rows + 1, 4); });
+#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
+    for (std::size_t p = 0; p < t.n; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    walls_sum(s, rows, rows + 1, 4);
   }
 
   // Adds the contacts' forces and torques to the particles (and flat walls).
@@ -134,10 +133,10 @@ class ForceReduction {
   void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, std::size_t stride1, const double* gx,
            const double* gy, const double* gt, const std::int32_t* a2) const {
     const Sums t = sums(s);
-    team::for_each(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t p) {
+#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
+    for (std::size_t p = 0; p < t.n; ++p)
       sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
-    });
-    team::single([&] { walls_sum(s, cfx, cfy, stride1); });
+    walls_sum(s, cfx, cfy, stride1);
   }
 
   // What every form's loop over particles adds to and reads.
@@ -232,7 +231,8 @@ class ForceReduction {
     const std::int32_t* f1 = first1_.data();
     const std::int32_t* f2 = first2_.data();
     const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
-    team::for_each(groups, worth_threads(n + s.contacts.size()), [&](std::size_t g) {
+#pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
+    for (std::size_t g = 0; g < groups; ++g) {
       const std::size_t p = g * w;
       V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
       // Entry e of a part at stride * e of a, b, c (4: the row records).
@@ -265,17 +265,10 @@ class ForceReduction {
       W::store(fx + p, W::load(fx + p) + sx);
       W::store(fy + p, W::load(fy + p) + sy);
       W::store(tq + p, W::load(tq + p) + st);
-    });
-    team::single([&] {
-      for (std::size_t p = groups * w; p < n; ++p)
-        sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
-      walls_sum(s, rows, rows + 1, 4);
-    });
-  }
-
-  // No contacts: the flat walls' forces are zero (in a team, on one thread).
-  void walls_only(Scene& s) const {
-    team::single([&] { walls_sum(s, nullptr, nullptr, 0); });
+    }
+    for (std::size_t p = groups * w; p < n; ++p)
+      sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
+    walls_sum(s, rows, rows + 1, 4);
   }
 
   // Row k's force at stride * k of cfx and cfy.
