@@ -23,6 +23,7 @@ endfunction()
 # Core: parsing and validation
 gouge_test(test_units)
 gouge_test(test_table)
+gouge_test(test_balance)
 gouge_test(test_config)
 gouge_test(test_params)
 # Core: engines, plugins, output

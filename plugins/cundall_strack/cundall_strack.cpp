@@ -491,7 +491,7 @@ void CundallStrack::step(Scene& s) {
     es.friction += lane_partials_total(b.s_friction);
     es.viscous += lane_partials_total(b.s_viscous);
     es.onset += lane_partials_total(b.s_onset);
-  });
+  }, &contact_split_);
 
   if (split)
     reduction_.split_apply_rows(s, rows);

@@ -24,6 +24,7 @@
 //   cohesion  a shear strength in N added to the cap while the contact sticks
 #pragma once
 
+#include "gouge/balance.hpp"
 #include "gouge/contact.hpp"
 #include "gouge/engine.hpp"
 
@@ -52,6 +53,7 @@ class CundallStrack final : public Engine {
   std::vector<std::size_t> history_columns_;               // erased when a contact opens
   contact::ForceReduction reduction_;
   std::vector<contact::EnergySums> energy_blocks_;  // for_each_batch's per-block sums
+  BalancedSplit contact_split_;                     // the threads' ranges of contact blocks (balance.hpp)
   std::vector<double> mu_tan_;                      // tan(atan µ) per contact (yade_friction_angle)
   contact::EnergyQuantities energy_;
 };

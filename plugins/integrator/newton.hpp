@@ -25,6 +25,7 @@
 // makes the kinetic-energy bookkeeping of the leapfrog exact.
 #pragma once
 
+#include "gouge/balance.hpp"
 #include "gouge/engine.hpp"
 
 namespace gouge::integrator {
@@ -54,6 +55,7 @@ class Newton final : public Engine {
   std::uint64_t members_generation_ = ~std::uint64_t{0};
   double flow_y_[2] = {0, 0}, flow_vx_[2] = {0, 0}, flow_vy_[2] = {0, 0};
   std::size_t dissipation_q_ = 0;
+  BalancedSplit split_;  // the threads' ranges of particle blocks (balance.hpp)
 };
 
 }  // namespace gouge::integrator

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "gouge/balance.hpp"
+
 namespace gouge {
 
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
@@ -50,15 +52,22 @@ inline double lane_sum(const double* a, std::size_t n) {
 // [lo, hi) of kSumBlock indices: the blocks in parallel, their sums added in
 // block order. For kernels that work on a block at a time (two lanes, say)
 // and sum their per-index values in index order themselves.
+// With a BalancedSplit (balance.hpp) the threads' ranges of blocks follow
+// their speeds; without, an even static split. The same bits either way.
 template <class Block>
-double fixed_order_block_sum(std::size_t n, Block&& block) {
+double fixed_order_block_sum(std::size_t n, Block&& block, BalancedSplit* split = nullptr) {
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
   if (blocks <= 1) return block(std::size_t{0}, n);
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static) if (worth_threads(n))
-  for (std::size_t b = 0; b < blocks; ++b) {
+  auto one = [&](std::size_t b) {
     const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
     partial[b] = block(lo, hi);
+  };
+  if (split) {
+    split->for_blocks(blocks, worth_threads(n), one);
+  } else {
+#pragma omp parallel for schedule(static) if (worth_threads(n))
+    for (std::size_t b = 0; b < blocks; ++b) one(b);
   }
   double s = 0.0;
   for (double p : partial) s += p;

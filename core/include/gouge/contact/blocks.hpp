@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "gouge/balance.hpp"
 #include "gouge/reduce.hpp"
 
 namespace gouge::contact {
@@ -23,17 +24,25 @@ struct EnergySums {
 // own sums, and adds the block sums in block order: the sums have the same
 // bits for any number of threads. The energies never go through per-contact
 // columns (memory traffic the loop does not need).
+// With a BalancedSplit (balance.hpp) the threads' ranges of blocks follow
+// their speeds; without, an even static split. The same bits either way.
 inline constexpr std::size_t kContactBlock = 512;
 template <class Block>
-EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block) {
+EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block,
+                          BalancedSplit* split = nullptr) {
   const std::size_t blocks = (m + kContactBlock - 1) / kContactBlock;
   partial.assign(blocks, EnergySums{});
   EnergySums* part = partial.data();
-#pragma omp parallel for schedule(static) if (worth_threads(m))
-  for (std::size_t b = 0; b < blocks; ++b) {
+  auto one = [&](std::size_t b) {
     EnergySums e;
     block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
     part[b] = e;
+  };
+  if (split) {
+    split->for_blocks(blocks, worth_threads(m), one);
+  } else {
+#pragma omp parallel for schedule(static) if (worth_threads(m))
+    for (std::size_t b = 0; b < blocks; ++b) one(b);
   }
   EnergySums total;
   for (const EnergySums& e : partial) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gouge/balance.hpp"
 #include "gouge/error.hpp"
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
@@ -115,8 +116,9 @@ class ForceReduction {
     if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     const Sums t = sums(s);
     const std::int32_t* a2 = as2_.data();
-#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
-    for (std::size_t p = 0; p < t.n; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t p = lo; p < hi; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    });
     walls_sum(s, rows, rows + 1, 4);
   }
 
@@ -133,10 +135,24 @@ class ForceReduction {
   void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, std::size_t stride1, const double* gx,
            const double* gy, const double* gt, const std::int32_t* a2) const {
     const Sums t = sums(s);
-#pragma omp parallel for schedule(static) if (worth_threads(t.n + s.contacts.size()))
-    for (std::size_t p = 0; p < t.n; ++p)
-      sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
+    for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+      for (std::size_t p = lo; p < hi; ++p)
+        sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
+    });
     walls_sum(s, cfx, cfy, stride1);
+  }
+
+  // body(lo, hi) for blocks [lo, hi) of the `count` particles (or lane
+  // groups) in parallel, the threads' ranges following their speeds
+  // (balance.hpp): each particle's sum is its own, so the same bits on any
+  // split.
+  static constexpr std::size_t kParticleBlock = 128;
+  template <class Body>
+  void for_particle_blocks(std::size_t count, bool worth, Body&& body) const {
+    const std::size_t blocks = (count + kParticleBlock - 1) / kParticleBlock;
+    balance_.for_blocks(blocks, worth, [&](std::size_t b) {
+      body(b * kParticleBlock, std::min(count, (b + 1) * kParticleBlock));
+    });
   }
 
   // What every form's loop over particles adds to and reads.
@@ -231,8 +247,8 @@ class ForceReduction {
     const std::int32_t* f1 = first1_.data();
     const std::int32_t* f2 = first2_.data();
     const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
-#pragma omp parallel for schedule(static) if (worth_threads(n + s.contacts.size()))
-    for (std::size_t g = 0; g < groups; ++g) {
+    for_particle_blocks(groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
+    for (std::size_t g = g_lo; g < g_hi; ++g) {
       const std::size_t p = g * w;
       V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
       // Entry e of a part at stride * e of a, b, c (4: the row records).
@@ -266,6 +282,7 @@ class ForceReduction {
       W::store(fy + p, W::load(fy + p) + sy);
       W::store(tq + p, W::load(tq + p) + st);
     }
+    });
     for (std::size_t p = groups * w; p < n; ++p)
       sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
     walls_sum(s, rows, rows + 1, 4);
@@ -287,6 +304,7 @@ class ForceReduction {
   bool split_ = false;
   std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_, pos2_;
   std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
+  mutable BalancedSplit balance_;       // the threads' ranges of particle blocks
 };
 
 }  // namespace gouge::contact

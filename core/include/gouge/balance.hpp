@@ -1,0 +1,123 @@
+// A split of a loop's fixed blocks over the threads that follows their
+// speeds, for the same bits on any split.
+//
+// The parallel loops cut their work into fixed blocks (512 contacts, 1024
+// particles, ...) whose results do not depend on which thread computes
+// them, and combine the blocks' sums in block order. `schedule(static)`
+// gives each thread an equal contiguous range of blocks. On a shared VM the
+// two vCPUs are not equally fast, and not for long: two threads doing the
+// same work took 0.030 and 0.060 s, then the other way round, episodes of
+// a few tenths of a second (docs/performance.md, "The AMD EPYC machine,
+// sixth session"), and a static split waits for the slower (15 % of a
+// two-thread run's samples at 1e4 disks in libgomp, waiting).
+// `dynamic` scheduling balances but moves rows between cores every step
+// (slower, measured). A BalancedSplit keeps contiguous ranges, times each
+// thread's range, and moves the boundaries a little towards equal times
+// for the next call: a row stays on its core while the speeds stay, and
+// the bits never depend on where a boundary falls.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace gouge {
+
+class BalancedSplit {
+ public:
+  // body(b) for b in [0, blocks): in a parallel region when `worth` and
+  // there are threads to share it, each thread a contiguous range of
+  // blocks; serially otherwise.
+  template <class Body>
+  void for_blocks(std::size_t blocks, bool worth, Body&& body) {
+    const int wanted = worth && !omp_in_parallel() ? omp_get_max_threads() : 1;
+    if (wanted <= 1 || blocks < 2) {
+      for (std::size_t b = 0; b < blocks; ++b) body(b);
+      return;
+    }
+    // With few blocks a thread's range would move by a large part of the
+    // work on one noisy timing (at 2e3 disks the integrator has two): an
+    // even split, as schedule(static) gives.
+    const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
+    prepare(wanted, blocks, balance);
+    const std::size_t* edge = edge_.data();
+    double* seconds = seconds_.data();
+    int got = wanted;
+#pragma omp parallel num_threads(wanted)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      // A smaller team than asked for (the runtime may give one): an even
+      // split over it, not timed.
+      std::size_t lo, hi;
+      if (nt == wanted) {
+        lo = edge[t], hi = edge[t + 1];
+      } else {
+        lo = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+        hi = blocks * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+      }
+      const double t0 = omp_get_wtime();
+      for (std::size_t b = lo; b < hi; ++b) body(b);
+      if (nt == wanted) seconds[t] = omp_get_wtime() - t0;
+#pragma omp single nowait
+      got = nt;
+    }
+    if (got == wanted && balance) learn();
+  }
+
+  // Each thread's share of the blocks now (tests, reports).
+  const std::vector<double>& shares() const { return share_; }
+
+ private:
+  static constexpr std::size_t kMinBlocksPerThread = 8;
+
+  // Shares start equal; the edges of `blocks` blocks from the shares, or
+  // even ones.
+  void prepare(int threads, std::size_t blocks, bool balance) {
+    const std::size_t t = static_cast<std::size_t>(threads);
+    if (share_.size() != t) share_.assign(t, 1.0 / static_cast<double>(t));
+    seconds_.assign(t, 0.0);
+    edge_.assign(t + 1, 0);
+    double cum = 0.0;
+    for (std::size_t i = 1; i < t; ++i) {
+      cum += balance ? share_[i - 1] : 1.0 / static_cast<double>(t);
+      const auto e = static_cast<std::size_t>(cum * static_cast<double>(blocks) + 0.5);
+      edge_[i] = std::clamp(e, edge_[i - 1], blocks);
+    }
+    edge_[t] = blocks;
+  }
+
+  // Moves the shares a quarter of the way towards the ones that would have
+  // made this call's times equal (each thread's blocks per second): a
+  // single noisy timing moves an edge little, an episode of a few hundred
+  // steps moves it all the way. Keeps each
+  // thread at least a twentieth: a thread is never starved of the blocks
+  // that would show it got faster.
+  void learn() {
+    const std::size_t t = share_.size();
+    rate_.assign(t, -1.0);
+    double known = 0.0;
+    std::size_t timed = 0;
+    for (std::size_t i = 0; i < t; ++i) {
+      const double n = static_cast<double>(edge_[i + 1] - edge_[i]);
+      if (n > 0.0 && seconds_[i] > 0.0) rate_[i] = n / seconds_[i], known += rate_[i], ++timed;
+    }
+    if (timed == 0) return;
+    // A thread without blocks this time (few blocks) is taken to run at
+    // the others' mean rate: its share comes back.
+    double total = 0.0;
+    for (double& r : rate_) total += (r = r < 0.0 ? known / static_cast<double>(timed) : r);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < t; ++i) {
+      share_[i] = std::max(0.05, 0.75 * share_[i] + 0.25 * rate_[i] / total);
+      sum += share_[i];
+    }
+    for (double& s : share_) s /= sum;
+  }
+
+  std::vector<double> share_, seconds_, rate_;
+  std::vector<std::size_t> edge_;
+};
+
+}  // namespace gouge

@@ -1,0 +1,106 @@
+// BalancedSplit (core/include/gouge/balance.hpp): the threads' contiguous
+// ranges of a loop's fixed blocks follow their speeds. Every block must run
+// once whatever the ranges, a slower thread must end up with fewer blocks,
+// a loop of few blocks keeps the even split, and a sum over blocks has the
+// same bits with the split as without, for 1 to 4 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "gouge/balance.hpp"
+#include "gouge/random.hpp"
+#include "gouge/reduce.hpp"
+
+namespace {
+using namespace gouge;
+
+template <class F>
+void with_threads(int t, F&& f) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(t);
+  f();
+  omp_set_num_threads(before);
+}
+
+void spin_for(double microseconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double, std::micro>(microseconds);
+  while (std::chrono::steady_clock::now() < end) {
+  }
+}
+
+TEST(BalancedSplit, EveryBlockRunsOnceOnAnySplit) {
+  for (int t : {1, 2, 3, 4}) {
+    with_threads(t, [t] {
+      BalancedSplit split;
+      for (int call = 0; call < 20; ++call)
+        for (std::size_t blocks : {0u, 1u, 2u, 5u, 31u, 64u, 200u}) {
+          std::vector<int> hits(blocks, 0);
+          // Uneven work, so that the ranges move between calls.
+          split.for_blocks(blocks, true, [&](std::size_t b) {
+            ++hits[b];
+            if (b % 7 == 0) spin_for(2.0);
+          });
+          for (std::size_t b = 0; b < blocks; ++b)
+            ASSERT_EQ(hits[b], 1) << t << " threads, call " << call << ", block " << b << " of " << blocks;
+        }
+    });
+  }
+}
+
+// Thread 1's blocks take four times as long as thread 0's: its share falls
+// from a half towards a fifth (at least below 0.4 after 40 calls, with
+// room for a noisy machine), and the blocks still all run.
+TEST(BalancedSplit, ASlowerThreadGetsFewerBlocks) {
+  with_threads(2, [] {
+    BalancedSplit split;
+    for (int call = 0; call < 40; ++call)
+      split.for_blocks(64, true, [](std::size_t) { spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0); });
+    ASSERT_EQ(split.shares().size(), 2u);
+    EXPECT_LT(split.shares()[1], 0.4);
+    EXPECT_GT(split.shares()[0], 0.6);
+    EXPECT_NEAR(split.shares()[0] + split.shares()[1], 1.0, 1e-12);
+  });
+}
+
+// Below eight blocks per thread the split stays even (a range would move
+// by a large part of the work on one noisy timing).
+TEST(BalancedSplit, FewBlocksKeepTheEvenSplit) {
+  with_threads(2, [] {
+    BalancedSplit split;
+    std::vector<int> owner(10, -1);
+    for (int call = 0; call < 20; ++call)
+      split.for_blocks(10, true, [&](std::size_t b) {
+        owner[b] = omp_get_thread_num();
+        spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0);
+      });
+    for (std::size_t b = 0; b < 10; ++b) EXPECT_EQ(owner[b], b < 5 ? 0 : 1) << b;
+  });
+}
+
+// newton's dissipation sum, say: the same bits with the split as without,
+// whatever the threads' ranges came to.
+TEST(BalancedSplit, AFixedOrderSumHasTheSameBits) {
+  Random rng(3);
+  std::vector<double> a(40 * kSumBlock + 77);
+  for (double& v : a) v = rng.uniform(-1.0, 1.0) * std::pow(10.0, rng.uniform(-8.0, 8.0));
+  auto block = [&](std::size_t lo, std::size_t hi) {
+    if (lo % (3 * kSumBlock) == 0) spin_for(5.0);
+    return lane_sum(a.data() + lo, hi - lo);
+  };
+  omp_set_num_threads(1);
+  const double expected = fixed_order_block_sum(a.size(), block);
+  for (int t : {1, 2, 3, 4})
+    with_threads(t, [&] {
+      BalancedSplit split;
+      for (int call = 0; call < 10; ++call) {
+        const double got = fixed_order_block_sum(a.size(), block, &split);
+        ASSERT_EQ(std::memcmp(&got, &expected, sizeof(double)), 0) << t << " threads, call " << call;
+      }
+    });
+}
+
+}  // namespace
