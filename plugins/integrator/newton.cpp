@@ -197,7 +197,7 @@ void Newton::step(Scene& s) {
   // disks, say) go one at a time. Each block sums its particles' energies in particle
   // order, as one at a time would.
   const double removed = fixed_order_block_sum(n, [&](std::size_t lo, std::size_t hi) {
-    double e[kSumBlock];
+    double e[kBlock];
     std::size_t i = lo;
     for (; i + W::width <= hi; i += W::width) {
       // The group's lanes that take the wide path: free, and inside or
@@ -247,7 +247,7 @@ void Newton::step(Scene& s) {
     }
     for (; i < hi; ++i) e[i - lo] = one(i);
     return lane_sum(e, hi - lo);
-  }, &split_);
+  }, &split_, kBlock);
   s.quantities[dissipation_q_].value += removed;
   // Flat walls move rigidly with their imposed velocity.
   for (auto& fw : s.flat_walls) {

@@ -54,13 +54,16 @@ inline double lane_sum(const double* a, std::size_t n) {
 // and sum their per-index values in index order themselves.
 // With a BalancedSplit (balance.hpp) the threads' ranges of blocks follow
 // their speeds; without, an even static split. The same bits either way.
+// `block_size` (at most kSumBlock) sets the blocks, and so the sum's
+// rounding: a caller keeps one size.
 template <class Block>
-double fixed_order_block_sum(std::size_t n, Block&& block, BalancedSplit* split = nullptr) {
-  const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
+double fixed_order_block_sum(std::size_t n, Block&& block, BalancedSplit* split = nullptr,
+                             std::size_t block_size = kSumBlock) {
+  const std::size_t blocks = (n + block_size - 1) / block_size;
   if (blocks <= 1) return block(std::size_t{0}, n);
   std::vector<double> partial(blocks, 0.0);
   auto one = [&](std::size_t b) {
-    const std::size_t lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
+    const std::size_t lo = b * block_size, hi = lo + block_size < n ? lo + block_size : n;
     partial[b] = block(lo, hi);
   };
   if (split) {
