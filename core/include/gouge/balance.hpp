@@ -38,8 +38,9 @@ class BalancedSplit {
       return;
     }
     // With few blocks a thread's range would move by a large part of the
-    // work on one noisy timing (at 2e3 disks the integrator has two): an
-    // even split, as schedule(static) gives.
+    // work on one noisy timing (at 2e3 disks the contact loop has ten
+    // blocks, the integrator eight): an even split, as schedule(static)
+    // gives.
     const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
     prepare(wanted, blocks, balance);
     const std::size_t* edge = edge_.data();
@@ -91,9 +92,8 @@ class BalancedSplit {
   // Moves the shares a quarter of the way towards the ones that would have
   // made this call's times equal (each thread's blocks per second): a
   // single noisy timing moves an edge little, an episode of a few hundred
-  // steps moves it all the way. Keeps each
-  // thread at least a twentieth: a thread is never starved of the blocks
-  // that would show it got faster.
+  // steps moves it all the way. Keeps each thread at least a twentieth: a
+  // thread is never starved of the blocks that would show it got faster.
   void learn() {
     const std::size_t t = share_.size();
     rate_.assign(t, -1.0);
@@ -119,5 +119,18 @@ class BalancedSplit {
   std::vector<double> share_, seconds_, rate_;
   std::vector<std::size_t> edge_;
 };
+
+// body(b) for b in [0, blocks): through `split` when given, else in an even
+// static split (`omp parallel for schedule(static)`) when `worth`. The
+// loops that may take a BalancedSplit call this.
+template <class Body>
+void for_blocks(BalancedSplit* split, std::size_t blocks, bool worth, Body&& body) {
+  if (split) {
+    split->for_blocks(blocks, worth, body);
+    return;
+  }
+#pragma omp parallel for schedule(static) if (worth)
+  for (std::size_t b = 0; b < blocks; ++b) body(b);
+}
 
 }  // namespace gouge

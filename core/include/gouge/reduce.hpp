@@ -66,12 +66,7 @@ double fixed_order_block_sum(std::size_t n, Block&& block, BalancedSplit* split 
     const std::size_t lo = b * block_size, hi = lo + block_size < n ? lo + block_size : n;
     partial[b] = block(lo, hi);
   };
-  if (split) {
-    split->for_blocks(blocks, worth_threads(n), one);
-  } else {
-#pragma omp parallel for schedule(static) if (worth_threads(n))
-    for (std::size_t b = 0; b < blocks; ++b) one(b);
-  }
+  for_blocks(split, blocks, worth_threads(n), one);
   double s = 0.0;
   for (double p : partial) s += p;
   return s;

@@ -38,12 +38,7 @@ EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block
     block(b * kContactBlock, std::min(m, (b + 1) * kContactBlock), e);
     part[b] = e;
   };
-  if (split) {
-    split->for_blocks(blocks, worth_threads(m), one);
-  } else {
-#pragma omp parallel for schedule(static) if (worth_threads(m))
-    for (std::size_t b = 0; b < blocks; ++b) one(b);
-  }
+  for_blocks(split, blocks, worth_threads(m), one);
   EnergySums total;
   for (const EnergySums& e : partial) {
     total.friction += e.friction;
