@@ -56,10 +56,11 @@ class Newton final : public Engine {
   double flow_y_[2] = {0, 0}, flow_vx_[2] = {0, 0}, flow_vy_[2] = {0, 0};
   std::size_t dissipation_q_ = 0;
   BalancedSplit split_;  // the threads' ranges of particle blocks (balance.hpp)
-  // The particles in blocks of 256 for the dissipation's sum: at 1e4 disks
-  // 39 blocks, enough for the split to follow the threads' speeds (with
-  // kSumBlock's 1024, ten blocks: an even split, and two threads gave 1.2x).
-  static constexpr std::size_t kBlock = 256;
+  // The particles in blocks of 128 for the dissipation's sum: 16 blocks at
+  // 2e3 disks, 78 at 1e4, enough for the split to follow the threads'
+  // speeds (with kSumBlock's 1024, ten blocks at 1e4: an even split, and two
+  // threads gave 1.2x; with 256, eight at 2e3).
+  static constexpr std::size_t kBlock = 128;
 };
 
 }  // namespace gouge::integrator

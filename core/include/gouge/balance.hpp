@@ -1,7 +1,7 @@
 // A split of a loop's fixed blocks over the threads that follows their
 // speeds, for the same bits on any split.
 //
-// The parallel loops cut their work into fixed blocks (512 contacts, 1024
+// The parallel loops cut their work into fixed blocks (256 contacts, 128
 // particles, ...) whose results do not depend on which thread computes
 // them, and combine the blocks' sums in block order. `schedule(static)`
 // gives each thread an equal contiguous range of blocks. On a shared VM the
@@ -38,9 +38,9 @@ class BalancedSplit {
       return;
     }
     // With few blocks a thread's range would move by a large part of the
-    // work on one noisy timing (at 2e3 disks the contact loop has ten
-    // blocks, the integrator eight): an even split, as schedule(static)
-    // gives.
+    // work on one noisy timing (below 1000 disks: the contact loop's blocks
+    // of 256 rows, the integrator's of 128 particles): an even split, as
+    // schedule(static) gives.
     const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
     prepare(wanted, blocks, balance);
     const std::size_t* edge = edge_.data();

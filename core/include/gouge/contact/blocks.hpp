@@ -26,7 +26,7 @@ struct EnergySums {
 // columns (memory traffic the loop does not need).
 // With a BalancedSplit (balance.hpp) the threads' ranges of blocks follow
 // their speeds; without, an even static split. The same bits either way.
-inline constexpr std::size_t kContactBlock = 512;
+inline constexpr std::size_t kContactBlock = 256;
 template <class Block>
 EnergySums for_each_block(std::size_t m, std::vector<EnergySums>& partial, Block&& block,
                           BalancedSplit* split = nullptr) {
