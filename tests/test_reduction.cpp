@@ -87,14 +87,21 @@ Expected plain_sum(const Layer& L) {
   const auto &cfx = s.contacts.col(L.c.fx), &cfy = s.contacts.col(L.c.fy);
   const auto &ct1 = s.contacts.col(L.c.t1), &ct2 = s.contacts.col(L.c.t2);
   Expected out{L.fx0, L.fy0, L.tq0};
-  for (std::size_t p = 0; p < s.size(); ++p) {
-    double sx = 0, sy = 0, st = 0;
-    for (std::size_t k = 0; k < id1.size(); ++k)
-      if (id1[k] == static_cast<std::int32_t>(p)) sx += cfx[k], sy += cfy[k], st += ct1[k];
-    for (std::size_t k = 0; k < id2.size(); ++k)
-      if (id2[k] == static_cast<std::int32_t>(p)) sx -= cfx[k], sy -= cfy[k], st += ct2[k];
-    out.fx[p] += sx, out.fy[p] += sy, out.tq[p] += st;
+  // Each particle's running sum: its rows as particle 1 in row order (one
+  // pass), then those as particle 2 in row order (a second pass), so one
+  // pass over the rows each and not one per particle (the large table).
+  const std::size_t n = s.size();
+  std::vector<double> sx(n, 0.0), sy(n, 0.0), st(n, 0.0);
+  for (std::size_t k = 0; k < id1.size(); ++k) {
+    const auto p = static_cast<std::size_t>(id1[k]);
+    sx[p] += cfx[k], sy[p] += cfy[k], st[p] += ct1[k];
   }
+  for (std::size_t k = 0; k < id2.size(); ++k)
+    if (id2[k] >= 0) {
+      const auto p = static_cast<std::size_t>(id2[k]);
+      sx[p] -= cfx[k], sy[p] -= cfy[k], st[p] += ct2[k];
+    }
+  for (std::size_t p = 0; p < n; ++p) out.fx[p] += sx[p], out.fy[p] += sy[p], out.tq[p] += st[p];
   for (std::size_t k = 0; k < id2.size(); ++k)
     if (id2[k] < 0) {
       out.wall[-id2[k] - 1][0] -= cfx[k];
@@ -162,6 +169,15 @@ TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnASortedTable) {
   // 3001 particles: not a whole number of lane groups, so the tail runs too.
   Layer L = make_layer(7, 3001, true);
   ASSERT_GT(L.s.contacts.size(), 8192u);  // as large as the law's split form needs
+  check_layer(L);
+}
+
+// A table as large as where apply_rows prefetches the id2 part's rows
+// (half a million rows and more: 1e6-disk layers), sorted as the collider
+// keeps it: the prefetches change no bits.
+TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnATableLargeEnoughToPrefetch) {
+  Layer L = make_layer(13, 160001, true);
+  ASSERT_GE(L.s.contacts.size(), std::size_t{1} << 19);
   check_layer(L);
 }
 

@@ -116,8 +116,26 @@ class ForceReduction {
     if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     const Sums t = sums(s);
     const std::int32_t* a2 = as2_.data();
+    // The id2 part's rows are gathered from anywhere in the table. In a
+    // large table (at 1e6 disks, 77 MB of records) they come from DRAM, and
+    // the gathered load was two thirds of this loop's samples: ask for the
+    // rows of the entries kAhead on now, a fixed number per particle (no
+    // loop to mispredict; the mean is 1.2 entries per particle, and a
+    // redundant prefetch is cheap). In a table that fits the caches the
+    // prefetches only cost (1e4 disks: the law 1.04x with them).
+    const bool far = s.contacts.size() >= kPrefetchRows;
+    const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
     for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t p = lo; p < hi; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+      if (far && last2 >= 0) {
+        for (std::size_t p = lo; p < hi; ++p) {
+          const std::int32_t e = t.f2[p] + kAhead;
+          for (std::int32_t j = 0; j < kPrefetchPerParticle; ++j)
+            __builtin_prefetch(rows + 4 * static_cast<std::size_t>(a2[std::min(e + j, last2)]));
+          sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+        }
+      } else {
+        for (std::size_t p = lo; p < hi; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+      }
     });
     walls_sum(s, rows, rows + 1, 4);
   }
@@ -147,6 +165,11 @@ class ForceReduction {
   // (balance.hpp): each particle's sum is its own, so the same bits on any
   // split.
   static constexpr std::size_t kParticleBlock = 128;
+  // apply_rows's prefetches: from tables of kPrefetchRows rows (16 MB of
+  // records, half the L3), kAhead entries ahead (about 430 particles, 32 KB
+  // of records: what the DRAM's latency needs at this loop's speed).
+  static constexpr std::size_t kPrefetchRows = std::size_t{1} << 19;
+  static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
   template <class Body>
   void for_particle_blocks(std::size_t count, bool worth, Body&& body) const {
     const std::size_t blocks = (count + kParticleBlock - 1) / kParticleBlock;
