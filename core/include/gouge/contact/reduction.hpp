@@ -14,6 +14,12 @@
 
 namespace gouge::contact {
 
+// From this many contact rows (16 MB of the law's force records, half the
+// L3 of the AMD EPYC measured; about 2e5 disks) the contact loops' gathered
+// reads come from DRAM, and the reduction and cundall_strack prefetch them.
+// Below, the prefetches only cost (1e4 disks: the law 1.04x with them).
+inline constexpr std::size_t kPrefetchFromRows = std::size_t{1} << 19;
+
 // Each particle sums, in a fixed order, first the contacts where it is id1 (a
 // contiguous run of rows: the collider keeps the table sorted by id1), then
 // those where it is id2 (in row order): the same bits for any number of
@@ -121,9 +127,8 @@ class ForceReduction {
     // the gathered load was two thirds of this loop's samples: ask for the
     // rows of the entries kAhead on now, a fixed number per particle (no
     // loop to mispredict; the mean is 1.2 entries per particle, and a
-    // redundant prefetch is cheap). In a table that fits the caches the
-    // prefetches only cost (1e4 disks: the law 1.04x with them).
-    const bool far = s.contacts.size() >= kPrefetchRows;
+    // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
+    const bool far = s.contacts.size() >= kPrefetchFromRows;
     const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
     for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
       if (far && last2 >= 0) {
@@ -165,10 +170,8 @@ class ForceReduction {
   // (balance.hpp): each particle's sum is its own, so the same bits on any
   // split.
   static constexpr std::size_t kParticleBlock = 128;
-  // apply_rows's prefetches: from tables of kPrefetchRows rows (16 MB of
-  // records, half the L3), kAhead entries ahead (about 430 particles, 32 KB
-  // of records: what the DRAM's latency needs at this loop's speed).
-  static constexpr std::size_t kPrefetchRows = std::size_t{1} << 19;
+  // apply_rows's prefetches: kAhead entries ahead (about 430 particles, 32
+  // KB of records: what the DRAM's latency needs at this loop's speed).
   static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
   template <class Body>
   void for_particle_blocks(std::size_t count, bool worth, Body&& body) const {
