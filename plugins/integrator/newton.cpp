@@ -247,7 +247,7 @@ void Newton::step(Scene& s) {
     }
     for (; i < hi; ++i) e[i - lo] = one(i);
     return lane_sum(e, hi - lo);
-  }, &split_, kBlock);
+  }, &s.particle_split, kBlock);
   s.quantities[dissipation_q_].value += removed;
   // Flat walls move rigidly with their imposed velocity.
   for (auto& fw : s.flat_walls) {

@@ -55,12 +55,12 @@ class Newton final : public Engine {
   std::uint64_t members_generation_ = ~std::uint64_t{0};
   double flow_y_[2] = {0, 0}, flow_vx_[2] = {0, 0}, flow_vy_[2] = {0, 0};
   std::size_t dissipation_q_ = 0;
-  BalancedSplit split_;  // the threads' ranges of particle blocks (balance.hpp)
-  // The particles in blocks of 128 for the dissipation's sum: 16 blocks at
-  // 2e3 disks, 78 at 1e4, enough for the split to follow the threads'
-  // speeds (with kSumBlock's 1024, ten blocks at 1e4: an even split, and two
-  // threads gave 1.2x; with 256, eight at 2e3).
-  static constexpr std::size_t kBlock = 128;
+  // The particles in the scene's blocks of kParticleBlock (128) for the
+  // dissipation's sum, through the scene's partition (Scene::particle_split),
+  // which the force reduction before it uses too: 16 blocks at 2e3 disks,
+  // enough for the split to follow the threads' speeds (with kSumBlock's
+  // 1024, ten blocks at 1e4: an even split, and two threads gave 1.2x).
+  static constexpr std::size_t kBlock = kParticleBlock;
 };
 
 }  // namespace gouge::integrator

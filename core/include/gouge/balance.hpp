@@ -25,6 +25,10 @@
 
 namespace gouge {
 
+// The blocks of the loops over particles that share Scene::particle_split:
+// 16 blocks at 2e3 disks, enough to follow two threads' speeds.
+inline constexpr std::size_t kParticleBlock = 128;
+
 class BalancedSplit {
  public:
   // body(b) for b in [0, blocks): in a parallel region when `worth` and

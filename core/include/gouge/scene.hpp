@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gouge/balance.hpp"
 #include "gouge/table.hpp"
 #include "gouge/workspace.hpp"
 
@@ -97,6 +98,13 @@ class Scene {
   // it is not the scene's state: const readers between steps (the critical
   // timestep) use it too.
   mutable Workspace workspace;
+  // The threads' ranges of the particles' blocks of kParticleBlock
+  // (balance.hpp), one partition for the loops over particles (the force
+  // reduction, the integrator): a particle's rows then stay in the cache of
+  // the core that wrote them, where two partitions learned apart put their
+  // edges at different particles. Not the scene's state (mutable): which
+  // thread runs a block changes no bits.
+  mutable BalancedSplit particle_split;
   // Set by an engine to end the run after this step (e.g. the end of a wall
   // velocity program); the reason is printed and stored.
   std::string stop_request;

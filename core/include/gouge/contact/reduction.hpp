@@ -130,7 +130,7 @@ class ForceReduction {
     // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
     const bool far = s.contacts.size() >= kPrefetchFromRows;
     const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
-    for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+    for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
       if (far && last2 >= 0) {
         for (std::size_t p = lo; p < hi; ++p) {
           const std::int32_t e = t.f2[p] + kAhead;
@@ -158,7 +158,7 @@ class ForceReduction {
   void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, std::size_t stride1, const double* gx,
            const double* gy, const double* gt, const std::int32_t* a2) const {
     const Sums t = sums(s);
-    for_particle_blocks(t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+    for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
       for (std::size_t p = lo; p < hi; ++p)
         sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
     });
@@ -168,18 +168,18 @@ class ForceReduction {
   // body(lo, hi) for blocks [lo, hi) of the `count` particles (or lane
   // groups) in parallel, the threads' ranges following their speeds
   // (balance.hpp): each particle's sum is its own, so the same bits on any
-  // split.
-  static constexpr std::size_t kParticleBlock = 128;
-  // apply_rows's prefetches: kAhead entries ahead (about 430 particles, 32
-  // KB of records: what the DRAM's latency needs at this loop's speed).
-  static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
+  // split. Blocks of particles take the scene's partition (the integrator
+  // reads these rows next), lane groups the reduction's own.
   template <class Body>
-  void for_particle_blocks(std::size_t count, bool worth, Body&& body) const {
+  static void for_particle_blocks(BalancedSplit& split, std::size_t count, bool worth, Body&& body) {
     const std::size_t blocks = (count + kParticleBlock - 1) / kParticleBlock;
-    balance_.for_blocks(blocks, worth, [&](std::size_t b) {
+    split.for_blocks(blocks, worth, [&](std::size_t b) {
       body(b * kParticleBlock, std::min(count, (b + 1) * kParticleBlock));
     });
   }
+  // apply_rows's prefetches: kAhead entries ahead (about 430 particles, 32
+  // KB of records: what the DRAM's latency needs at this loop's speed).
+  static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
 
   // What every form's loop over particles adds to and reads.
   struct Sums {
@@ -273,7 +273,7 @@ class ForceReduction {
     const std::int32_t* f1 = first1_.data();
     const std::int32_t* f2 = first2_.data();
     const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
-    for_particle_blocks(groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
+    for_particle_blocks(balance_, groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
     for (std::size_t g = g_lo; g < g_hi; ++g) {
       const std::size_t p = g * w;
       V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
@@ -330,7 +330,7 @@ class ForceReduction {
   bool split_ = false;
   std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_, pos2_;
   std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
-  mutable BalancedSplit balance_;       // the threads' ranges of particle blocks
+  mutable BalancedSplit balance_;       // the threads' ranges of lane groups (sum_streams)
 };
 
 }  // namespace gouge::contact
