@@ -1,11 +1,13 @@
 // BalancedSplit (core/include/gouge/balance.hpp): the threads' contiguous
 // ranges of a loop's fixed blocks follow their speeds. Every block must run
 // once whatever the ranges, a slower thread must end up with fewer blocks,
-// a loop of few blocks keeps the even split, and a sum over blocks has the
-// same bits with the split as without, for 1 to 4 threads.
+// a loop of few blocks keeps the even split, a follower takes its leader's
+// shares, and a sum over blocks has the same bits with the split as
+// without, for 1 to 4 threads.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -63,6 +65,26 @@ TEST(BalancedSplit, ASlowerThreadGetsFewerBlocks) {
     EXPECT_LT(split.shares()[1], 0.4);
     EXPECT_GT(split.shares()[0], 0.6);
     EXPECT_NEAR(split.shares()[0] + split.shares()[1], 1.0, 1e-12);
+  });
+}
+
+// A follower takes its leader's shares at each call and learns nothing of
+// its own: the leader's slow thread 1 makes the follower's thread 1 take
+// fewer blocks, though the follower's own blocks take as long on both.
+TEST(BalancedSplit, AFollowerTakesItsLeadersShares) {
+  with_threads(2, [] {
+    BalancedSplit leader, follower;
+    follower.follow(&leader);
+    std::vector<int> owner(64, -1);
+    for (int call = 0; call < 40; ++call) {
+      leader.for_blocks(64, true, [](std::size_t) { spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0); });
+      follower.for_blocks(64, true, [&](std::size_t b) { owner[b] = omp_get_thread_num(); });
+    }
+    ASSERT_EQ(follower.shares().size(), 2u);
+    EXPECT_EQ(follower.shares()[0], leader.shares()[0]);  // taken at the follower's last call
+    const auto ones = static_cast<double>(std::count(owner.begin(), owner.end(), 1));
+    EXPECT_LT(ones / 64.0, 0.4);
+    EXPECT_NEAR(ones / 64.0, leader.shares()[1], 0.1);
   });
 }
 

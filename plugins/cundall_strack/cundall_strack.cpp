@@ -494,6 +494,11 @@ void CundallStrack::step(Scene& s) {
                        &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows,
                        m >= contact::kPrefetchFromRows ? m : 0};
 
+  // The rows are sorted by id1: the contacts of the particles' partition's
+  // ranges (Scene::particle_split) are, near enough, the same shares of the
+  // rows, so the loop takes those shares and the particles the reduction and
+  // newton then update on a core are the ones whose contacts it computed.
+  contact_split_.follow(&s.particle_split);
   const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
                                                                                 contact::EnergySums& es) {
     contact::PairBatch b;

@@ -68,11 +68,16 @@ class BalancedSplit {
 #pragma omp single nowait
       got = nt;
     }
-    if (got == wanted && balance) learn();
+    if (got == wanted && balance && !leader_) learn();
   }
 
   // Each thread's share of the blocks now (tests, reports).
   const std::vector<double>& shares() const { return share_; }
+
+  // From now on take `leader`'s shares at every call and do not learn: a
+  // loop whose rows belong to the leader's rows (the contacts of a range of
+  // particles, sorted by id1) keeps them on the same core.
+  void follow(const BalancedSplit* leader) { leader_ = leader; }
 
  private:
   static constexpr std::size_t kMinBlocksPerThread = 8;
@@ -81,6 +86,7 @@ class BalancedSplit {
   // even ones.
   void prepare(int threads, std::size_t blocks, bool balance) {
     const std::size_t t = static_cast<std::size_t>(threads);
+    if (leader_ && leader_->share_.size() == t) share_ = leader_->share_;
     if (share_.size() != t) share_.assign(t, 1.0 / static_cast<double>(t));
     seconds_.assign(t, 0.0);
     edge_.assign(t + 1, 0);
@@ -122,6 +128,7 @@ class BalancedSplit {
 
   std::vector<double> share_, seconds_, rate_;
   std::vector<std::size_t> edge_;
+  const BalancedSplit* leader_ = nullptr;
 };
 
 // body(b) for b in [0, blocks): through `split` when given, else in an even
