@@ -148,6 +148,7 @@ void Newton::step(Scene& s) {
   const bool scaling = method_ == Rolling::Scaling;
   const std::int32_t rg = rolling_group_;
   auto restricted = [&](std::size_t i) { return f < 1.0 && (rg < 0 || grp[i] == rg); };
+  const bool uniform = !(f < 1.0) || rg < 0;  // restricted(i) the same for every particle
   const bool flow = !flow_groups_.empty();
   if (flow) update_flow(s);
   const double y0 = flow_y_[0], span = flow_y_[1] - flow_y_[0];
@@ -206,14 +207,30 @@ void Newton::step(Scene& s) {
       // then go through `one`.
       const bool r = restricted(i);
       double lane_free[W::width];
-      int n_free = 0;
-      for (int l = 0; l < W::width; ++l) {
-        const bool fr = !flow && dofs[i + l] == 0 && restricted(i + l) == r;
-        lane_free[l] = fr ? 1.0 : 0.0;
-        n_free += fr;
+      bool some_free, all_free;
+      W::M free;
+      if (uniform && !flow) {
+        // Free: no blocked DOF, from one compare. (The mask assembled lane
+        // by lane in memory and loaded whole waited on the stores' forwarding:
+        // a fifth of this loop's samples at 2e3 disks.)
+        const W::M blocked = W::ne(W::load_i32(dofs + i), W::set(0.0));
+        free = W::not_(blocked);
+        all_free = !W::any(blocked);
+        some_free = W::any(free);
+        if (!all_free)
+          for (int l = 0; l < W::width; ++l) lane_free[l] = dofs[i + l] == 0 ? 1.0 : 0.0;
+      } else {
+        int n_free = 0;
+        for (int l = 0; l < W::width; ++l) {
+          const bool fr = !flow && dofs[i + l] == 0 && restricted(i + l) == r;
+          lane_free[l] = fr ? 1.0 : 0.0;
+          n_free += fr;
+        }
+        free = W::load_mask(lane_free);
+        some_free = n_free > 0;
+        all_free = n_free == W::width;
       }
-      if (n_free > 0) {
-        const W::M free = W::load_mask(lane_free);
+      if (some_free) {
         const W::V mass = W::load(m + i), inertia = W::load(I + i);
         const W::V inv_m = W::set(1.0) / mass;
         const W::V vx0 = W::load(vx + i), vy0 = W::load(vy + i), w0 = W::load(w + i);
@@ -241,7 +258,7 @@ void Newton::step(Scene& s) {
         W::store(th + i, W::select(free, th_old + W::set(dt) * wi, th_old));
         W::store(e + (i - lo), ei);
       }
-      if (n_free < W::width)
+      if (!all_free)
         for (int l = 0; l < W::width; ++l)
           if (lane_free[l] == 0.0) e[i + l - lo] = one(i + l);
     }
