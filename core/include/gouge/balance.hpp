@@ -42,9 +42,9 @@ class BalancedSplit {
       return;
     }
     // With few blocks a thread's range would move by a large part of the
-    // work on one noisy timing (below 1000 disks: the contact loop's blocks
-    // of 256 rows, the integrator's of 128 particles): an even split, as
-    // schedule(static) gives.
+    // work on one noisy timing (on two threads below about 1700 disks for
+    // the contact loop's blocks of 256 rows, 1900 for the particles' blocks
+    // of 128): an even split, as schedule(static) gives.
     const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
     prepare(wanted, blocks, balance);
     const std::size_t* edge = edge_.data();
