@@ -54,8 +54,8 @@ inline double lane_sum(const double* a, std::size_t n) {
 // and sum their per-index values in index order themselves.
 // With a BalancedSplit (balance.hpp) the threads' ranges of blocks follow
 // their speeds; without, an even static split. The same bits either way.
-// `block_size` (at most kSumBlock) sets the blocks, and so the sum's
-// rounding: a caller keeps one size.
+// `block_size` sets the blocks, and so the sum's rounding: a caller keeps
+// one size (newton: kParticleBlock, its per-block array's length).
 template <class Block>
 double fixed_order_block_sum(std::size_t n, Block&& block, BalancedSplit* split = nullptr,
                              std::size_t block_size = kSumBlock) {

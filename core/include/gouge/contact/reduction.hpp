@@ -274,40 +274,40 @@ class ForceReduction {
     const std::int32_t* f2 = first2_.data();
     const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
     for_particle_blocks(balance_, groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
-    for (std::size_t g = g_lo; g < g_hi; ++g) {
-      const std::size_t p = g * w;
-      V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
-      // Entry e of a part at stride * e of a, b, c (4: the row records).
-      auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, std::int32_t stride,
-                      bool minus) {
-        std::int32_t idx[w], most = 0;
-        double len[w];
-        for (int l = 0; l < w; ++l) {
-          idx[l] = stride * first[p + l];
-          len[l] = first[p + l + 1] - first[p + l];
-          most = std::max(most, first[p + l + 1] - first[p + l]);
-        }
-        const V count = W::load(len);
-        for (std::int32_t j = 0; j < most; ++j) {
-          const typename W::M m = W::lt(W::set(static_cast<double>(j)), count);
-          const V va = W::gather_m(a, idx, m), vb = W::gather_m(b, idx, m), vc = W::gather_m(c, idx, m);
-          if (minus) {
-            sx = sx - va;
-            sy = sy - vb;
-          } else {
-            sx = sx + va;
-            sy = sy + vb;
+      for (std::size_t g = g_lo; g < g_hi; ++g) {
+        const std::size_t p = g * w;
+        V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
+        // Entry e of a part at stride * e of a, b, c (4: the row records).
+        auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, std::int32_t stride,
+                        bool minus) {
+          std::int32_t idx[w], most = 0;
+          double len[w];
+          for (int l = 0; l < w; ++l) {
+            idx[l] = stride * first[p + l];
+            len[l] = first[p + l + 1] - first[p + l];
+            most = std::max(most, first[p + l + 1] - first[p + l]);
           }
-          st = st + vc;
-          for (int l = 0; l < w; ++l) idx[l] += stride;
-        }
-      };
-      part(f1, rows, rows + 1, rows + 2, 4, false);
-      part(f2, gx, gy, gt, 1, true);
-      W::store(fx + p, W::load(fx + p) + sx);
-      W::store(fy + p, W::load(fy + p) + sy);
-      W::store(tq + p, W::load(tq + p) + st);
-    }
+          const V count = W::load(len);
+          for (std::int32_t j = 0; j < most; ++j) {
+            const typename W::M m = W::lt(W::set(static_cast<double>(j)), count);
+            const V va = W::gather_m(a, idx, m), vb = W::gather_m(b, idx, m), vc = W::gather_m(c, idx, m);
+            if (minus) {
+              sx = sx - va;
+              sy = sy - vb;
+            } else {
+              sx = sx + va;
+              sy = sy + vb;
+            }
+            st = st + vc;
+            for (int l = 0; l < w; ++l) idx[l] += stride;
+          }
+        };
+        part(f1, rows, rows + 1, rows + 2, 4, false);
+        part(f2, gx, gy, gt, 1, true);
+        W::store(fx + p, W::load(fx + p) + sx);
+        W::store(fy + p, W::load(fy + p) + sy);
+        W::store(tq + p, W::load(tq + p) + st);
+      }
     });
     for (std::size_t p = groups * w; p < n; ++p)
       sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
