@@ -85,6 +85,8 @@ target_include_directories(test_collider PRIVATE "${CMAKE_SOURCE_DIR}/plugins/co
 gouge_test(test_determinism)
 # The wall servo with a viscous dashpot at its default gain (the sheared 2000-disk layer, 2500 steps).
 gouge_test(test_servo)
+# The deferred force reset: a law that puts its sums, the core's zeroing before any other engine and at a step's end.
+gouge_test(test_force_reset)
 
 # Whole-output self-tests of a sheared layer (issue P2 bands for µp = 0.3).
 add_test(NAME shear_layer_no_rolling

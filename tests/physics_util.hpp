@@ -39,14 +39,14 @@ struct Sim {
   double mass(std::size_t u) { return scene().particles.col(scene().p.mass)[row(u)]; }
   double radius(std::size_t u) { return scene().particles.col(scene().p.radius)[row(u)]; }
   // Contact columns by name (lookups are fine in tests).
-  const std::vector<double>& creal(const std::string& name) {
+  const Column<double>& creal(const std::string& name) {
     return scene().contacts.col(scene().contacts.find<double>(name));
   }
-  const std::vector<std::int32_t>& cint(const std::string& name) {
+  const Column<std::int32_t>& cint(const std::string& name) {
     return scene().contacts.col(scene().contacts.find<std::int32_t>(name));
   }
   // The one-byte contact flags (`real`, `sliding`).
-  const std::vector<std::int8_t>& cflag(const std::string& name) {
+  const Column<std::int8_t>& cflag(const std::string& name) {
     return scene().contacts.col(scene().contacts.find<std::int8_t>(name));
   }
   void step(std::int64_t n = 1) {

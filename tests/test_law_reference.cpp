@@ -12,6 +12,8 @@
 // layer that never exercised a branch fails instead of passing vacuously.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -63,7 +65,7 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
   std::vector<const char*> doubles = {"nx", "ny", "fn", "fs_x", "fs_y", "slip"};
   if (cols.kn.valid()) doubles.insert(doubles.end(), {"kn", "ks"});
   auto particle_forces = [&sc] {
-    return std::vector<std::vector<double>>{sc.particles.col(sc.p.fx), sc.particles.col(sc.p.fy),
+    return std::vector<Column<double>>{sc.particles.col(sc.p.fx), sc.particles.col(sc.p.fy),
                                             sc.particles.col(sc.p.torque)};
   };
   auto wall_forces = [&sc] {
@@ -75,12 +77,18 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
     for (std::size_t i = 0; i < s.sim->engines.size(); ++i) {
       auto& e = s.sim->engines[i];
       if (e.dead || sc.step % e.every != 0) continue;
+      settle_force_reset(sc, e);  // as Simulation::step
       if (i != law_slot) {
         e.engine->step(sc);
         continue;
       }
       const Table before = sc.contacts;
-      const auto forces_before = particle_forces();
+      // The forces the law adds to: zero where the reset is pending, which
+      // the law's reduction then carries out by putting its sums in place
+      // (Engine::starts_force_sums): the reference below adds to zeros.
+      auto forces_before = particle_forces();
+      if (sc.force_reset_pending)
+        for (auto& col : forces_before) std::fill(col.begin(), col.end(), 0.0);
       e.engine->step(sc);
       const Table after = sc.contacts;
       const auto forces_after = particle_forces();
@@ -156,6 +164,7 @@ Seen check_steps(Sim& s, int steps, const contact::Stiffness& K, double mu_law) 
                         << ": batched " << test::num(walls_after[w]) << ", reference " << test::num(walls_ref[w]);
       sc.contacts = after;  // the run goes on with the engine's result
     }
+    if (sc.force_reset_pending) sc.zero_forces();
     sc.time += sc.dt;
     sc.step += 1;
   }

@@ -70,9 +70,9 @@ Layer make_layer(std::uint64_t seed, std::size_t n, bool sorted) {
 }
 
 void reset_forces(Layer& L) {
-  L.s.particles.col(L.s.p.fx) = L.fx0;
-  L.s.particles.col(L.s.p.fy) = L.fy0;
-  L.s.particles.col(L.s.p.torque) = L.tq0;
+  L.s.particles.col(L.s.p.fx).assign(L.fx0.begin(), L.fx0.end());
+  L.s.particles.col(L.s.p.fy).assign(L.fy0.begin(), L.fy0.end());
+  L.s.particles.col(L.s.p.torque).assign(L.tq0.begin(), L.tq0.end());
 }
 
 // The documented order, one particle and one row at a time.
@@ -110,7 +110,8 @@ Expected plain_sum(const Layer& L) {
   return out;
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+template <class A, class B>
+bool same_bits(const A& a, const B& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 

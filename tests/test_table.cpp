@@ -1,7 +1,9 @@
 // Table's row operations against a plain copy: remap() rewrites the columns
 // in place when the rows it keeps stay in order (what the collider's merge
 // gives), through a spare column otherwise; both must give what a fresh
-// table built row by row gives. And the workspace's size and release.
+// table built row by row gives. And the workspace's size and release, and
+// that every column's and the workspace's storage starts on a cache line
+// (the kernels' four-lane loads and stores: gouge/column.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -110,6 +112,40 @@ TEST(Workspace, GrowsToTheSizeAskedAndReleases) {
   EXPECT_EQ(w.bytes(), 0u);
   w.doubles(1100);
   EXPECT_LE(w.bytes(), (1100u + 1100u / 256 + 64) * sizeof(double));
+}
+
+bool on_cache_line(const void* p) { return reinterpret_cast<std::uintptr_t>(p) % gouge::kCacheLine == 0; }
+
+TEST(Table, ColumnsStartOnACacheLineThroughEveryRowOperation) {
+  Table t("t");
+  const Cols c = make(t, 3);
+  ColumnId<std::int8_t> f = t.add<std::int8_t>({"f", ColumnType::Int8, "", "", true, 0});
+  auto check = [&](const char* after) {
+    EXPECT_TRUE(on_cache_line(t.col(c.d).data())) << after;
+    EXPECT_TRUE(on_cache_line(t.col(c.i).data())) << after;
+    EXPECT_TRUE(on_cache_line(t.col(f).data())) << after;
+  };
+  check("make");
+  // Sizes that std::allocator places off a cache line (16 B into an mmap'd
+  // chunk from 128 KB, anywhere on the heap below it).
+  for (std::size_t n : {1u, 7u, 1000u, 20001u, 300001u}) {
+    t.resize(n);
+    check("resize");
+  }
+  std::vector<std::int32_t> order(t.size());
+  for (std::size_t r = 0; r < order.size(); ++r) order[r] = static_cast<std::int32_t>(order.size() - 1 - r);
+  t.permute(order);
+  check("permute");
+  std::mt19937 rng(3);
+  t.remap(merge_map(t.size(), 0.9, 0.2, rng));
+  check("remap in order");
+  std::vector<std::int32_t> shuffled(t.size());
+  for (std::size_t r = 0; r < shuffled.size(); ++r) shuffled[r] = static_cast<std::int32_t>(r);
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  t.remap(shuffled);
+  check("remap out of order");
+  gouge::Workspace w;
+  for (std::size_t n : {3u, 1000u, 300001u}) EXPECT_TRUE(on_cache_line(w.doubles(n))) << "workspace of " << n;
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ void read_table(hid_t parent, Table& t, const std::string& file, const Scene::Un
           auto data = h5::read_array<T>(g, s.name);
           if (data.size() != static_cast<std::size_t>(rows))
             throw InputError(SourceLoc{file, 0, 0}, t.name() + "/" + s.name, "column length does not match rows");
-          v = std::move(data);
+          v.assign(data.begin(), data.end());  // into the column's own (aligned) storage
         },
         t.storage(i));
   }

@@ -75,7 +75,7 @@ Hashes hash_state(const Scene& s) {
     out[{resource_of(s.contacts, n), "column " + n + " of contacts"}] = hash_column(s.contacts.storage(i), {});
   }
   out[{res::contacts, "the number of contacts"}] = s.contacts.size();
-  std::vector<double> pos, force;
+  Column<double> pos, force;
   for (const auto& w : s.flat_walls) {
     pos.insert(pos.end(), {w.point[0], w.point[1]});
     force.insert(force.end(), {w.force[0], w.force[1]});
@@ -83,7 +83,7 @@ Hashes hash_state(const Scene& s) {
   out[{"flat_wall.position", "the flat walls' positions"}] = hash_column(Table::Storage{pos}, {});
   out[{"flat_wall.force", "the flat walls' forces"}] = hash_column(Table::Storage{force}, {});
   out[{res::cell, "the periodic cell"}] =
-      hash_column(Table::Storage{std::vector<double>{s.cell.period[0], s.cell.period[1]}}, {});
+      hash_column(Table::Storage{Column<double>{s.cell.period[0], s.cell.period[1]}}, {});
   return out;
 }
 
@@ -97,8 +97,8 @@ bool modifies(Access a) {
 bool only_opened_rows_changed(const Table& before, const Table& after, const std::string& name) {
   const std::size_t i = after.index_of(name), r = after.index_of("real");
   if (i == Table::npos || r == Table::npos || before.size() != after.size() || before.index_of(name) != i) return false;
-  const auto& real0 = std::get<std::vector<std::int8_t>>(before.storage(r));
-  const auto& real1 = std::get<std::vector<std::int8_t>>(after.storage(r));
+  const auto& real0 = std::get<Column<std::int8_t>>(before.storage(r));
+  const auto& real1 = std::get<Column<std::int8_t>>(after.storage(r));
   const double init = after.spec(i).initial;
   bool ok = true;
   std::visit(
@@ -187,7 +187,7 @@ bool nudge(Scene& s, const std::string& r) {
 // results may be a quantity only).
 Hashes hash_results(const Scene& s) {
   Hashes h = hash_state(s);
-  std::vector<double> q;
+  Column<double> q;
   for (const auto& x : s.quantities) q.push_back(x.value);
   h[{"quantities", "the published quantities"}] = hash_column(Table::Storage{q}, {});
   return h;
@@ -246,6 +246,9 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
       // erase_opened): whoever writes contact.state resets the checkpointed
       // contact columns of the rows that opened, plugin columns included.
       const bool opens = may.count("contact.state") > 0;
+      // The core's zeroing of the forces before e (a deferred reset) is not
+      // e's doing.
+      if (settle_force_reset(s, e)) current = hash_state(s);
       const Hashes before = std::move(current);
       std::optional<Table> contacts_before;
       if (opens) contacts_before = s.contacts;
@@ -283,6 +286,10 @@ std::vector<ContractViolation> check_contracts(Simulation& sim, std::int64_t ste
         if (!reported.insert({e.label, resource}).second) continue;
         out.push_back({s.step, e.label, resource, key.second, false});
       }
+    }
+    if (s.force_reset_pending) {  // as Simulation::step
+      s.zero_forces();
+      current = hash_state(s);
     }
     s.time += s.dt;
     s.step += 1;

@@ -178,4 +178,14 @@ std::vector<std::string> engines_without_effect(const std::vector<EngineSlot>& e
   return out;
 }
 
+void note_force_users(std::vector<EngineSlot>& engines) {
+  for (auto& e : engines) {
+    e.touches_force = false;
+    if (!e.engine) continue;
+    for (const auto& u : e.engine->contract())
+      if (u.resource == res::force && u.access != Access::Reset) e.touches_force = true;
+    e.starts_force_sums = e.engine->starts_force_sums();
+  }
+}
+
 }  // namespace gouge

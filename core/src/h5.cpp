@@ -243,13 +243,13 @@ std::int64_t read_attr_int(hid_t obj, const std::string& name) {
 }
 
 template <class T>
-void write_array(hid_t loc, const std::string& name, const std::vector<T>& data) {
+void write_array(hid_t loc, const std::string& name, const T* data, std::size_t count) {
   remove(loc, name);
-  hsize_t n = data.size();
+  hsize_t n = count;
   Id sp(H5Screate_simple(1, &n, nullptr), H5Sclose);
   Id d(H5Dcreate2(loc, name.c_str(), mem_type<T>(), sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
   if (!d.valid()) fail(loc, "cannot create dataset '" + name + "'");
-  if (n && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+  if (n && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail(loc, "cannot write dataset '" + name + "'");
 }
 template <class T>
@@ -265,10 +265,10 @@ std::vector<T> read_array(hid_t loc, const std::string& name) {
     fail(loc, "cannot read dataset '" + name + "' as the expected type");
   return out;
 }
-template void write_array<double>(hid_t, const std::string&, const std::vector<double>&);
-template void write_array<std::int32_t>(hid_t, const std::string&, const std::vector<std::int32_t>&);
-template void write_array<std::int64_t>(hid_t, const std::string&, const std::vector<std::int64_t>&);
-template void write_array<std::int8_t>(hid_t, const std::string&, const std::vector<std::int8_t>&);
+template void write_array<double>(hid_t, const std::string&, const double*, std::size_t);
+template void write_array<std::int32_t>(hid_t, const std::string&, const std::int32_t*, std::size_t);
+template void write_array<std::int64_t>(hid_t, const std::string&, const std::int64_t*, std::size_t);
+template void write_array<std::int8_t>(hid_t, const std::string&, const std::int8_t*, std::size_t);
 template std::vector<double> read_array<double>(hid_t, const std::string&);
 template std::vector<std::int32_t> read_array<std::int32_t>(hid_t, const std::string&);
 template std::vector<std::int64_t> read_array<std::int64_t>(hid_t, const std::string&);

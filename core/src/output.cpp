@@ -237,7 +237,7 @@ void H5Output::write_snapshot(const Scene& scene) {
         std::visit([&](const auto& v) { put(cg, scene.contacts.spec(i), v); }, scene.contacts.storage(i));
         continue;
       }
-      std::vector<std::int32_t> v = std::get<std::vector<std::int32_t>>(scene.contacts.storage(i));
+      Column<std::int32_t> v = std::get<Column<std::int32_t>>(scene.contacts.storage(i));
       for (std::int32_t& id : v)
         if (id >= 0) id = uid[static_cast<std::size_t>(id)];
       put(cg, scene.contacts.spec(i), v);

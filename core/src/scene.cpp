@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "gouge/error.hpp"
+#include "gouge/reduce.hpp"
 
 namespace gouge {
 
@@ -68,6 +69,27 @@ Scene::Scene() {
   c.id2 = i32("id2", "second particle (row; in outputs: its uid), uid1 < uid2; -(w + 1) for flat wall w");
   c.shift_x = i32("shift_x", "periodic image of particle 2 along x, in periods");
   c.shift_y = i32("shift_y", "periodic image of particle 2 along y, in periods");
+}
+
+// In parallel from worth_threads_light's size on (8192 particles by
+// default), split as the force reduction and the integrator split the
+// particles (static, by row), so that each thread zeroes the rows it then
+// sums into and integrates. Serial in a two-thread run, the fills pulled
+// the other core's lines across: at 1e4 disks 29 µs a step against 6 µs in
+// a one-thread run; in parallel 9 µs, the step 0.959x (interleaved A/B, 11
+// rounds, same bits). At 2e3 disks in parallel they were no faster.
+void Scene::zero_forces() {
+  double* fx = particles.col(p.fx).data();
+  double* fy = particles.col(p.fy).data();
+  double* tq = particles.col(p.torque).data();
+  const std::size_t n = particles.size();
+#pragma omp parallel for schedule(static) if (worth_threads_light(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    fx[i] = 0.0;
+    fy[i] = 0.0;
+    tq[i] = 0.0;
+  }
+  force_reset_pending = false;
 }
 
 void Scene::permute_particles(const std::vector<std::int32_t>& order) {

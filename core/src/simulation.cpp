@@ -520,6 +520,7 @@ void Simulation::make_engines(PluginManager& plugins) {
   }
   if (engines.empty()) throw InputError(source.root.loc(), "engines", "the engine list is empty");
   validate_engine_order(engines);
+  note_force_users(engines);
   warnings = engines_without_effect(engines);
   for (auto& e : engines) located(e.loc, e.label, "engine '" + e.label + "'", [&] { e.engine->setup(scene); });
   if (!run.steps && !run.end_time) {
@@ -584,12 +585,15 @@ void Simulation::step() {
   double t0 = t_step;
   for (auto& e : engines) {
     if (e.dead || scene.step % e.every != 0) continue;
+    settle_force_reset(scene, e);  // (timed as the engine's)
     e.engine->step(scene);
     const double t1 = omp_get_wtime();
     e.seconds += t1 - t0;
     t0 = t1;
     ++e.calls;
   }
+  // What reads the forces between steps (outputs, the guard) sees the reset.
+  if (scene.force_reset_pending) scene.zero_forces();
   scene.time += scene.dt;
   scene.step += 1;
   cost.stepping_seconds += t0 - t_step;

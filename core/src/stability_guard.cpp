@@ -108,11 +108,11 @@ void StabilityGuard::check(const Simulation& sim) {
 void StabilityGuard::check_finite(const Simulation& sim) const {
   const Scene& s = sim.scene;
   const auto& P = s.particles;
-  const std::vector<double>* cols[] = {&P.col(s.p.x), &P.col(s.p.y), &P.col(s.p.vx), &P.col(s.p.vy), &P.col(s.p.omega)};
+  const Column<double>* cols[] = {&P.col(s.p.x), &P.col(s.p.y), &P.col(s.p.vx), &P.col(s.p.vy), &P.col(s.p.omega)};
   static const char* names[] = {"x", "y", "vx", "vy", "omega"};
   const auto& uid = P.col(s.p.uid);
   for (int c = 0; c < 5; ++c) {
-    const std::vector<double>& v = *cols[c];
+    const Column<double>& v = *cols[c];
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!std::isfinite(v[i]))
         throw GuardError("stability guard: particle " + std::to_string(uid[i]) + " has non-finite " + names[c] +

@@ -32,10 +32,10 @@ std::size_t Table::add_any(const ColumnSpec& spec) {
   }
   specs_.push_back(spec);
   switch (spec.type) {
-    case ColumnType::Real: data_.emplace_back(std::vector<double>(size_, spec.initial)); break;
-    case ColumnType::Int32: data_.emplace_back(std::vector<std::int32_t>(size_, static_cast<std::int32_t>(spec.initial))); break;
-    case ColumnType::Int64: data_.emplace_back(std::vector<std::int64_t>(size_, static_cast<std::int64_t>(spec.initial))); break;
-    case ColumnType::Int8: data_.emplace_back(std::vector<std::int8_t>(size_, static_cast<std::int8_t>(spec.initial))); break;
+    case ColumnType::Real: data_.emplace_back(Column<double>(size_, spec.initial)); break;
+    case ColumnType::Int32: data_.emplace_back(Column<std::int32_t>(size_, static_cast<std::int32_t>(spec.initial))); break;
+    case ColumnType::Int64: data_.emplace_back(Column<std::int64_t>(size_, static_cast<std::int64_t>(spec.initial))); break;
+    case ColumnType::Int8: data_.emplace_back(Column<std::int8_t>(size_, static_cast<std::int8_t>(spec.initial))); break;
   }
   return specs_.size() - 1;
 }
@@ -123,7 +123,7 @@ bool kept_rows_in_order(const std::vector<std::int32_t>& from, std::size_t old_s
 // reads a row no earlier copy wrote (an increasing map that moves row a down
 // onto row b < a cannot also move b up). New rows get `init` last.
 template <class T>
-void remap_in_place(std::vector<T>& v, const std::vector<std::int32_t>& from, T init) {
+void remap_in_place(Column<T>& v, const std::vector<std::int32_t>& from, T init) {
   const std::size_t m = from.size();
   if (m > v.capacity()) v.reserve(m + m / 256 + 64);  // a little room: the list grows and shrinks by a few rows per rebuild
   if (m > v.size()) v.resize(m);

@@ -44,7 +44,7 @@ inline std::int64_t whole_cells(double q) {
   return q >= 0.0 ? static_cast<std::int64_t>(std::floor(std::min(q, kMaxAxisCells))) : 0;
 }
 
-Axis make_axis(bool periodic, double period, const std::vector<double>& pos, double h) {
+Axis make_axis(bool periodic, double period, const Column<double>& pos, double h) {
   Axis a{periodic, period, 0.0, 1, 1.0};
   if (periodic) {
     a.cells = std::max<std::int64_t>(1, whole_cells(period / h));
@@ -159,7 +159,7 @@ bool dense_grid_fits(const Axis& X, const Axis& Y, std::size_t n) {
          kDenseCellsPerParticle * static_cast<double>(n) + kDenseCellsMin;
 }
 
-void bin_dense(const Axis& X, const Axis& Y, const std::vector<double>& x, const std::vector<double>& y,
+void bin_dense(const Axis& X, const Axis& Y, const Column<double>& x, const Column<double>& y,
                PairSearchScratch& ws) {
   const std::size_t n = x.size();
   ws.cx.resize(n);
@@ -222,7 +222,7 @@ inline std::int32_t find_cell(const PairSearchScratch& ws, std::int64_t gx, std:
 
 // Numbers the occupied cells in the order particles first land in them, then
 // bins the particles into them as the dense grid does.
-void bin_sparse(const Axis& X, const Axis& Y, const std::vector<double>& x, const std::vector<double>& y,
+void bin_sparse(const Axis& X, const Axis& Y, const Column<double>& x, const Column<double>& y,
                 PairSearchScratch& ws) {
   const std::size_t n = x.size();
   std::size_t nslot = 16;
@@ -269,7 +269,7 @@ void link_cells(const Axis& X, const Axis& Y, const Stencil& st, PairSearchScrat
 
 // The pair (i, j) with j's image (sx, sy), written from the lower uid (from
 // the lower row for equal uids: a table built without uids, in tests).
-inline Pair oriented(const std::vector<std::int32_t>& uid, std::int32_t i, std::int32_t j, std::int32_t sx, std::int32_t sy) {
+inline Pair oriented(const Column<std::int32_t>& uid, std::int32_t i, std::int32_t j, std::int32_t sx, std::int32_t sy) {
   const bool keep = uid[i] != uid[j] ? uid[i] < uid[j] : i < j;
   return keep ? Pair{i, j, sx, sy} : Pair{j, i, -sx, -sy};
 }

@@ -145,16 +145,17 @@ void VerletCollider::report(const Scene&, Report& r) const {
 }
 
 void VerletCollider::save_state(StateStore& st) const {
-  st.put("ref_x", ref_x_);
-  st.put("ref_y", ref_y_);
+  st.put("ref_x", std::vector<double>(ref_x_.begin(), ref_x_.end()));
+  st.put("ref_y", std::vector<double>(ref_y_.begin(), ref_y_.end()));
   st.put("ref_walls", ref_walls_);
   st.put("built", std::vector<std::int64_t>{built_ ? 1 : 0});
   st.put("rebuilds", std::vector<std::int64_t>{rebuilds_});
 }
 
 void VerletCollider::load_state(const StateStore& st) {
-  ref_x_ = st.real("ref_x");
-  ref_y_ = st.real("ref_y");
+  const std::vector<double>&rx = st.real("ref_x"), &ry = st.real("ref_y");
+  ref_x_.assign(rx.begin(), rx.end());
+  ref_y_.assign(ry.begin(), ry.end());
   ref_walls_ = st.real("ref_walls");
   built_ = st.ints("built").at(0) != 0;
   rebuilds_ = st.has("rebuilds") ? st.ints("rebuilds").at(0) : 0;

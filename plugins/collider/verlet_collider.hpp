@@ -38,7 +38,8 @@ class VerletCollider final : public Engine {
   void sort_particles(Scene& s);
   double skin_ = 0.0, skin_factor_ = 0.5;
   std::int64_t sort_every_ = 10, rebuilds_ = 0;
-  std::vector<double> ref_x_, ref_y_, ref_walls_;
+  Column<double> ref_x_, ref_y_;  // read every step: aligned as the columns they copy
+  std::vector<double> ref_walls_;
   // Reused from one rebuild to the next (see PairSearchScratch).
   PairSearchScratch scratch_;
   std::vector<std::int32_t> from_;  // rows fit in int32 (the pair columns are int32)

@@ -1,5 +1,8 @@
-// force_resetter: zeroes every particle's force and torque at the start of a
-// step, so force producers can add to them (YADE's ForceResetter).
+// force_resetter: resets every particle's force and torque to zero at the
+// start of a step, so force producers can add to them (YADE's
+// ForceResetter). The zeroing is deferred (Scene::force_reset_pending): the
+// first engine after it that touches the forces finds them zeroed, or puts
+// its sums in their place (Engine::starts_force_sums).
 #pragma once
 
 #include "gouge/engine.hpp"

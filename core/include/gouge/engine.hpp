@@ -73,6 +73,12 @@ class Engine : public Component {
   // guard's energy account (stability_guard.hpp) adds it to the kinetic
   // energy; an engine that stores none keeps the default.
   virtual double stored_energy(const Scene&) const { return 0.0; }
+  // True if this engine, when it runs with Scene::force_reset_pending set,
+  // starts the particles' force sums itself (assigns where it would add)
+  // and clears the flag. Only for an engine that touches the forces in no
+  // other way before that; every other engine finds them zeroed
+  // (settle_force_reset), as after a reset done at once.
+  virtual bool starts_force_sums() const { return false; }
   // True if this engine may end the run by setting Scene::stop_request.
   virtual bool may_stop_run() const { return false; }
   // How far this engine has got towards ending the run, 0..1; < 0 if it does
@@ -101,11 +107,27 @@ struct EngineSlot {
   std::unique_ptr<Engine> engine;
   double seconds = 0.0;     // wall time spent
   std::int64_t calls = 0;
+  // From the contract (note_force_users): whether the engine
+  // touches the particles' forces other than by resetting them, and whether
+  // it starts their sums itself (Engine::starts_force_sums).
+  bool touches_force = false, starts_force_sums = false;
 };
+
+// Before slot e's step: carries out a pending force reset
+// (Scene::force_reset_pending) if e touches the forces and does not start
+// their sums itself. Returns whether it zeroed them.
+inline bool settle_force_reset(Scene& s, const EngineSlot& e) {
+  if (!s.force_reset_pending || !e.touches_force || e.starts_force_sums) return false;
+  s.zero_forces();
+  return true;
+}
 
 // Validates the order of an engine list. Throws InputError at the later
 // engine's location naming both engines and how to fix it.
 void validate_engine_order(const std::vector<EngineSlot>& engines);
+
+// Fills each slot's touches_force and starts_force_sums from its engine.
+void note_force_users(std::vector<EngineSlot>& engines);
 
 // Engines without an effect on the scene: every resource an engine writes
 // (writes, adds to, resets) is a plugin resource that no other engine reads

@@ -2,6 +2,7 @@
 // and importers need, with errors that name the file and object.
 #pragma once
 
+#include <cstddef>
 #include <hdf5.h>
 
 #include <cstdint>
@@ -85,7 +86,11 @@ std::int64_t read_attr_int(hid_t obj, const std::string& name);
 
 // Fixed-size 1-D datasets.
 template <class T>
-void write_array(hid_t loc, const std::string& name, const std::vector<T>& data);
+void write_array(hid_t loc, const std::string& name, const T* data, std::size_t count);
+template <class T, class A>
+void write_array(hid_t loc, const std::string& name, const std::vector<T, A>& data) {
+  write_array(loc, name, data.data(), data.size());
+}
 template <class T>
 std::vector<T> read_array(hid_t loc, const std::string& name);
 void write_strings(hid_t loc, const std::string& name, const std::vector<std::string>& data);

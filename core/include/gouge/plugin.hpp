@@ -22,7 +22,11 @@ namespace gouge {
 // 7: PublishedQuantity gained `compute` (Scene::publish_computed, quantity_value);
 //    Access gained Provide.
 // 8: ComponentSpec gained `example`.
-inline constexpr std::uint32_t kPluginAbiVersion = 8;
+// 9: Table's columns are gouge::Column (storage on a cache line, not
+//    std::vector<T>'s allocator) and gained the Int8 type; Scene gained the
+//    workspace, uniform_stiffness and particle_split (the last four changed
+//    layout under ABI 8 without a bump).
+inline constexpr std::uint32_t kPluginAbiVersion = 9;
 
 // The C++ ABI a plugin was compiled against; must match the host's exactly.
 #define GOUGE_STR2(x) #x

@@ -105,6 +105,16 @@ class Scene {
   // edges at different particles. Not the scene's state (mutable): which
   // thread runs a block changes no bits.
   mutable BalancedSplit particle_split;
+  // A force reset (force_resetter) not yet carried out: the particles'
+  // forces and torques are to be read as zero. The first engine after it
+  // that touches them either starts their sums itself, assigning where it
+  // would add (Engine::starts_force_sums: cundall_strack's force
+  // reduction), or finds them zeroed by the core just before its step
+  // (settle_force_reset, engine.hpp); the core also zeroes them at the end
+  // of a step that left the reset pending. At 1e6 disks the reset's own pass
+  // over the forces was 4 % of a step. Never set between steps.
+  bool force_reset_pending = false;
+  void zero_forces();  // fx, fy and torque to 0, and force_reset_pending cleared
   // Set by an engine to end the run after this step (e.g. the end of a wall
   // velocity program); the reason is printed and stored.
   std::string stop_request;

@@ -12,6 +12,8 @@
 #include <variant>
 #include <vector>
 
+#include "gouge/column.hpp"
+
 namespace gouge {
 
 // Int8: a flag or small state (a contact's `real`, `sliding`: 0, 1 or -1),
@@ -72,12 +74,12 @@ class Table {
   bool has(const std::string& name) const { return index_of(name) != npos; }
 
   template <class T>
-  std::vector<T>& col(ColumnId<T> id) {
-    return std::get<std::vector<T>>(data_[id.index]);
+  Column<T>& col(ColumnId<T> id) {
+    return std::get<Column<T>>(data_[id.index]);
   }
   template <class T>
-  const std::vector<T>& col(ColumnId<T> id) const {
-    return std::get<std::vector<T>>(data_[id.index]);
+  const Column<T>& col(ColumnId<T> id) const {
+    return std::get<Column<T>>(data_[id.index]);
   }
 
   std::size_t size() const { return size_; }
@@ -101,7 +103,7 @@ class Table {
   const ColumnSpec& spec(std::size_t i) const { return specs_[i]; }
   std::size_t index_of(const std::string& name) const;
   using Storage =
-      std::variant<std::vector<double>, std::vector<std::int32_t>, std::vector<std::int64_t>, std::vector<std::int8_t>>;
+      std::variant<Column<double>, Column<std::int32_t>, Column<std::int64_t>, Column<std::int8_t>>;
   const Storage& storage(std::size_t i) const { return data_[i]; }
   Storage& storage(std::size_t i) { return data_[i]; }
   std::size_t bytes_per_row() const;
@@ -120,10 +122,10 @@ class Table {
   // released after the call (kept, it was 29 B per disk of the run's peak at
   // 1e6). Not part of the table's value: copies start without one.
   struct Spares {
-    std::vector<double> d;
-    std::vector<std::int32_t> i32;
-    std::vector<std::int64_t> i64;
-    std::vector<std::int8_t> i8;
+    Column<double> d;
+    Column<std::int32_t> i32;
+    Column<std::int64_t> i64;
+    Column<std::int8_t> i8;
     Spares() = default;
     Spares(const Spares&) {}
     Spares& operator=(const Spares&) { return *this; }
@@ -131,9 +133,9 @@ class Table {
     Spares& operator=(Spares&&) noexcept = default;
     template <class V>
     V& of() {
-      if constexpr (std::is_same_v<V, std::vector<double>>) return d;
-      else if constexpr (std::is_same_v<V, std::vector<std::int32_t>>) return i32;
-      else if constexpr (std::is_same_v<V, std::vector<std::int8_t>>) return i8;
+      if constexpr (std::is_same_v<V, Column<double>>) return d;
+      else if constexpr (std::is_same_v<V, Column<std::int32_t>>) return i32;
+      else if constexpr (std::is_same_v<V, Column<std::int8_t>>) return i8;
       else return i64;
     }
     void release() { *this = Spares(); }

@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "gouge/column.hpp"
+
 namespace gouge {
 
 // Gives a vector's memory back to the system (clear() keeps the capacity).
@@ -44,7 +46,7 @@ class Workspace {
   std::size_t bytes() const { return v_.capacity() * sizeof(double); }
 
  private:
-  std::vector<double> v_;
+  Column<double> v_;  // on cache lines: the law stores its records four doubles at a time
 };
 
 }  // namespace gouge

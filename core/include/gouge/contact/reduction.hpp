@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "gouge/balance.hpp"
@@ -130,17 +131,19 @@ class ForceReduction {
     // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
     const bool far = s.contacts.size() >= kPrefetchFromRows;
     const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
-    for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
-      if (far && last2 >= 0) {
-        for (std::size_t p = lo; p < hi; ++p) {
-          const std::int32_t e = t.f2[p] + kAhead;
-          for (std::int32_t j = 0; j < kPrefetchPerParticle; ++j)
-            __builtin_prefetch(rows + 4 * static_cast<std::size_t>(a2[std::min(e + j, last2)]));
-          sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    with_assign(s, [&](auto assign) {
+      for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+        if (far && last2 >= 0) {
+          for (std::size_t p = lo; p < hi; ++p) {
+            const std::int32_t e = t.f2[p] + kAhead;
+            for (std::int32_t j = 0; j < kPrefetchPerParticle; ++j)
+              __builtin_prefetch(rows + 4 * static_cast<std::size_t>(a2[std::min(e + j, last2)]));
+            sum_rows_one<assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+          }
+        } else {
+          for (std::size_t p = lo; p < hi; ++p) sum_rows_one<assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
         }
-      } else {
-        for (std::size_t p = lo; p < hi; ++p) sum_rows_one(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
-      }
+      });
     });
     walls_sum(s, rows, rows + 1, 4);
   }
@@ -158,11 +161,36 @@ class ForceReduction {
   void sum(Scene& s, const double* cfx, const double* cfy, const double* ct1, std::size_t stride1, const double* gx,
            const double* gy, const double* gt, const std::int32_t* a2) const {
     const Sums t = sums(s);
-    for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
-      for (std::size_t p = lo; p < hi; ++p)
-        sum_one(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
+    with_assign(s, [&](auto assign) {
+      for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t p = lo; p < hi; ++p)
+          sum_one<assign>(p, t.f1, t.f2, t.a1, a2, cfx, cfy, ct1, stride1, gx, gy, gt, t.fx, t.fy, t.tq);
+      });
     });
     walls_sum(s, cfx, cfy, stride1);
+  }
+
+  // body(assign) with assign a std::bool_constant: true where the scene's
+  // force reset is pending (Scene::force_reset_pending; a law that starts
+  // the sums, Engine::starts_force_sums), and the reset then done. Each
+  // particle's sum is then put in its force instead of added to it: the same
+  // bits, since 0 + x is x for every sum x here (a sum that starts at +0.0 is
+  // never -0.0).
+  template <class Body>
+  static void with_assign(Scene& s, Body&& body) {
+    if (s.force_reset_pending) {
+      body(std::true_type{});
+      s.force_reset_pending = false;
+    } else {
+      body(std::false_type{});
+    }
+  }
+  template <bool Assign>
+  static void put(double& f, double sum) {
+    if constexpr (Assign)
+      f = sum;
+    else
+      f += sum;
   }
 
   // body(lo, hi) for blocks [lo, hi) of the `count` particles (or lane
@@ -197,6 +225,7 @@ class ForceReduction {
   // Particle p's sum, one entry at a time: its run as particle 1 (rows
   // a1[e], or e with a1 null), then its list as particle 2 (entries a2[e] of
   // gx/gy/gt, or e).
+  template <bool Assign>
   static void sum_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
                       const std::int32_t* a2, const double* cfx, const double* cfy, const double* ct1,
                       std::size_t stride1, const double* gx, const double* gy, const double* gt, double* fx,
@@ -214,15 +243,16 @@ class ForceReduction {
       sy -= gy[k];
       st += gt[k];
     }
-    fx[p] += sx;
-    fy[p] += sy;
-    tq[p] += st;
+    put<Assign>(fx[p], sx);
+    put<Assign>(fy[p], sy);
+    put<Assign>(tq[p], st);
   }
 
   // sum_one from row records: (sx, sy, st) as three lanes of one register,
   // each lane the scalar sum's operations (x - y is x + (-y) in IEEE
   // arithmetic, so the id2 part adds the record with fx and fy negated and
   // t2 moved to the torque's lane).
+  template <bool Assign>
   static void sum_rows_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
                            const std::int32_t* a2, const double* rows, double* fx, double* fy, double* tq) {
     auto row = [rows](std::int32_t k) { return rows + 4 * static_cast<std::size_t>(k); };
@@ -236,9 +266,9 @@ class ForceReduction {
     }
     alignas(32) double out[4];
     _mm256_store_pd(out, acc);
-    fx[p] += out[0];
-    fy[p] += out[1];
-    tq[p] += out[2];
+    put<Assign>(fx[p], out[0]);
+    put<Assign>(fy[p], out[1]);
+    put<Assign>(tq[p], out[2]);
 #else
     double sx = 0, sy = 0, st = 0;
     for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) {
@@ -249,9 +279,9 @@ class ForceReduction {
       const double* r = row(a2[e]);
       sx -= r[0], sy -= r[1], st += r[3];
     }
-    fx[p] += sx;
-    fy[p] += sy;
-    tq[p] += st;
+    put<Assign>(fx[p], sx);
+    put<Assign>(fy[p], sy);
+    put<Assign>(tq[p], st);
 #endif
   }
 
@@ -273,44 +303,52 @@ class ForceReduction {
     const std::int32_t* f1 = first1_.data();
     const std::int32_t* f2 = first2_.data();
     const double *gx = f2x_.data(), *gy = f2y_.data(), *gt = t2_.data();
-    for_particle_blocks(balance_, groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
-      for (std::size_t g = g_lo; g < g_hi; ++g) {
-        const std::size_t p = g * w;
-        V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
-        // Entry e of a part at stride * e of a, b, c (4: the row records).
-        auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, std::int32_t stride,
-                        bool minus) {
-          std::int32_t idx[w], most = 0;
-          double len[w];
-          for (int l = 0; l < w; ++l) {
-            idx[l] = stride * first[p + l];
-            len[l] = first[p + l + 1] - first[p + l];
-            most = std::max(most, first[p + l + 1] - first[p + l]);
-          }
-          const V count = W::load(len);
-          for (std::int32_t j = 0; j < most; ++j) {
-            const typename W::M m = W::lt(W::set(static_cast<double>(j)), count);
-            const V va = W::gather_m(a, idx, m), vb = W::gather_m(b, idx, m), vc = W::gather_m(c, idx, m);
-            if (minus) {
-              sx = sx - va;
-              sy = sy - vb;
-            } else {
-              sx = sx + va;
-              sy = sy + vb;
+    with_assign(s, [&](auto assign) {
+      for_particle_blocks(balance_, groups, worth_threads(n + s.contacts.size()), [&](std::size_t g_lo, std::size_t g_hi) {
+        for (std::size_t g = g_lo; g < g_hi; ++g) {
+          const std::size_t p = g * w;
+          V sx = W::set(0.0), sy = W::set(0.0), st = W::set(0.0);
+          // Entry e of a part at stride * e of a, b, c (4: the row records).
+          auto part = [&](const std::int32_t* first, const double* a, const double* b, const double* c, std::int32_t stride,
+                          bool minus) {
+            std::int32_t idx[w], most = 0;
+            double len[w];
+            for (int l = 0; l < w; ++l) {
+              idx[l] = stride * first[p + l];
+              len[l] = first[p + l + 1] - first[p + l];
+              most = std::max(most, first[p + l + 1] - first[p + l]);
             }
-            st = st + vc;
-            for (int l = 0; l < w; ++l) idx[l] += stride;
+            const V count = W::load(len);
+            for (std::int32_t j = 0; j < most; ++j) {
+              const typename W::M m = W::lt(W::set(static_cast<double>(j)), count);
+              const V va = W::gather_m(a, idx, m), vb = W::gather_m(b, idx, m), vc = W::gather_m(c, idx, m);
+              if (minus) {
+                sx = sx - va;
+                sy = sy - vb;
+              } else {
+                sx = sx + va;
+                sy = sy + vb;
+              }
+              st = st + vc;
+              for (int l = 0; l < w; ++l) idx[l] += stride;
+            }
+          };
+          part(f1, rows, rows + 1, rows + 2, 4, false);
+          part(f2, gx, gy, gt, 1, true);
+          if constexpr (assign) {
+            W::store(fx + p, sx);
+            W::store(fy + p, sy);
+            W::store(tq + p, st);
+          } else {
+            W::store(fx + p, W::load(fx + p) + sx);
+            W::store(fy + p, W::load(fy + p) + sy);
+            W::store(tq + p, W::load(tq + p) + st);
           }
-        };
-        part(f1, rows, rows + 1, rows + 2, 4, false);
-        part(f2, gx, gy, gt, 1, true);
-        W::store(fx + p, W::load(fx + p) + sx);
-        W::store(fy + p, W::load(fy + p) + sy);
-        W::store(tq + p, W::load(tq + p) + st);
-      }
+        }
+      });
+      for (std::size_t p = groups * w; p < n; ++p)
+        sum_one<assign>(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
     });
-    for (std::size_t p = groups * w; p < n; ++p)
-      sum_one(p, f1, f2, nullptr, nullptr, rows, rows + 1, rows + 2, 4, gx, gy, gt, fx, fy, tq);
     walls_sum(s, rows, rows + 1, 4);
   }
 
