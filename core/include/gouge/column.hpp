@@ -3,8 +3,8 @@
 // Why: std::allocator's storage is 16-byte aligned (glibc's malloc), so every
 // other 32-byte load or store of the kernels' four-lane loops over a column
 // (gouge/lanes.hpp) straddled two cache lines. On the AMD EPYC VM at 1e6
-// disks, columns on 64-byte boundaries made the integrator 0.81x and the step
-// 0.95x (docs/performance.md, "eighth session").
+// disks, columns on 64-byte boundaries made the integrator 0.83x and the step
+// 0.93x (docs/performance.md, "eighth session").
 #pragma once
 
 #include <cstddef>
