@@ -1,8 +1,9 @@
 // The deferred force reset (Scene::force_reset_pending, engine.hpp's
 // settle_force_reset): force_resetter only marks the reset; a contact law
-// that starts the sums (cundall_strack, Engine::starts_force_sums) puts them
-// in place of the zeros, any other engine that touches the forces finds them
-// zeroed first, and so does whatever reads them after the step.
+// that starts the sums (Engine::starts_force_sums: cundall_strack,
+// rate_state_contacts) puts them in place of the zeros, any other engine
+// that touches the forces finds them zeroed first, and so does whatever
+// reads them after the step.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -62,18 +63,22 @@ TEST(ForceReset, ALawWithoutContactsLeavesItToTheEndOfTheStep) {
   }
 }
 
-// The sheared 2000-disk layer, its engines with `between` after the collider.
-std::string layer(const std::string& between) {
+// The contact laws whose reductions put their sums (Engine::starts_force_sums).
+const std::string kCundallStrack = "  - type: cundall_strack\n    kn: 8e10 N/m\n    friction: 0.3\n";
+const std::string kRateState =
+    "  - type: rate_state_contacts\n    kn: 8e10 N/m\n    mu0: 0.3\n    a: 0.01\n    b: 0.015\n"
+    "    v0: 0.1 um/s\n    dc: 1 nm\n";
+
+// The sheared 2000-disk layer with `law`, its engines with `between` after
+// the collider.
+std::string layer(const std::string& law, const std::string& between) {
   return "include: " GOUGE_TEST_SOURCE_DIR "/scenes/base/layer_2000.yaml\n"
-         "plugins: [integrator, collider, cundall_strack, walls, packing, layer_measurements, basic_measurements, "
-         "csv_writer, body_force]\n"
+         "plugins: [integrator, collider, cundall_strack, rate_state, walls, packing, layer_measurements, "
+         "basic_measurements, csv_writer, body_force]\n"
          "engines:\n"
          "  - type: force_resetter\n"
          "  - type: verlet_collider\n" +
-         between +
-         "  - type: cundall_strack\n"
-         "    kn: 8e10 N/m\n"
-         "    friction: 0.3\n"
+         between + law +
          "  - type: wall_controller\n"
          "    label: wall\n"
          "    normal_stress: 40 MPa\n"
@@ -95,18 +100,21 @@ TEST(ForceReset, TheLawsPutSumsHaveTheBitsOfSumsAddedToZeros) {
   // of zero between them the core zeroes the forces first and the law adds
   // to them. The same bits, step after step (sheared fast: contacts form,
   // open and slide).
-  Sim put(layer("")), added(layer("  - type: body_force\n"));
-  ASSERT_FALSE(put.sim->engines[1].touches_force);  // the collider
-  ASSERT_TRUE(put.sim->engines[2].starts_force_sums);
-  ASSERT_TRUE(added.sim->engines[2].touches_force);  // the body force
-  for (int k = 0; k < 300; ++k) {
-    put.step();
-    added.step();
+  for (const std::string* law : {&kCundallStrack, &kRateState}) {
+    Sim put(layer(*law, "")), added(layer(*law, "  - type: body_force\n"));
+    const std::string name = put.sim->engines[2].type;
+    ASSERT_FALSE(put.sim->engines[1].touches_force);  // the collider
+    ASSERT_TRUE(put.sim->engines[2].starts_force_sums) << name;
+    ASSERT_TRUE(added.sim->engines[2].touches_force);  // the body force
+    for (int k = 0; k < 300; ++k) {
+      put.step();
+      added.step();
+    }
+    ASSERT_GT(put.scene().contacts.size(), 1000u);
+    const Scene &a = put.scene(), &b = added.scene();
+    for (auto id : {a.p.x, a.p.y, a.p.vx, a.p.vy, a.p.omega, a.p.fx, a.p.fy, a.p.torque})
+      EXPECT_TRUE(same_bits(a.particles.col(id), b.particles.col(id))) << name << ": " << a.particles.spec(id.index).name;
   }
-  ASSERT_GT(put.scene().contacts.size(), 1000u);
-  const Scene &a = put.scene(), &b = added.scene();
-  for (auto id : {a.p.x, a.p.y, a.p.vx, a.p.vy, a.p.omega, a.p.fx, a.p.fy, a.p.torque})
-    EXPECT_TRUE(same_bits(a.particles.col(id), b.particles.col(id))) << a.particles.spec(id.index).name;
 }
 
 }  // namespace

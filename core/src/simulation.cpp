@@ -593,7 +593,10 @@ void Simulation::step() {
     ++e.calls;
   }
   // What reads the forces between steps (outputs, the guard) sees the reset.
-  if (scene.force_reset_pending) scene.zero_forces();
+  if (scene.force_reset_pending) {
+    scene.zero_forces();
+    t0 = omp_get_wtime();  // the step's, no engine's
+  }
   scene.time += scene.dt;
   scene.step += 1;
   cost.stepping_seconds += t0 - t_step;

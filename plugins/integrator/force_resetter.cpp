@@ -10,9 +10,9 @@ const ParamList& ForceResetter::params() {
 
 // The reset is deferred (Scene::force_reset_pending): the force reduction of
 // a contact law that starts the sums (cundall_strack) assigns where it would
-// add, and saves a pass over the forces (at 1e6 disks, 4 % of a step: 24 B
-// per particle written, and read back by the reduction); before any other
-// engine that touches the forces the core zeroes them (Scene::zero_forces).
+// add, which saves a pass over the forces (24 B per particle written; at 1e6
+// disks 2 % of a step); before any other engine that touches the forces the
+// core zeroes them (Scene::zero_forces).
 void ForceResetter::step(Scene& s) { s.force_reset_pending = true; }
 
 }  // namespace gouge::integrator

@@ -34,6 +34,9 @@ class RateStateContacts final : public Engine {
   void step(Scene& s) override;
   double critical_timestep(const Scene& s) const override { return contact::critical_timestep(s, c_, k_); }
   double stored_energy(const Scene& s) const override { return s.quantity_value(energy_.elastic); }
+  // Its force reduction puts the particles' sums where a reset is pending
+  // (ForceReduction::with_assign): the law touches no particle force before.
+  bool starts_force_sums() const override { return true; }
   void report(const Scene& s, Report& r) const override;
 
  private:

@@ -112,7 +112,7 @@ class Scene {
   // reduction), or finds them zeroed by the core just before its step
   // (settle_force_reset, engine.hpp); the core also zeroes them at the end
   // of a step that left the reset pending. At 1e6 disks the reset's own pass
-  // over the forces was 4 % of a step. Never set between steps.
+  // over the forces was 2 % of a step. Never set between steps.
   bool force_reset_pending = false;
   void zero_forces();  // fx, fy and torque to 0, and force_reset_pending cleared
   // Set by an engine to end the run after this step (e.g. the end of a wall
