@@ -5,7 +5,14 @@
 # YADE and LAMMPS with 1 and 2 threads, once each. The table must have a row
 # per code and thread count, the ratios against both codes, and the fairness
 # check must have compared both codes' work with gouge's and passed (bench.py
-# exits 3 when a code's pairs or contacts per disk differ by more than 5 %).
+# exits 3 when a code's pairs or contacts per disk differ by more than the
+# tolerance). The tolerance here is 10 %, not the harness's 5 %: this layer
+# is cut from a source the build under test makes, one trajectory per code,
+# and its jammed state scatters: gouge alone ended its warm-up at 1.46 to
+# 1.57 contacts per disk on one source as only the rows' sort interval
+# (0, 1, 5, 10, 20 rebuilds) or their order (Morton, strips) changed the
+# rounding (2026-12-18). A code doing other work (the unjammed layer of
+# docs/performance.md, 0.03 contacts per disk) still fails it.
 # This checks the pipeline (the packing cut, the warm-up states, gouge's
 # resumed timing run, the YADE and LAMMPS translators, the summary), not
 # speed: timings belong to validation/bench/run.sh on a quiet machine
@@ -19,7 +26,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$build/bin/gouge" run "$src/validation/yade/layers/layer.yaml" --quiet -o "$tmp/source.h5" \
   --set engines.newton.rolling=1 --set "engines.wall.program=[{velocity: 0.1 um/s, strain: 0.01}]"
 GOUGE_BUILD_DIR="$build" /usr/bin/python3 "$src/validation/bench/bench.py" --sizes 1e3 --rounds 1 --threads 1,2 \
-  --work 1 --out "$tmp" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
+  --work 1 --tolerance 0.10 --out "$tmp" > "$tmp/log" 2>&1 || { cat "$tmp/log"; exit 1; }
 status=0
 for code in gouge yade lammps; do
   for t in 1 2; do

@@ -170,6 +170,64 @@ TEST(Collider, MatchesBruteForceWhenSpreadOverAMillionCells) {
 // The grid's cells and the scratch's memory are O(N) however far apart the
 // particles are: a grid over these 1000 disks' extent would have up to 1e12
 // cells (1e24 in the last case). The scratch holds about 130 bytes per disk.
+// A disk at every cell of a jittered grid, nx by ny cells of the order's
+// width (2 r_max + skin), the x axis periodic: what spatial_order sorts.
+Scene grid_layer(std::uint64_t seed, std::size_t nx, std::size_t ny) {
+  const double r = 0.01, skin = 0.005, h = 2 * r + skin;
+  Scene s = random_scene(seed, nx * ny, nx * h, ny * h, true, false, r, r);
+  Random rng(seed);
+  for (std::size_t i = 0; i < nx * ny; ++i) {
+    s.particles.col(s.p.x)[i] = (static_cast<double>(i % nx) + rng.uniform(0.25, 0.75)) * h;
+    s.particles.col(s.p.y)[i] = (static_cast<double>(i / nx) + rng.uniform(0.25, 0.75)) * h;
+  }
+  return s;
+}
+
+// Rows apart of the pairs within `skin` after the particles are put in
+// spatial_order: the largest, and how many exceed `far`.
+std::pair<std::int64_t, std::size_t> row_distances(Scene& s, double skin, std::int64_t far) {
+  s.assign_uids();
+  s.permute_particles(collider::spatial_order(s, skin));
+  std::int64_t largest = 0;
+  std::size_t beyond = 0;
+  for (const Pair& p : collider::find_pairs(s, skin)) {
+    const std::int64_t d = std::abs(static_cast<std::int64_t>(p.id1) - p.id2);
+    if (p.sx != 0) continue;  // across the periodic seam: the strips at the two ends
+    largest = std::max(largest, d);
+    beyond += d > far;
+  }
+  return {largest, beyond};
+}
+
+// The order's strips: in a layer (the long axis x, 40 cells across) every
+// pair's rows are within three strips of cells (3 x 40 rows: Morton order
+// put pairs up to half the rows apart); in a domain 600 cells across, cut
+// into bands of 256 cells, within three strips of a band (3 x 256) but for
+// the pairs across a band's edge, one cell row in 256.
+TEST(Collider, SpatialOrderKeepsNeighboursWithinThreeStrips) {
+  const double skin = 0.005;
+  {
+    Scene s = grid_layer(7, 500, 40);  // 20000 disks, x long
+    const auto [largest, beyond] = row_distances(s, skin, 3 * 40);
+    EXPECT_LE(largest, 3 * 40);
+    EXPECT_EQ(beyond, 0u);
+  }
+  {
+    Scene s = grid_layer(8, 40, 500);  // the same layer standing: y long, strips along y
+    const auto [largest, beyond] = row_distances(s, skin, 3 * 40);
+    EXPECT_LE(largest, 3 * 40);
+    EXPECT_EQ(beyond, 0u);
+  }
+  {
+    Scene s = grid_layer(9, 700, 600);  // 420000 disks: bands of 256 cells across y
+    const std::size_t pairs = collider::find_pairs(s, skin).size();
+    const auto [largest, beyond] = row_distances(s, skin, 3 * 256);
+    EXPECT_GT(largest, 3 * 256);                  // the pairs across the two band edges
+    EXPECT_GT(beyond, 0u);
+    EXPECT_LT(beyond, pairs * 3 / 256);           // about 1 in 256 of the pairs, with its diagonals
+  }
+}
+
 TEST(Collider, SpreadOutSearchIsOrderN) {
   const double skin = 0.005;
   for (const SpreadCase& k : kSpreadCases) {

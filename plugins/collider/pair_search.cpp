@@ -274,20 +274,6 @@ inline Pair oriented(const Column<std::int32_t>& uid, std::int32_t i, std::int32
   return keep ? Pair{i, j, sx, sy} : Pair{j, i, -sx, -sy};
 }
 
-// Interleaves the bits of two cell indices (Z-order).
-inline std::uint64_t morton(std::uint32_t a, std::uint32_t b) {
-  auto spread = [](std::uint64_t v) {
-    v &= 0xffffffffULL;
-    v = (v | (v << 16)) & 0x0000ffff0000ffffULL;
-    v = (v | (v << 8)) & 0x00ff00ff00ff00ffULL;
-    v = (v | (v << 4)) & 0x0f0f0f0f0f0f0f0fULL;
-    v = (v | (v << 2)) & 0x3333333333333333ULL;
-    v = (v | (v << 1)) & 0x5555555555555555ULL;
-    return v;
-  };
-  return spread(a) | (spread(b) << 1);
-}
-
 }  // namespace
 
 std::vector<std::int32_t> spatial_order(const Scene& s, double skin) {
@@ -300,17 +286,29 @@ std::vector<std::int32_t> spatial_order(const Scene& s, double skin) {
   const double h = 2.0 * *std::max_element(r.begin(), r.end()) + skin;
   const Axis X = make_axis(s.cell.periodic(0), s.cell.period[0], x, h);
   const Axis Y = make_axis(s.cell.periodic(1), s.cell.period[1], y, h);
-  std::vector<std::pair<std::uint64_t, std::int32_t>> key(n);
+  const bool x_long = X.cells >= Y.cells;
+  const auto long_cells = static_cast<std::uint64_t>(x_long ? X.cells : Y.cells);
+  // (band, cell along the long axis, cell across within the band, row).
+  struct Key {
+    std::uint64_t strip;  // band · long_cells + long cell (wraps beyond 2^64 cells: still an order)
+    std::uint32_t across;
+    std::int32_t row;
+    bool operator<(const Key& o) const {
+      return strip != o.strip ? strip < o.strip : across != o.across ? across < o.across : row < o.row;
+    }
+  };
+  std::vector<Key> key(n);
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t cx, cy;
     std::int32_t wx, wy;
     locate(X, x[i], cx, wx);
     locate(Y, y[i], cy, wy);
-    // Beyond 2^32 cells the index wraps: still an order, only less local.
-    key[i] = {morton(static_cast<std::uint32_t>(cx), static_cast<std::uint32_t>(cy)), static_cast<std::int32_t>(i)};
+    const auto along = static_cast<std::uint64_t>(x_long ? cx : cy), across = static_cast<std::uint64_t>(x_long ? cy : cx);
+    key[i] = {(across / kOrderBandCells) * long_cells + along, static_cast<std::uint32_t>(across % kOrderBandCells),
+              static_cast<std::int32_t>(i)};
   }
   std::sort(key.begin(), key.end());
-  for (std::size_t i = 0; i < n; ++i) order[i] = key[i].second;
+  for (std::size_t i = 0; i < n; ++i) order[i] = key[i].row;
   return order;
 }
 

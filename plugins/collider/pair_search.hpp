@@ -119,9 +119,19 @@ void order_by_pair(std::size_t m, std::size_t n, KeyAt key, std::vector<std::int
     }
 }
 
-// A spatial order of the particles: the rows sorted by the Morton (Z-order)
-// index of their cell in the same grid find_pairs uses, ties by row. After
-// Scene::permute_particles(order), neighbours sit close in memory.
+// A spatial order of the particles, in the cells of the grid find_pairs
+// uses: strips of cells across the domain's long axis, taken along it, each
+// strip's cells in order across (ties by row). A layer is one band of strips
+// (the short axis up to kOrderBandCells cells); a wider domain is cut into
+// bands of that many cells across, one after another. After
+// Scene::permute_particles(order), a particle's neighbours are within the
+// rows of its strip and the two beside it (a layer of 1e6 disks: 99.9 % of
+// pairs within 86 rows, where Morton order of the same cells put 1 % beyond
+// 1880 and the tail at ~3000): the contact law's particle-2 reads and the
+// force reduction's id2 rows stay in L1 and L2 (docs/performance.md, ninth
+// session). Pairs across a band's edge, or across a periodic seam of the
+// long axis, are far apart in rows: a band's edge holds 1 in kOrderBandCells.
+constexpr std::uint64_t kOrderBandCells = 256;
 std::vector<std::int32_t> spatial_order(const Scene& s, double skin);
 
 // The same by brute force over all pairs and images (for tests).

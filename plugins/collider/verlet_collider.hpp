@@ -4,9 +4,10 @@
 // sorted by (id1, id2, image), and every contact column, including those
 // plugins add (shear force, contact age, state), is carried over to the new
 // list for pairs that persist: contact history survives rebuilds. Every
-// `sort_every` rebuilds it first re-sorts the particle rows in space (Morton
-// order of the cell grid), so that neighbours stay close in memory as the
-// layer mixes; particles keep their uid, and outputs are in uid order.
+// `sort_every` rebuilds it first re-sorts the particle rows in space (strips
+// of the cell grid across the long axis: spatial_order), so that neighbours
+// stay close in memory as the layer mixes; particles keep their uid, and
+// outputs are in uid order.
 #pragma once
 
 #include "gouge/engine.hpp"

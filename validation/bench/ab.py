@@ -6,7 +6,8 @@ way every kernel change in docs/performance.md was decided.
 
 Builds are build directories (their bin/gouge). Cuts the layer of --size
 disks from out/bench/source.h5 (make it with validation/bench/run.sh), steps
-it --warm untimed steps with build A into a checkpoint both builds resume, then
+it --warm untimed steps with build A into a checkpoint both builds resume
+(with --warm-each, each build its own), then
 runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 (default: 3e7 particle-steps, at least 200). Prints the median stepping time
 and time by engine of each build and B/A. Both builds must read the same
@@ -46,6 +47,8 @@ ap.add_argument("--threads", type=int, default=1)
 ap.add_argument("--steps", type=int, default=0)
 ap.add_argument("--warm", type=int, default=20000)
 ap.add_argument("--out", default=os.path.join(root, "out", "bench", "ab"))
+ap.add_argument("--warm-each", action="store_true", help="each build warms up its own state (for a change to "
+                "what the warm-up leaves, e.g. the particles' order, which B would otherwise only take at its next sort)")
 ap.add_argument("--dropped", default="", help="comma-separated datasets (contact columns) B no longer writes: "
                 "not a difference (same_bits.py)")
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
@@ -68,15 +71,20 @@ n = int(float(args.size))
 layer = os.path.join(args.out, "layer_%s.h5" % args.size)
 count, _, sets = bench_layer.cut(source, n, layer)
 steps = args.steps or max(200, int(3e7 / count))
-warm = os.path.join(args.out, "warm_%s.h5" % args.size)
-run([os.path.join(args.a, "bin", "gouge"), "run", scene, "--quiet", "-o", warm, "--set", "run.steps=%d" % args.warm] + sets)
-warm_timing = dict(h5py.File(warm, "r")["timing"].attrs)
+warms = {}
+for side, build in (("A", args.a), ("B", args.b)) if args.warm_each else (("A", args.a),):
+    warms[side] = os.path.join(args.out, "warm_%s%s.h5" % (args.size, "_" + side if args.warm_each else ""))
+    run([os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", warms[side], "--set",
+         "run.steps=%d" % args.warm] + sets)
+warms.setdefault("B", warms["A"])
+warm_timings = {side: dict(h5py.File(w, "r")["timing"].attrs) for side, w in warms.items()}
 
 times = {"A": [], "B": []}
 for r in range(args.rounds):
     for side in ("AB" if r % 2 == 0 else "BA"):
         build = args.a if side == "A" else args.b
         out = os.path.join(args.out, "run_%s.h5" % side)
+        warm, warm_timing = warms[side], warm_timings[side]
         shutil.copyfile(warm, out)
         pin = ["taskset", "-c", args.cpu] if args.threads == 1 and args.cpu != "none" else []
         run(pin + [os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),

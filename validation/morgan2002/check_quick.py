@@ -5,7 +5,11 @@ rolling in Morgan's band (0.45-0.75 here: a small layer over 20 % strain
 scatters), free rolling well below no rolling at every mu_p, and mu_f rising
 with mu_p without rolling."""
 import json
+import os
 import sys
+
+import h5py
+import numpy as np
 
 s = json.load(open(sys.argv[1]))
 assert s["quick"] is True, "not the quick set"
@@ -38,9 +42,37 @@ assert t["v0.001_b0.01"]["mean_mu"] > t["v0.1_b0.01"]["mean_mu"] > 0.3, "healed 
 # relaxes more.)
 gain = s["fig6_detail"]["healing0.01"]["age_gain_longest_hold"]
 assert gain > 5000, f"mean contact age grew by {gain:.0f} s over a 10000 s hold"
-frozen = s["fig6_detail"]["frozen0.01"]["age_gain_longest_hold"]
-# (The mean still moves a little as contacts open, close or slip and reset.)
-assert abs(frozen) < 0.01 * gain, f"mean contact age changed by {frozen:.3g} s with the healing clock stopped"
+# With the clock stopped the mean age still moves as contacts open, form or
+# slip and reset (by 2 % of the healing run's gain in one trajectory of this
+# small layer, 0.3 % in another), so the clocks are checked contact by
+# contact, from the branch's snapshot to the run's last: every contact in
+# both keeps its age to the microsecond or was reset to zero (frozen), or
+# gained exactly the time between them, or less after a reset (healing).
+def persisting_ages(case):
+    with h5py.File(os.path.join(os.path.dirname(sys.argv[1]), "holds", case + ".h5"), "r") as h:
+        snaps = sorted(h["snapshots"], key=int)
+        first, last = h["snapshots"][snaps[0]], h["snapshots"][snaps[-1]]
+        ages = []
+        for snap in (first, last):
+            c = snap["contacts"]
+            real = c["real"][:] > 0
+            keys = zip(*(c[k][:][real] for k in ("id1", "id2", "shift_x", "shift_y")))
+            ages.append(dict(zip(keys, c["age"][:][real])))
+        span = float(last.attrs["time"] - first.attrs["time"])
+    both = sorted(set(ages[0]) & set(ages[1]))
+    return np.array([ages[0][k] for k in both]), np.array([ages[1][k] for k in both]), span
+
+
+a0, a1, span = persisting_ages("frozen0.01_seed1_hold10000")
+kept = np.abs(a1 - a0) <= 1e-6
+assert len(a0) > 100 and np.all(kept | (a1 <= 1e-6)), (
+    f"with the healing clock stopped {np.sum(~kept & (a1 > 1e-6))} of {len(a0)} contacts aged "
+    f"(largest change {np.max(np.abs(a1 - a0)):.3g} s over {span:.0f} s)")
+assert kept.mean() > 0.5, f"only {kept.sum()} of {len(a0)} contacts kept their age with the clock stopped"
+a0, a1, span = persisting_ages("healing0.01_seed1_hold10000")
+full = np.abs((a1 - a0) - span) <= 1e-6 * span
+assert np.all(a1 <= span * (1 + 1e-9) + a0 * full), "a contact aged more than the time that passed"
+assert full.mean() > 0.1, f"only {full.sum()} of {len(a0)} contacts aged through the whole {span:.0f} s"
 for key in ("fig2_4", "fig5_6", "fig7"):
     assert s["runtime_s"][key] > 0, key
 print("quick set Figures 2-7 ok: dmu/dlnV fixed inertia healing %.4f, control %.4f; age ratio %.0f; beta %.4f / %.4f"
