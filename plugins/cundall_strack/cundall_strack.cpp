@@ -104,7 +104,6 @@ struct BatchInputs {
   const double* mu_slide;  // static/dynamic only
   const double* cohesion;  // or null: none
   double* rows;            // row k's (fx, fy, t1, t2) at rows + 4k (ForceReduction::apply_rows)
-  std::size_t prefetch_end;  // a large table's rows (prefetch particle 2 up to here), else 0
 };
 
 // What the law needs of a pair's two particles (or particle and flat wall).
@@ -406,15 +405,10 @@ void law_batch(const contact::ParticleView& P, const contact::ColumnPointers& c,
   using W = typename Width::L;
   constexpr bool walls = Pairs::walls, mass = Dashpot::needs_mass;
   if constexpr (walls) contact::gather(P, c, k0, n, mass, b);
-  // In a large table particle 2's columns are read from anywhere in DRAM:
-  // ask for the next batch's now (into L2: six lines a row, 48 KB a batch).
-  if constexpr (!walls) {
-    const std::size_t end = std::min(k0 + 2 * n, in.prefetch_end);
-    for (std::size_t k = k0 + n; k < end; ++k) {
-      const auto o = static_cast<std::size_t>(c.id2[k]);
-      for (const double* col : {P.x, P.y, P.vx, P.vy, P.w, P.r}) __builtin_prefetch(col + o, 0, 2);
-    }
-  }
+  // (No prefetch of particle 2's columns: with the particles in strips
+  // (collider::spatial_order) particle 2 is within a few strips of particle
+  // 1, in L1 or L2, and asking for the next batch's made the law 1.05x
+  // slower at 1e6 disks; with Morton order it had made it 0.93x.)
   std::size_t i = 0;
   for (; i + W::width <= n; i += W::width) {
     const PairInputs<W> q = walls ? from_batch<W, mass>(b, i) : from_particles<W, mass>(P, c, k0 + i);
@@ -491,8 +485,7 @@ void CundallStrack::step(Scene& s) {
   // back to the system before it rebuilds (workspace.hpp).
   double* const rows = s.workspace.doubles(4 * m);
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
-                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows,
-                       m >= contact::kPrefetchFromRows ? m : 0};
+                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows};
 
   // The rows are sorted by id1: the contacts of the particles' partition's
   // ranges (Scene::particle_split) are, near enough, the same shares of the

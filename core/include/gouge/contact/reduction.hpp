@@ -16,9 +16,10 @@
 namespace gouge::contact {
 
 // From this many contact rows (16 MB of the law's force records, half the
-// L3 of the AMD EPYC measured; about 2e5 disks) the contact loops' gathered
-// reads come from DRAM, and the reduction and cundall_strack prefetch them.
-// Below, the prefetches only cost (1e4 disks: the law 1.04x with them).
+// L3 of the AMD EPYC measured; about 2e5 disks) the force records come from
+// DRAM, and the reduction prefetches its id2 part's. Below, the prefetches
+// only cost (1e4 disks: the law 1.04x with them). (cundall_strack prefetched
+// particle 2's columns too, until the particles' strips put them in cache.)
 inline constexpr std::size_t kPrefetchFromRows = std::size_t{1} << 19;
 
 // Each particle sums, in a fixed order, first the contacts where it is id1 (a
