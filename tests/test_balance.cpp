@@ -53,6 +53,46 @@ TEST(BalancedSplit, EveryBlockRunsOnceOnAnySplit) {
   }
 }
 
+// for_blocks_then: every block of both loops once, on any split, and the
+// second loop sees everything the first wrote (the barrier between them):
+// the first loop's last blocks, on the last thread, are slow, so a second
+// loop that started without waiting would read zeros on thread 0.
+TEST(BalancedSplit, TwoLoopsInOneRegionRunEveryBlockOnceInOrder) {
+  for (int t : {1, 2, 3, 4}) {
+    with_threads(t, [t] {
+      BalancedSplit first, second;
+      first.follow(&second);
+      for (int call = 0; call < 20; ++call)
+        for (std::size_t blocks : {0u, 1u, 5u, 64u, 200u}) {
+          const std::size_t blocks_b = blocks / 2 + 1;
+          std::vector<int> hits_a(blocks, 0), hits_b(blocks_b, 0);
+          std::vector<std::size_t> written(blocks, 0), seen(blocks_b, 0);
+          BalancedSplit::for_blocks_then(
+              first, blocks,
+              [&](std::size_t b) {
+                ++hits_a[b];
+                if (b + 3 >= blocks) spin_for(200.0);
+                written[b] = b + 1;
+              },
+              second, blocks_b,
+              [&](std::size_t b) {
+                ++hits_b[b];
+                std::size_t sum = 0;
+                for (std::size_t w : written) sum += w;
+                seen[b] = sum;
+              },
+              true);
+          const std::size_t all = blocks * (blocks + 1) / 2;
+          for (std::size_t b = 0; b < blocks; ++b) ASSERT_EQ(hits_a[b], 1) << t << " threads, first loop, block " << b;
+          for (std::size_t b = 0; b < blocks_b; ++b) {
+            ASSERT_EQ(hits_b[b], 1) << t << " threads, second loop, block " << b;
+            ASSERT_EQ(seen[b], all) << t << " threads, call " << call << ": block " << b << " of the second loop ran early";
+          }
+        }
+    });
+  }
+}
+
 // Thread 1's blocks take four times as long as thread 0's: its share falls
 // from a half towards a fifth (at least below 0.4 after 40 calls, with
 // room for a noisy machine), and the blocks still all run.

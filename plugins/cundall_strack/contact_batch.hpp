@@ -106,17 +106,12 @@ inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k
   }
 }
 
-// Calls body(k0, count, sums) for consecutive batches of at most kBatch rows
-// covering [0, m): for_each_block's blocks, each cut into batches run in
-// order, so the energy sums have the same bits for any number of threads.
+// Calls body(k0, count) for consecutive batches of at most kBatch rows
+// covering rows [lo, hi) (one of for_each_block's blocks), in order, so
+// that the block's energy sums have the same bits for any number of threads.
 template <class Body>
-EnergySums for_each_batch(std::size_t m, std::vector<EnergySums>& partial, Body&& body, BalancedSplit* split = nullptr) {
-  return for_each_block(
-      m, partial,
-      [&](std::size_t lo, std::size_t hi, EnergySums& e) {
-        for (std::size_t k0 = lo; k0 < hi; k0 += kBatch) body(k0, std::min(kBatch, hi - k0), e);
-      },
-      split);
+void for_each_batch_of(std::size_t lo, std::size_t hi, Body&& body) {
+  for (std::size_t k0 = lo; k0 < hi; k0 += kBatch) body(k0, std::min(kBatch, hi - k0));
 }
 
 }  // namespace gouge::contact

@@ -492,20 +492,27 @@ void CundallStrack::step(Scene& s) {
   // rows, so the loop takes those shares and the particles the reduction and
   // newton then update on a core are the ones whose contacts it computed.
   contact_split_.follow(&s.particle_split);
-  const contact::EnergySums e = contact::for_each_batch(m, energy_blocks_, [&](std::size_t k0, std::size_t n,
-                                                                                contact::EnergySums& es) {
-    contact::PairBatch b;
-    b.clear_energies();
-    law(P, c, k0, n, b, in, K, dt);
-    es.friction += lane_partials_total(b.s_friction);
-    es.viscous += lane_partials_total(b.s_viscous);
-    es.onset += lane_partials_total(b.s_onset);
-  }, &contact_split_);
-
-  if (split)
+  contact::EnergyBlocks blocks(m, energy_blocks_);
+  auto batches = [&](std::size_t lo, std::size_t hi, contact::EnergySums& es) {
+    contact::for_each_batch_of(lo, hi, [&](std::size_t k0, std::size_t n) {
+      contact::PairBatch b;
+      b.clear_energies();
+      law(P, c, k0, n, b, in, K, dt);
+      es.friction += lane_partials_total(b.s_friction);
+      es.viscous += lane_partials_total(b.s_viscous);
+      es.onset += lane_partials_total(b.s_onset);
+    });
+  };
+  auto block = [&](std::size_t bi) { blocks.run(bi, batches); };
+  // The reduction reads the rows the loop wrote: both in one parallel region
+  // with a barrier between (apply_rows_after), or, in the split form, two.
+  if (split) {
+    for_blocks(&contact_split_, blocks.count(), worth_threads(m), block);
     reduction_.split_apply_rows(s, rows);
-  else
-    reduction_.apply_rows(s, rows);
+  } else {
+    reduction_.apply_rows_after(s, rows, contact_split_, blocks.count(), block);
+  }
+  const contact::EnergySums e = blocks.total();
   energy_.add(s, e);
 }
 

@@ -55,7 +55,7 @@ class CundallStrack final : public Engine {
   ColumnId<double> mu_col_, mu_slide_col_, cohesion_col_;  // optional, from friction plugins
   std::vector<std::size_t> history_columns_;               // erased when a contact opens
   contact::ForceReduction reduction_;
-  std::vector<contact::EnergySums> energy_blocks_;  // for_each_batch's per-block sums
+  std::vector<contact::EnergySums> energy_blocks_;  // contact::EnergyBlocks' per-block sums
   BalancedSplit contact_split_;                     // the threads' ranges of contact blocks (balance.hpp)
   std::vector<double> mu_tan_;                      // tan(atan µ) per contact (yade_friction_angle)
   contact::EnergyQuantities energy_;

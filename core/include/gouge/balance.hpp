@@ -47,28 +47,50 @@ class BalancedSplit {
     // of 128): an even split, as schedule(static) gives.
     const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
     prepare(wanted, blocks, balance);
-    const std::size_t* edge = edge_.data();
-    double* seconds = seconds_.data();
     int got = wanted;
 #pragma omp parallel num_threads(wanted)
     {
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      // A smaller team than asked for (the runtime may give one): an even
-      // split over it, not timed.
-      std::size_t lo, hi;
-      if (nt == wanted) {
-        lo = edge[t], hi = edge[t + 1];
-      } else {
-        lo = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-        hi = blocks * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-      }
-      const double t0 = omp_get_wtime();
-      for (std::size_t b = lo; b < hi; ++b) body(b);
-      if (nt == wanted) seconds[t] = omp_get_wtime() - t0;
+      const int nt = omp_get_num_threads();
+      run_range(omp_get_thread_num(), nt, wanted, blocks, body);
 #pragma omp single nowait
       got = nt;
     }
     if (got == wanted && balance && !leader_) learn();
+  }
+
+  // first.for_blocks(blocks_a, ..., body_a), then second.for_blocks(blocks_b,
+  // ..., body_b), in one parallel region with a barrier between (body_b may
+  // read what body_a wrote): one region's fork and join instead of two, where
+  // a region costs about two barriers (1.6 against 0.8 us on the AMD EPYC
+  // VM: docs/performance.md, sixth session). Each split takes its ranges,
+  // times them and learns as for_blocks does, so the same blocks run as in
+  // the two calls, and the same bits.
+  template <class BodyA, class BodyB>
+  static void for_blocks_then(BalancedSplit& first, std::size_t blocks_a, BodyA&& body_a, BalancedSplit& second,
+                              std::size_t blocks_b, BodyB&& body_b, bool worth) {
+    const int wanted = worth && !omp_in_parallel() ? omp_get_max_threads() : 1;
+    if (wanted <= 1) {
+      first.for_blocks(blocks_a, false, body_a);
+      second.for_blocks(blocks_b, false, body_b);
+      return;
+    }
+    const std::size_t per = kMinBlocksPerThread * static_cast<std::size_t>(wanted);
+    const bool balance_a = blocks_a >= per, balance_b = blocks_b >= per;
+    first.prepare(wanted, blocks_a, balance_a);
+    second.prepare(wanted, blocks_b, balance_b);
+    int got = wanted;
+#pragma omp parallel num_threads(wanted)
+    {
+      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+      first.run_range(t, nt, wanted, blocks_a, body_a);
+#pragma omp barrier
+      second.run_range(t, nt, wanted, blocks_b, body_b);
+#pragma omp single nowait
+      got = nt;
+    }
+    if (got != wanted) return;
+    if (balance_a && !first.leader_) first.learn();
+    if (balance_b && !second.leader_) second.learn();
   }
 
   // Each thread's share of the blocks now (tests, reports).
@@ -81,6 +103,23 @@ class BalancedSplit {
 
  private:
   static constexpr std::size_t kMinBlocksPerThread = 8;
+
+  // Thread t's range of the blocks (prepare()'s edges), timed. A smaller
+  // team than asked for (the runtime may give one): an even split over it,
+  // not timed.
+  template <class Body>
+  void run_range(int t, int nt, int wanted, std::size_t blocks, Body& body) {
+    std::size_t lo, hi;
+    if (nt == wanted) {
+      lo = edge_[static_cast<std::size_t>(t)], hi = edge_[static_cast<std::size_t>(t) + 1];
+    } else {
+      lo = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+      hi = blocks * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    }
+    const double t0 = omp_get_wtime();
+    for (std::size_t b = lo; b < hi; ++b) body(b);
+    if (nt == wanted) seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - t0;
+  }
 
   // Shares start equal; the edges of `blocks` blocks from the shares, or
   // even ones.

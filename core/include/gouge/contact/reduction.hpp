@@ -123,28 +123,35 @@ class ForceReduction {
     if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
     if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
     const Sums t = sums(s);
-    const std::int32_t* a2 = as2_.data();
-    // The id2 part's rows are gathered from anywhere in the table. In a
-    // large table (at 1e6 disks, 77 MB of records) they come from DRAM, and
-    // the gathered load was two thirds of this loop's samples: ask for the
-    // rows of the entries kAhead on now, a fixed number per particle (no
-    // loop to mispredict; the mean is 1.2 entries per particle, and a
-    // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
-    const bool far = s.contacts.size() >= kPrefetchFromRows;
-    const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
     with_assign(s, [&](auto assign) {
       for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
-        if (far && last2 >= 0) {
-          for (std::size_t p = lo; p < hi; ++p) {
-            const std::int32_t e = t.f2[p] + kAhead;
-            for (std::int32_t j = 0; j < kPrefetchPerParticle; ++j)
-              __builtin_prefetch(rows + 4 * static_cast<std::size_t>(a2[std::min(e + j, last2)]));
-            sum_rows_one<assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
-          }
-        } else {
-          for (std::size_t p = lo; p < hi; ++p) sum_rows_one<assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
-        }
+        sum_rows_range<decltype(assign)::value>(s, t, rows, lo, hi);
       });
+    });
+    walls_sum(s, rows, rows + 1, 4);
+  }
+
+  // before(b) for the law's `blocks` blocks of rows on `split`'s ranges, then
+  // apply_rows on the records they wrote, in one parallel region
+  // (BalancedSplit::for_blocks_then: a barrier between them instead of a
+  // second region). The same sums in the same order, so the same bits.
+  template <class Before>
+  void apply_rows_after(Scene& s, const double* rows, BalancedSplit& split, std::size_t blocks, Before&& before) const {
+    if (split_) throw Error("ForceReduction::apply_rows_after after refresh(s, true): call refresh(s, false)");
+    if (!rows) {  // no contacts: the law's (empty) blocks, and nothing to add (the reset stays pending)
+      split.for_blocks(blocks, false, before);
+      return walls_sum(s, nullptr, nullptr, 0);
+    }
+    const Sums t = sums(s);
+    const std::size_t particle_blocks = (t.n + kParticleBlock - 1) / kParticleBlock;
+    const bool worth = worth_threads(t.n + s.contacts.size());
+    with_assign(s, [&](auto assign) {
+      BalancedSplit::for_blocks_then(split, blocks, before, s.particle_split, particle_blocks,
+                                     [&](std::size_t b) {
+                                       sum_rows_range<decltype(assign)::value>(
+                                           s, t, rows, b * kParticleBlock, std::min(t.n, (b + 1) * kParticleBlock));
+                                     },
+                                     worth);
     });
     walls_sum(s, rows, rows + 1, 4);
   }
@@ -221,6 +228,30 @@ class ForceReduction {
     return {s.particles.col(s.p.fx).data(), s.particles.col(s.p.fy).data(), s.particles.col(s.p.torque).data(),
             s.size(),                       first1_.data(),                 first2_.data(),
             sorted_by_id1_ ? nullptr : as1_.data()};
+  }
+
+  // apply_rows's sums for particles [lo, hi).
+  template <bool Assign>
+  void sum_rows_range(const Scene& s, const Sums& t, const double* rows, std::size_t lo, std::size_t hi) const {
+    const std::int32_t* a2 = as2_.data();
+    // The id2 part's rows are gathered from anywhere in the table. In a
+    // large table (at 1e6 disks, 77 MB of records) they come from DRAM, and
+    // the gathered load was two thirds of this loop's samples: ask for the
+    // rows of the entries kAhead on now, a fixed number per particle (no
+    // loop to mispredict; the mean is 1.2 entries per particle, and a
+    // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
+    const bool far = s.contacts.size() >= kPrefetchFromRows;
+    const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
+    if (far && last2 >= 0) {
+      for (std::size_t p = lo; p < hi; ++p) {
+        const std::int32_t e = t.f2[p] + kAhead;
+        for (std::int32_t j = 0; j < kPrefetchPerParticle; ++j)
+          __builtin_prefetch(rows + 4 * static_cast<std::size_t>(a2[std::min(e + j, last2)]));
+        sum_rows_one<Assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+      }
+    } else {
+      for (std::size_t p = lo; p < hi; ++p) sum_rows_one<Assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+    }
   }
 
   // Particle p's sum, one entry at a time: its run as particle 1 (rows
