@@ -44,10 +44,11 @@ gain = s["fig6_detail"]["healing0.01"]["age_gain_longest_hold"]
 assert gain > 5000, f"mean contact age grew by {gain:.0f} s over a 10000 s hold"
 # With the clock stopped the mean age still moves as contacts open, form or
 # slip and reset (by 2 % of the healing run's gain in one trajectory of this
-# small layer, 0.3 % in another), so the clocks are checked contact by
-# contact, from the branch's snapshot to the run's last: every contact in
-# both keeps its age to the microsecond or was reset to zero (frozen), or
-# gained exactly the time between them, or less after a reset (healing).
+# small layer, under the old 1 % bound in those before), so the clocks are
+# checked contact by contact, from the branch's snapshot to the run's last:
+# every contact in both keeps its age to the microsecond or was reset to
+# zero (frozen), or gained exactly the time between them, or less after a
+# reset (healing).
 def persisting_ages(case):
     with h5py.File(os.path.join(os.path.dirname(sys.argv[1]), "holds", case + ".h5"), "r") as h:
         snaps = sorted(h["snapshots"], key=int)
