@@ -67,7 +67,7 @@ class ForceReduction {
       f2y_.assign(m2 + 1, 0.0);
       t2_.assign(m2 + 1, 0.0);
     } else {
-      as2_.assign(m2, 0);
+      as2_.assign(m2 + kUnrolled, 0);  // kUnrolled spare entries: sum_rows_one reads them, masked
       free_vector(pos2_), free_vector(f2x_), free_vector(f2y_), free_vector(t2_);
     }
     std::vector<std::int32_t> fill(first2_.begin(), first2_.end() - 1);
@@ -121,7 +121,9 @@ class ForceReduction {
   // same bits.
   void apply_rows(Scene& s, const double* rows) const {
     if (split_) throw Error("ForceReduction::apply_rows after refresh(s, true): call refresh(s, false)");
-    if (!rows) return walls_sum(s, nullptr, nullptr, 0);  // no contacts (an empty array's data()): nothing to add
+    // No contacts (an empty array's data(), or no row 0 for sum_rows_one's
+    // masked reads): nothing to add.
+    if (!rows || s.contacts.size() == 0) return walls_sum(s, nullptr, nullptr, 0);
     const Sums t = sums(s);
     with_assign(s, [&](auto assign) {
       for_particle_blocks(s.particle_split, t.n, worth_threads(t.n + s.contacts.size()), [&](std::size_t lo, std::size_t hi) {
@@ -138,7 +140,7 @@ class ForceReduction {
   template <class Before>
   void apply_rows_after(Scene& s, const double* rows, BalancedSplit& split, std::size_t blocks, Before&& before) const {
     if (split_) throw Error("ForceReduction::apply_rows_after after refresh(s, true): call refresh(s, false)");
-    if (!rows) {  // no contacts: the law's (empty) blocks, and nothing to add (the reset stays pending)
+    if (!rows || s.contacts.size() == 0) {  // no contacts: the law's (empty) blocks, and nothing to add (the reset stays pending)
       split.for_blocks(blocks, false, before);
       return walls_sum(s, nullptr, nullptr, 0);
     }
@@ -216,6 +218,12 @@ class ForceReduction {
   // apply_rows's prefetches: kAhead entries ahead (about 430 particles, 32
   // KB of records: what the DRAM's latency needs at this loop's speed).
   static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
+  // sum_rows_one's entries per part taken without a branch (four-lane
+  // build): a particle's runs are 2.4 entries long on average in a dense
+  // layer, 0 to 7, and a loop over them missed its exit once per part and
+  // particle. The id2 index holds kUnrolled spare entries at its end, which
+  // those reads may reach.
+  static constexpr std::int32_t kUnrolled = 4;
 
   // What every form's loop over particles adds to and reads.
   struct Sums {
@@ -290,9 +298,30 @@ class ForceReduction {
     auto row = [rows](std::int32_t k) { return rows + 4 * static_cast<std::size_t>(k); };
 #if defined(__AVX2__)
     __m256d acc = _mm256_setzero_pd();  // sx, sy, st, (t2 of the id1 rows: unused)
-    for (std::int32_t e = f1[p]; e < f1[p + 1]; ++e) acc = _mm256_add_pd(acc, _mm256_loadu_pd(row(a1 ? a1[e] : e)));
     const __m256d flip = _mm256_set_pd(0.0, 0.0, -0.0, -0.0);
-    for (std::int32_t e = f2[p]; e < f2[p + 1]; ++e) {
+    const std::int32_t b1 = f1[p], n1 = f1[p + 1] - b1, b2 = f2[p], n2 = f2[p + 1] - b2;
+    // The first kUnrolled entries of each part without a branch: entry j, or
+    // past the part's end row 0 read and masked to +0.0, which leaves every
+    // lane's sum as it is (the sums start at +0.0, so they are never -0.0;
+    // the id2 part's flipped zero is -0.0, the identity of addition). Then
+    // the rest of a longer part in a loop: the same additions in the same
+    // order as one loop per part, the same bits. (ForceReduction tests fail
+    // if a masked entry is added.) At 1e4 disks the step 0.956x.
+    auto masked = [&](std::int32_t k, std::int32_t j, std::int32_t n) {
+      const std::int32_t keep = -static_cast<std::int32_t>(j < n);
+      const __m256d mask = _mm256_castsi256_pd(_mm256_set1_epi64x(static_cast<std::int64_t>(keep)));
+      return _mm256_and_pd(_mm256_loadu_pd(row(k & keep)), mask);
+    };
+    if (!a1) {
+      for (std::int32_t j = 0; j < kUnrolled; ++j) acc = _mm256_add_pd(acc, masked(b1 + j, j, n1));
+      for (std::int32_t e = b1 + kUnrolled; e < b1 + n1; ++e) acc = _mm256_add_pd(acc, _mm256_loadu_pd(row(e)));
+    } else {
+      for (std::int32_t e = b1; e < b1 + n1; ++e) acc = _mm256_add_pd(acc, _mm256_loadu_pd(row(a1[e])));
+    }
+    for (std::int32_t j = 0; j < kUnrolled; ++j)
+      acc = _mm256_add_pd(acc, _mm256_xor_pd(_mm256_permute_pd(masked(a2[b2 + j], j, n2), 0b0110), flip));
+    const std::int32_t e2 = b2 + n2;
+    for (std::int32_t e = b2 + kUnrolled; e < e2; ++e) {
       const __m256d r = _mm256_permute_pd(_mm256_loadu_pd(row(a2[e])), 0b0110);  // fx fy t2 t1
       acc = _mm256_add_pd(acc, _mm256_xor_pd(r, flip));
     }
