@@ -215,14 +215,15 @@ class ForceReduction {
       body(b * kParticleBlock, std::min(count, (b + 1) * kParticleBlock));
     });
   }
-  // apply_rows's prefetches: kAhead entries ahead (about 430 particles, 32
+  // apply_rows's prefetches: kAhead entries ahead (about 210 particles, 16
   // KB of records: what the DRAM's latency needs at this loop's speed).
   static constexpr std::int32_t kAhead = 512, kPrefetchPerParticle = 2;
   // sum_rows_one's entries per part taken without a branch (four-lane
   // build): a particle's runs are 2.4 entries long on average in a dense
-  // layer, 0 to 7, and a loop over them missed its exit once per part and
-  // particle. The id2 index holds kUnrolled spare entries at its end, which
-  // those reads may reach.
+  // layer, 0 to 7 (each length 0 to 4 about equally likely, 14 % longer),
+  // and a loop over them missed its exit once per part and particle. Five
+  // measured slower than four (1.08 at 1e4 disks). The id2 index holds
+  // kUnrolled spare entries at its end, which those reads may reach.
   static constexpr std::int32_t kUnrolled = 4;
 
   // What every form's loop over particles adds to and reads.
@@ -242,12 +243,15 @@ class ForceReduction {
   template <bool Assign>
   void sum_rows_range(const Scene& s, const Sums& t, const double* rows, std::size_t lo, std::size_t hi) const {
     const std::int32_t* a2 = as2_.data();
-    // The id2 part's rows are gathered from anywhere in the table. In a
-    // large table (at 1e6 disks, 77 MB of records) they come from DRAM, and
-    // the gathered load was two thirds of this loop's samples: ask for the
-    // rows of the entries kAhead on now, a fixed number per particle (no
-    // loop to mispredict; the mean is 1.2 entries per particle, and a
-    // redundant prefetch is cheap). Only in a large table (kPrefetchFromRows).
+    // The id2 part's rows belong to other particles' runs (half of them
+    // later ones: pairs are oriented by uid, not by row). In a large table
+    // (at 1e6 disks, 77 MB of records) those not yet read come from DRAM,
+    // and the gathered load was two thirds of this loop's samples (Morton
+    // order; 1.022x slower without the prefetch with the strips): ask for
+    // the rows of the entries kAhead on now, a fixed number per particle (no
+    // loop to mispredict; the mean is 2.4 entries per particle, a line holds
+    // two records, and three per particle measured no faster: 1.03 at 1e6,
+    // 4 rounds). Only in a large table (kPrefetchFromRows).
     const bool far = s.contacts.size() >= kPrefetchFromRows;
     const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
     if (far && last2 >= 0) {
