@@ -107,7 +107,7 @@ inline void gather(const ParticleView& P, const ColumnPointers& c, std::size_t k
 }
 
 // Calls body(k0, count) for consecutive batches of at most kBatch rows
-// covering rows [lo, hi) (one of for_each_block's blocks), in order, so
+// covering rows [lo, hi) (one block of contact::EnergyBlocks), in order, so
 // that the block's energy sums have the same bits for any number of threads.
 template <class Body>
 void for_each_batch_of(std::size_t lo, std::size_t hi, Body&& body) {
