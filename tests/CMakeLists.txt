@@ -99,6 +99,9 @@ gouge_test(test_rate_state)
 # The benchmark's fairness check passes equal work and refuses unequal work (issue P11).
 add_test(NAME bench_fairness
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench_fairness.sh" "${CMAKE_SOURCE_DIR}")
+# The benchmark's layer cut keeps its walls closed at the seam (issue P11).
+add_test(NAME bench_make_layer_walls
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/make_layer_walls.py" "${CMAKE_SOURCE_DIR}")
 # The benchmark harness end to end at 1e3 disks, gouge, YADE and LAMMPS (issue P6).
 add_test(NAME bench_smoke
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}")

@@ -44,20 +44,50 @@ for t in range(tiles):
     parts.append({k: (xs[keep] if k == "x" else v[keep]) for k, v in P.items()})
 Q = {k: np.concatenate([p[k] for p in parts]) for k in P}
 
-# Drop disks that overlap across the seam (x near new_period vs x near 0).
+# Drop the layer's disks that overlap across the seam (x near new_period vs x
+# near 0). A wall's disks all stay: a wall cut open at the seam lets a small
+# disk through (a source made on 2026-12-18 left the base of the 1e4 layer
+# open by 230 um, wider than its smallest disk, 150 um, and LAMMPS lost the
+# disk that went through it), and two disks of one wall never interact (gouge pairs no two kinematic disks; LAMMPS's
+# neigh_modify exclude), so their overlap across the seam is inert. A layer
+# disk that overlaps a wall disk across the seam goes instead.
 r = Q["radius"]
+wall = Q["group"] != gouge_id
 near_end = np.where(Q["x"] > new_period - 3 * r.max())[0]
 near_start = np.where(Q["x"] < 3 * r.max())[0]
 drop = np.zeros(len(r), bool)
-for i in near_end:
-    if drop[i]:
-        continue
+
+
+def hits(i):
+    """The disks near the start that disk i (near the end) overlaps across the seam."""
     dx = Q["x"][near_start] + new_period - Q["x"][i]
     dy = Q["y"][near_start] - Q["y"][i]
     overlap = r[near_start] + r[i] - np.hypot(dx, dy)
-    if np.any(overlap > 0.1 * np.minimum(r[near_start], r[i])):
+    return near_start[(overlap > 0.1 * np.minimum(r[near_start], r[i])) & ~drop[near_start]]
+
+
+for i in near_end[wall[near_end]]:  # the walls first: they keep their disks
+    j = hits(i)
+    drop[j[~wall[j]]] = True
+for i in near_end[~wall[near_end]]:
+    if len(hits(i)):
         drop[i] = True
 Q = {k: v[~drop] for k, v in Q.items()}
+
+# Check what the cut must keep: no wall open wider than the layer's smallest
+# disk anywhere along the period (a wall of the source may already overlap
+# its own disks; it must not have a hole).
+wall = Q["group"] != gouge_id
+d_min = 2 * float(Q["radius"][~wall].min())
+for gi in np.unique(Q["group"][wall]):
+    on = np.where(Q["group"] == gi)[0]
+    on = on[np.argsort(Q["x"][on])]
+    xs, rs = Q["x"][on], Q["radius"][on]
+    gap = np.diff(np.r_[xs, xs[0] + new_period]) - rs - np.roll(rs, -1)
+    k = int(np.argmax(gap))
+    if gap[k] >= d_min:
+        sys.exit("make_layer.py: the cut leaves wall '%s' open by %.3g m at x = %.6g m, wider than the layer's smallest "
+                 "disk (%.3g m)" % (groups[gi], gap[k], xs[k], d_min))
 
 order = np.random.default_rng(12345).permutation(len(Q["x"]))
 Q = {k: v[order] for k, v in Q.items()}
