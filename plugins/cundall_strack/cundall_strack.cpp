@@ -10,15 +10,18 @@
 
 namespace gouge::cundall {
 
-// What split_reduction_rows -1 (the default) means. On the Intel Xeon
-// (AVX-512 build), 8192 rows of the law's columns are about 1 MB, half its
-// L2 per core: gathering was 12 % faster at 1e3 disks (2400 rows), storing
-// in order 1.47x faster at 1e4 (24000 rows), where the gathered loads
-// missed the L2. On the AMD EPYC (Zen 3, AVX2 build: 512 KB of L2 per core,
-// scalar loads for gathers) storing in order was slower at every size
-// measured: the law 1.17x at 1e3, 1.21x at 2e3, 1.10x at 1e4, 1.13x at 1e5
-// and at 1e6 (interleaved A/B, same bits).
-constexpr std::size_t kSplitRowsDefault = lanes::W::width >= 8 ? 8192 : 0;
+// What split_reduction_rows -1 (the default) means: never, at any SIMD
+// width. On the Intel Xeon (AVX-512 build, first session) storing in order
+// was 1.47x faster at 1e4 disks (24000 rows), when the reduction gathered
+// each row's force from three columns; since the fourth session's row
+// records (one 32-byte load per row) it has measured slower on every
+// machine: on the AMD EPYC Zen 3 (AVX2 build) the law 1.17x at 1e3, 1.21x at
+// 2e3, 1.10x at 1e4, 1.13x at 1e5 and at 1e6; on the AMD EPYC Zen 5 (AVX-512
+// build, eleventh session, from 8192 rows as the Intel default had it) the
+// step 1.25x at 1e4 and 1.42x at 1e6, and 67 B per disk more at 1e6
+// (interleaved A/B, same bits; docs/performance.md). The Intel machine was
+// not measured with the row records.
+constexpr std::size_t kSplitRowsDefault = 0;
 static std::size_t split_rows(std::int64_t setting) {
   return setting < 0 ? kSplitRowsDefault : static_cast<std::size_t>(setting);
 }
@@ -41,8 +44,8 @@ const ParamList& CundallStrack::params() {
                                "contact rows from which the law also stores each row's force in the force "
                                "reduction's particle-2 order, so that the reduction reads it in order instead of "
                                "gathering it (the same sums in the same order, so the same bits); 0: never; -1: "
-                               "the build's choice, what measured faster where its SIMD width was measured (8192 "
-                               "with AVX-512, never with AVX2 or less: docs/performance.md)")
+                               "never, what measured faster on every machine since the row records (the AMD EPYC "
+                               "Zen 3 and Zen 5: docs/performance.md); an A/B setting for other CPUs")
                     .def("-1")
                     .at_least(-1));
     return l;
