@@ -241,7 +241,7 @@ struct P4 {
 #endif
   }
 
- private:
+  // Four scalar loads into one register (P8's gathers take two).
   static V load4(const double* base, std::int32_t i0, std::int32_t i1, std::int32_t i2, std::int32_t i3) {
     const __m128d lo = _mm_loadh_pd(_mm_load_sd(base + i0), base + i1);
     const __m128d hi = _mm_loadh_pd(_mm_load_sd(base + i2), base + i3);
@@ -305,8 +305,23 @@ struct P8 {
     const __m512i b = _mm512_loadu_si512(p);
     return {_mm512_test_epi64_mask(b, b)};
   }
-  static V gather(const double* base, const std::int32_t* idx) {
+  // Gathers as eight scalar loads, as P4's: on the AMD EPYC Zen 5 machine
+  // vgatherdpd made the step 1.16x slower at 1e3 disks, 1.17x at 1e4 and
+  // 1.03x at 1e6 (interleaved A/B, same bits; docs/performance.md, eleventh
+  // session). Build with -DGOUGE_P8_HARDWARE_GATHER for the instruction (the
+  // Intel machine of the first sessions was not measured either way).
+  // Always inlined: GCC 12 otherwise calls it from the law's loops, and
+  // inlined the step was 0.91x again at 1e4.
+  __attribute__((always_inline)) static V gather(const double* base, const std::int32_t* idx) {
+#if defined(GOUGE_P8_HARDWARE_GATHER)
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), kAll, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(idx)), base, 8);
+#else
+    // Both halves through the masked insert (its unmasked form and the
+    // zero-extending cast warn: GCC bug 105593, as kAll says).
+    const __m512d zero = _mm512_setzero_pd();
+    const __m512d lo = _mm512_mask_insertf64x4(zero, kAll, zero, P4::load4(base, idx[0], idx[1], idx[2], idx[3]).v, 0);
+    return _mm512_mask_insertf64x4(zero, kAll, lo, P4::load4(base, idx[4], idx[5], idx[6], idx[7]).v, 1);
+#endif
   }
   // Two 4x4 transposes of the halves (AVX-512 has AVX2's shuffles), each
   // half through the masked extract (GCC 12's cast and unmasked extract warn
