@@ -48,7 +48,7 @@ set_target_properties(gouge_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
                                             EXPORT_NAME gouge_core)
 
 add_executable(gouge runner/main.cpp runner/progress.cpp runner/commands.cpp runner/describe_json.cpp runner/check_json.cpp
-                     runner/export_vtk.cpp runner/plot.cpp)
+                     runner/export_vtk.cpp runner/plot.cpp runner/huge_pages.cpp)
 target_link_libraries(gouge PRIVATE gouge_core)
 target_sources(gouge PRIVATE runner/sweep.cpp)
 target_compile_options(gouge PRIVATE ${GOUGE_WARNINGS})
