@@ -146,6 +146,11 @@ TEST(Table, ColumnsStartOnACacheLineThroughEveryRowOperation) {
   check("remap out of order");
   gouge::Workspace w;
   for (std::size_t n : {3u, 1000u, 300001u}) EXPECT_TRUE(on_cache_line(w.doubles(n))) << "workspace of " << n;
+  // A block of 2 MB or more starts on a huge page (column.hpp), so that
+  // madvise covers its whole 2 MB pages: the column of ~3e5 rows (over
+  // 2 MB) and the workspace of 300001 doubles.
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(t.col(c.d).data()) % gouge::kHugePage, 0u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(w.doubles(300001)) % gouge::kHugePage, 0u);
 }
 
 }  // namespace
