@@ -8,9 +8,9 @@ disks: the new period, 23.465 m, puts the last wall disk 0.465 m from the
 first one's image, overlapping it by 0.635 m. Dropping the wall disks that
 overlap across the seam (what make_layer.py did until 2026-12-18) opened
 the base by 0.6 m, wider than the smallest layer disk (0.3 m): the cut must
-keep every wall disk, no layer
-disk may overlap a disk across the seam by more than a tenth of its radius,
-and make_layer.py must refuse a source whose wall already has a hole.
+keep every wall disk, no layer disk may overlap a disk across the seam by
+more than a tenth of its radius, and make_layer.py must refuse a source
+whose wall already has a hole.
 
     make_layer_walls.py SOURCE_DIR
 """

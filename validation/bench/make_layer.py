@@ -48,9 +48,10 @@ Q = {k: np.concatenate([p[k] for p in parts]) for k in P}
 # near 0). A wall's disks all stay: a wall cut open at the seam lets a small
 # disk through (a source made on 2026-12-18 left the base of the 1e4 layer
 # open by 230 um, wider than its smallest disk, 150 um, and LAMMPS lost the
-# disk that went through it), and two disks of one wall never interact (gouge pairs no two kinematic disks; LAMMPS's
-# neigh_modify exclude), so their overlap across the seam is inert. A layer
-# disk that overlaps a wall disk across the seam goes instead.
+# disk that went through it), and two disks of one wall never interact
+# (gouge pairs no two kinematic disks; LAMMPS's neigh_modify exclude), so
+# their overlap across the seam is inert. A layer disk that overlaps a wall
+# disk across the seam goes instead.
 r = Q["radius"]
 wall = Q["group"] != gouge_id
 near_end = np.where(Q["x"] > new_period - 3 * r.max())[0]
@@ -73,11 +74,11 @@ for i in near_end[~wall[near_end]]:
     if len(hits(i)):
         drop[i] = True
 Q = {k: v[~drop] for k, v in Q.items()}
+wall = wall[~drop]
 
 # Check what the cut must keep: no wall open wider than the layer's smallest
 # disk anywhere along the period (a wall of the source may already overlap
 # its own disks; it must not have a hole).
-wall = Q["group"] != gouge_id
 d_min = 2 * float(Q["radius"][~wall].min())
 for gi in np.unique(Q["group"][wall]):
     on = np.where(Q["group"] == gi)[0]
