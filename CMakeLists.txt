@@ -26,6 +26,9 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+# Only gouge_microbench uses OpenMP (its regions measured beside gouge's
+# thread team, core/include/gouge/thread_team.hpp).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED)
 

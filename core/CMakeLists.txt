@@ -28,6 +28,7 @@ add_library(gouge_core SHARED
   src/run_loop.cpp
   src/memory.cpp
   src/reduce.cpp
+  src/thread_team.cpp
   src/vtk.cpp
 )
 add_dependencies(gouge_core gouge_git_commit)
@@ -37,7 +38,7 @@ target_include_directories(gouge_core PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_include_directories(gouge_core SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(gouge_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
+  PUBLIC Eigen3::Eigen Threads::Threads ${HDF5_C_LIBRARIES}
   PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 target_compile_options(gouge_core PRIVATE ${GOUGE_WARNINGS})
 # A plugin built against gouge (in the tree or with find_package(gouge))

@@ -24,6 +24,7 @@ endfunction()
 gouge_test(test_units)
 gouge_test(test_table)
 gouge_test(test_balance)
+gouge_test(test_thread_team)
 gouge_test(test_config)
 gouge_test(test_params)
 # Core: engines, plugins, output

@@ -5,7 +5,6 @@
 // shares, and a sum over blocks has the same bits with the split as
 // without, for 1 to 4 threads.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -16,16 +15,17 @@
 #include "gouge/balance.hpp"
 #include "gouge/random.hpp"
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 
 namespace {
 using namespace gouge;
 
 template <class F>
 void with_threads(int t, F&& f) {
-  const int before = omp_get_max_threads();
-  omp_set_num_threads(t);
+  const int before = team().size();
+  team().resize(t);
   f();
-  omp_set_num_threads(before);
+  team().resize(before);
 }
 
 void spin_for(double microseconds) {
@@ -100,7 +100,7 @@ TEST(BalancedSplit, ASlowerThreadGetsFewerBlocks) {
   with_threads(2, [] {
     BalancedSplit split;
     for (int call = 0; call < 40; ++call)
-      split.for_blocks(64, true, [](std::size_t) { spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0); });
+      split.for_blocks(64, true, [](std::size_t) { spin_for(team().thread() == 1 ? 40.0 : 10.0); });
     ASSERT_EQ(split.shares().size(), 2u);
     EXPECT_LT(split.shares()[1], 0.4);
     EXPECT_GT(split.shares()[0], 0.6);
@@ -117,8 +117,8 @@ TEST(BalancedSplit, AFollowerTakesItsLeadersShares) {
     follower.follow(&leader);
     std::vector<int> owner(64, -1);
     for (int call = 0; call < 40; ++call) {
-      leader.for_blocks(64, true, [](std::size_t) { spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0); });
-      follower.for_blocks(64, true, [&](std::size_t b) { owner[b] = omp_get_thread_num(); });
+      leader.for_blocks(64, true, [](std::size_t) { spin_for(team().thread() == 1 ? 40.0 : 10.0); });
+      follower.for_blocks(64, true, [&](std::size_t b) { owner[b] = team().thread(); });
     }
     ASSERT_EQ(follower.shares().size(), 2u);
     EXPECT_EQ(follower.shares()[0], leader.shares()[0]);  // taken at the follower's last call
@@ -136,8 +136,8 @@ TEST(BalancedSplit, FewBlocksKeepTheEvenSplit) {
     std::vector<int> owner(10, -1);
     for (int call = 0; call < 20; ++call)
       split.for_blocks(10, true, [&](std::size_t b) {
-        owner[b] = omp_get_thread_num();
-        spin_for(omp_get_thread_num() == 1 ? 40.0 : 10.0);
+        owner[b] = team().thread();
+        spin_for(team().thread() == 1 ? 40.0 : 10.0);
       });
     for (std::size_t b = 0; b < 10; ++b) EXPECT_EQ(owner[b], b < 5 ? 0 : 1) << b;
   });
@@ -153,7 +153,7 @@ TEST(BalancedSplit, AFixedOrderSumHasTheSameBits) {
     if (lo % (3 * kSumBlock) == 0) spin_for(5.0);
     return lane_sum(a.data() + lo, hi - lo);
   };
-  omp_set_num_threads(1);
+  team().resize(1);
   const double expected = fixed_order_block_sum(a.size(), block);
   for (int t : {1, 2, 3, 4})
     with_threads(t, [&] {

@@ -4,11 +4,11 @@
 // memory O(N) whatever the extent; and contact history carried across
 // pair-list rebuilds.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 
 #include "gouge/random.hpp"
+#include "gouge/thread_team.hpp"
 #include "pair_search.hpp"
 #include "physics_util.hpp"
 
@@ -75,14 +75,14 @@ TEST(Collider, MatchesBruteForceOnRandomPackings) {
       // The sparse grid, which spread-out scenes use, on the same packings.
       expect_same(s, k.skin, "sparse grid, case " + std::to_string(c) + " seed " + std::to_string(seed), true);
       // The parallel search lists per thread; the sorted result must not change.
-      omp_set_num_threads(2);
+      gouge::team().resize(2);
       expect_same(s, k.skin, "2 threads, case " + std::to_string(c) + " seed " + std::to_string(seed));
       expect_same(s, k.skin, "2 threads, sparse grid, case " + std::to_string(c) + " seed " + std::to_string(seed), true);
       // After a spatial re-sort of the rows: the same pairs, oriented by uid.
       s.assign_uids();
       s.permute_particles(collider::spatial_order(s, k.skin));
       expect_same(s, k.skin, "re-sorted, case " + std::to_string(c) + " seed " + std::to_string(seed));
-      omp_set_num_threads(1);
+      gouge::team().resize(1);
     }
     ++c;
   }
@@ -158,12 +158,12 @@ TEST(Collider, MatchesBruteForceWhenSpreadOverAMillionCells) {
       EXPECT_GT(images, 300u) << k.what;
     }
     expect_same(s, skin, k.what);
-    omp_set_num_threads(2);
+    gouge::team().resize(2);
     expect_same(s, skin, std::string("2 threads, ") + k.what);
     s.assign_uids();
     s.permute_particles(collider::spatial_order(s, skin));
     expect_same(s, skin, std::string("re-sorted, ") + k.what);
-    omp_set_num_threads(1);
+    gouge::team().resize(1);
   }
 }
 

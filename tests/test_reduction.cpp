@@ -8,7 +8,6 @@
 // (from the collider) and on one that is not, for one to three threads; the
 // flat walls get minus their rows' forces.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <cstring>
@@ -18,6 +17,7 @@
 #include "gouge/contact/columns.hpp"
 #include "gouge/contact/reduction.hpp"
 #include "gouge/random.hpp"
+#include "gouge/thread_team.hpp"
 
 namespace {
 using namespace gouge;
@@ -141,7 +141,7 @@ void check_layer(Layer& L) {
   const contact::ColumnPointers c(L.s, L.c);
   const std::vector<double> rows = row_records(c, L.s.contacts.size());
   for (int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
+    gouge::team().resize(threads);
     reset_forces(L);
     red.refresh(L.s, false);
     red.apply(L.s, c.fx, c.fy, c.t1, c.t2);

@@ -1,7 +1,6 @@
 #include "gouge/run_loop.hpp"
 
-#include <omp.h>
-
+#include <chrono>
 #include <filesystem>
 
 #include "gouge/checkpoint.hpp"
@@ -93,8 +92,8 @@ RunOutcome run_simulation(Simulation& sim, const RunLoopOptions& opt) {
     throw Error("output '" + sim.output.file + "' exists and --no-clobber was given: not replacing it");
   make_output_directories(sim, info);
   RunOutcome out;
-  const double t_start = omp_get_wtime();
-  auto wall = [&] { return omp_get_wtime() - t_start; };
+  const auto t_start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
 
   std::int64_t keep_samples = -1, keep_snapshots = -1;
   if (!opt.resume.empty() && !opt.from.empty()) throw Error("give either a checkpoint to resume or one to branch from");

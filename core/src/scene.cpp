@@ -4,6 +4,7 @@
 
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 
 namespace gouge {
 
@@ -83,12 +84,13 @@ void Scene::zero_forces() {
   double* fy = particles.col(p.fy).data();
   double* tq = particles.col(p.torque).data();
   const std::size_t n = particles.size();
-#pragma omp parallel for schedule(static) if (worth_threads_light(n))
-  for (std::size_t i = 0; i < n; ++i) {
-    fx[i] = 0.0;
-    fy[i] = 0.0;
-    tq[i] = 0.0;
-  }
+  parallel_ranges(n, worth_threads_light(n), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = lo; i < hi; ++i) {
+      fx[i] = 0.0;
+      fy[i] = 0.0;
+      tq[i] = 0.0;
+    }
+  });
   force_reset_pending = false;
 }
 

@@ -1,14 +1,14 @@
 #include "gouge/simulation.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
 
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 #include "gouge/units.hpp"
 
 namespace gouge {
@@ -469,7 +469,7 @@ void Simulation::read_settings(const LoadOptions& options) {
   run.guard.max_overlap = r.real("max_overlap");
   run.guard.energy_factor = r.real("energy_guard");
   scene.threads = run.threads;
-  omp_set_num_threads(run.threads);
+  team().resize(run.threads);
   set_parallel_min_items(static_cast<std::size_t>(r.integer("parallel_min_items")));
 
   const Params& o = core.section("output");
@@ -578,16 +578,22 @@ void Simulation::make_outputs(PluginManager& plugins) {
                                            plugins, scene);
 }
 
+namespace {
+double clock_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 void Simulation::step() {
   // One clock reading per engine: an engine's end is the next one's start
   // (two readings per engine were 1-2 % of a step at 1e3 disks).
-  const double t_step = omp_get_wtime();
+  const double t_step = clock_seconds();
   double t0 = t_step;
   for (auto& e : engines) {
     if (e.dead || scene.step % e.every != 0) continue;
     settle_force_reset(scene, e);  // (timed as the engine's)
     e.engine->step(scene);
-    const double t1 = omp_get_wtime();
+    const double t1 = clock_seconds();
     e.seconds += t1 - t0;
     t0 = t1;
     ++e.calls;
@@ -595,7 +601,7 @@ void Simulation::step() {
   // What reads the forces between steps (outputs, the guard) sees the reset.
   if (scene.force_reset_pending) {
     scene.zero_forces();
-    t0 = omp_get_wtime();  // the step's, no engine's
+    t0 = clock_seconds();  // the step's, no engine's
   }
   scene.time += scene.dt;
   scene.step += 1;

@@ -4,8 +4,7 @@
 #include <cmath>
 
 #include "gouge/error.hpp"
-
-#include <omp.h>
+#include "gouge/thread_team.hpp"
 
 namespace gouge::collider {
 namespace {
@@ -366,18 +365,21 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
   const bool px = s.cell.periodic(0), py = s.cell.periodic(1);
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
   auto& local = ws.local;
-  local.resize(static_cast<std::size_t>(omp_get_max_threads()));
-#pragma omp parallel
-  {
-  std::vector<Pair>& found = local[static_cast<std::size_t>(omp_get_thread_num())];
+  ThreadTeam& tm = team();
+  local.resize(static_cast<std::size_t>(tm.inside() ? 1 : tm.size()));
+  tm.run([&](int me, int nt) {
+  std::vector<Pair>& found = local[static_cast<std::size_t>(me)];
   found.clear();
   // Reserved, not regrown (a doubling is 16 B per pair more at the rebuild's
   // peak): as many as the last search found and a little room, or, the
   // first time, 3 per disk (a dense 2D packing lists ~2.5).
   const std::size_t expect = ws.last_found > 0 ? ws.last_found + ws.last_found / 32 : 3 * n;
   found.reserve(expect / local.size() + 16);
-#pragma omp for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  // The particles in even contiguous ranges (schedule(static)); the lists
+  // are merged by key, so the split decides nothing.
+  const std::size_t i_lo = n * static_cast<std::size_t>(me) / static_cast<std::size_t>(nt);
+  const std::size_t i_hi = n * static_cast<std::size_t>(me + 1) / static_cast<std::size_t>(nt);
+  for (std::size_t i = i_lo; i < i_hi; ++i) {
     for (int t = 0; t < st.size; ++t) {
       const int dx = st.offset[t][0], dy = st.offset[t][1];
       std::size_t c;
@@ -401,7 +403,7 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
       if (dist < r[i] + skin) found.push_back(Pair{static_cast<std::int32_t>(i), -static_cast<std::int32_t>(w) - 1, 0, 0});
     }
   }
-  }
+  });
 }
 
 // The order of the threads' lists by key (read in place: no concatenated

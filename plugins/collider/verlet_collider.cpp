@@ -1,11 +1,13 @@
 #include "verlet_collider.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "gouge/checkpoint.hpp"
 #include "gouge/error.hpp"
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 #include "gouge/units.hpp"
 
 namespace gouge::collider {
@@ -56,13 +58,16 @@ bool VerletCollider::needs_rebuild(const Scene& s) const {
   // Whether any moved that far, as an OR of 0/1 flags: the same answer for
   // any thread count, and a loop without a branch, which vectorizes (the
   // logical OR with its early exit did not: 3 % of a step at 1e3 disks).
-  int moved = 0;
-#pragma omp parallel for schedule(static) reduction(| : moved) if (worth_threads_light(n))
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - rx[i], dy = y[i] - ry[i];
-    moved |= dx * dx + dy * dy > lim2;
-  }
-  if (moved) return true;
+  std::atomic<int> moved{0};
+  parallel_ranges(n, worth_threads_light(n), [&](std::size_t lo, std::size_t hi) {
+    int any = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double dx = x[i] - rx[i], dy = y[i] - ry[i];
+      any |= dx * dx + dy * dy > lim2;
+    }
+    if (any) moved.store(1, std::memory_order_relaxed);
+  });
+  if (moved.load(std::memory_order_relaxed)) return true;
   for (std::size_t w = 0; w < s.flat_walls.size(); ++w) {
     const double dx = s.flat_walls[w].point[0] - ref_walls_[2 * w], dy = s.flat_walls[w].point[1] - ref_walls_[2 * w + 1];
     if (dx * dx + dy * dy > lim2) return true;

@@ -4,6 +4,7 @@
 #include "gouge/error.hpp"
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 
 namespace gouge::memory {
 
@@ -134,14 +135,15 @@ void ContactHealing::step(Scene& s) {
     if (heal_coh) coh[k] = heal_law(form, t0, c0, cb, age[k]);
   };
   const std::size_t pairs = m / 2;
-#pragma omp parallel for schedule(static) if (worth_threads(m))
-  for (std::size_t j = 0; j < pairs; ++j) {
-    advance<lanes::P2>(reset, 2 * j, real, slip, acc, age, dclock, dist, fixed_mu, mu0);
-    if (heal_mu || heal_coh) {
-      heal(2 * j);
-      heal(2 * j + 1);
+  parallel_ranges(pairs, worth_threads(m), [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t j = lo; j < hi; ++j) {
+      advance<lanes::P2>(reset, 2 * j, real, slip, acc, age, dclock, dist, fixed_mu, mu0);
+      if (heal_mu || heal_coh) {
+        heal(2 * j);
+        heal(2 * j + 1);
+      }
     }
-  }
+  });
   if (m % 2) {
     advance<lanes::S>(reset, m - 1, real, slip, acc, age, dclock, dist, fixed_mu, mu0);
     heal(m - 1);

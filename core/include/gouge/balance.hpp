@@ -17,11 +17,12 @@
 // the bits never depend on where a boundary falls.
 #pragma once
 
-#include <omp.h>
-
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <vector>
+
+#include "gouge/thread_team.hpp"
 
 namespace gouge {
 
@@ -31,12 +32,13 @@ inline constexpr std::size_t kParticleBlock = 128;
 
 class BalancedSplit {
  public:
-  // body(b) for b in [0, blocks): in a parallel region when `worth` and
-  // there are threads to share it, each thread a contiguous range of
+  // body(b) for b in [0, blocks): on the team's threads (thread_team.hpp)
+  // when `worth` and there are threads to share it, each thread a contiguous range of
   // blocks; serially otherwise.
   template <class Body>
   void for_blocks(std::size_t blocks, bool worth, Body&& body) {
-    const int wanted = worth && !omp_in_parallel() ? omp_get_max_threads() : 1;
+    ThreadTeam& tm = team();
+    const int wanted = worth && !tm.inside() ? tm.size() : 1;
     if (wanted <= 1 || blocks < 2) {
       for (std::size_t b = 0; b < blocks; ++b) body(b);
       return;
@@ -47,28 +49,22 @@ class BalancedSplit {
     // of 128): an even split, as schedule(static) gives.
     const bool balance = blocks >= kMinBlocksPerThread * static_cast<std::size_t>(wanted);
     prepare(wanted, blocks, balance);
-    int got = wanted;
-#pragma omp parallel num_threads(wanted)
-    {
-      const int nt = omp_get_num_threads();
-      run_range(omp_get_thread_num(), nt, wanted, blocks, body);
-#pragma omp single nowait
-      got = nt;
-    }
-    if (got == wanted && balance && !leader_) learn();
+    tm.run([&](int t, int) { run_range(t, body); });
+    if (balance && !leader_) learn();
   }
 
   // first.for_blocks(blocks_a, ..., body_a), then second.for_blocks(blocks_b,
-  // ..., body_b), in one parallel region with a barrier between (body_b may
-  // read what body_a wrote): one region's fork and join instead of two, where
-  // a region costs about two barriers (1.6 against 0.8 us on the AMD EPYC
-  // VM: docs/performance.md, sixth session). Each split takes its ranges,
+  // ..., body_b), in one run() of the team with a barrier between (body_b
+  // may read what body_a wrote): one fork and join instead of two, where a
+  // run() costs about three barriers (0.90 against 0.33 us on the Zen 5 VM:
+  // gouge_microbench BM_TeamRun, BM_TeamBarrier). Each split takes its ranges,
   // times them and learns as for_blocks does, so the same blocks run as in
   // the two calls, and the same bits.
   template <class BodyA, class BodyB>
   static void for_blocks_then(BalancedSplit& first, std::size_t blocks_a, BodyA&& body_a, BalancedSplit& second,
                               std::size_t blocks_b, BodyB&& body_b, bool worth) {
-    const int wanted = worth && !omp_in_parallel() ? omp_get_max_threads() : 1;
+    ThreadTeam& tm = team();
+    const int wanted = worth && !tm.inside() ? tm.size() : 1;
     if (wanted <= 1) {
       first.for_blocks(blocks_a, false, body_a);
       second.for_blocks(blocks_b, false, body_b);
@@ -78,17 +74,11 @@ class BalancedSplit {
     const bool balance_a = blocks_a >= per, balance_b = blocks_b >= per;
     first.prepare(wanted, blocks_a, balance_a);
     second.prepare(wanted, blocks_b, balance_b);
-    int got = wanted;
-#pragma omp parallel num_threads(wanted)
-    {
-      const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-      first.run_range(t, nt, wanted, blocks_a, body_a);
-#pragma omp barrier
-      second.run_range(t, nt, wanted, blocks_b, body_b);
-#pragma omp single nowait
-      got = nt;
-    }
-    if (got != wanted) return;
+    tm.run([&](int t, int nt) {
+      first.run_range(t, body_a);
+      tm.barrier(t, nt);
+      second.run_range(t, body_b);
+    });
     if (balance_a && !first.leader_) first.learn();
     if (balance_b && !second.leader_) second.learn();
   }
@@ -104,21 +94,13 @@ class BalancedSplit {
  private:
   static constexpr std::size_t kMinBlocksPerThread = 8;
 
-  // Thread t's range of the blocks (prepare()'s edges), timed. A smaller
-  // team than asked for (the runtime may give one): an even split over it,
-  // not timed.
+  // Thread t's range of the blocks (prepare()'s edges), timed.
   template <class Body>
-  void run_range(int t, int nt, int wanted, std::size_t blocks, Body& body) {
-    std::size_t lo, hi;
-    if (nt == wanted) {
-      lo = edge_[static_cast<std::size_t>(t)], hi = edge_[static_cast<std::size_t>(t) + 1];
-    } else {
-      lo = blocks * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-      hi = blocks * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-    }
-    const double t0 = omp_get_wtime();
+  void run_range(int t, Body& body) {
+    const std::size_t lo = edge_[static_cast<std::size_t>(t)], hi = edge_[static_cast<std::size_t>(t) + 1];
+    const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t b = lo; b < hi; ++b) body(b);
-    if (nt == wanted) seconds_[static_cast<std::size_t>(t)] = omp_get_wtime() - t0;
+    seconds_[static_cast<std::size_t>(t)] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
   // Shares start equal; the edges of `blocks` blocks from the shares, or
@@ -171,16 +153,17 @@ class BalancedSplit {
 };
 
 // body(b) for b in [0, blocks): through `split` when given, else in an even
-// static split (`omp parallel for schedule(static)`) when `worth`. The
-// loops that may take a BalancedSplit call this.
+// static split over the team's threads when `worth`. The loops that may
+// take a BalancedSplit call this.
 template <class Body>
 void for_blocks(BalancedSplit* split, std::size_t blocks, bool worth, Body&& body) {
   if (split) {
     split->for_blocks(blocks, worth, body);
     return;
   }
-#pragma omp parallel for schedule(static) if (worth)
-  for (std::size_t b = 0; b < blocks; ++b) body(b);
+  parallel_ranges(blocks, worth, [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t b = lo; b < hi; ++b) body(b);
+  });
 }
 
 }  // namespace gouge

@@ -13,12 +13,13 @@ namespace gouge {
 
 inline constexpr std::size_t kSumBlock = 1024;  // small enough to split 1e4 particles evenly over threads
 
-// Whether a loop over `items` rows is worth a parallel region: below
-// `run.parallel_min_items` (default 1024) a region's start-up (~1 µs here)
-// costs more than a second thread saves (a 1e3-disk layer ran 0.82x as fast
-// on two threads as on one). Only where the work runs changes, never its
-// blocks or its order: the bits do not depend on it. Process-wide, like the
-// thread count; the runner sets it from the scene.
+// Whether a loop over `items` rows is worth the thread team: below
+// `run.parallel_min_items` (default 1024) a fork and join (0.9 us on the
+// Zen 5 VM; an OpenMP region's 1-3 us before) costs more than a second
+// thread saves (a 1e3-disk layer ran 0.82x as fast on two threads as on
+// one, with OpenMP). Only where the work runs changes, never its blocks or
+// its order: the bits do not depend on it. Process-wide, like the thread
+// count; the runner sets it from the scene.
 std::size_t parallel_min_items();
 void set_parallel_min_items(std::size_t items);
 inline bool worth_threads(std::size_t items) { return items >= parallel_min_items(); }

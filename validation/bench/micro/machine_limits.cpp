@@ -3,7 +3,7 @@
 // arithmetic rate of independent multiply-adds on cache-resident data, and
 // the throughput of the divisions and square roots a contact costs, and the
 // time for one cache line to go from one core to another and back, and what
-// an OpenMP region and a barrier cost.
+// a fork-join and a barrier cost, in OpenMP and on gouge's thread team.
 #include <benchmark/benchmark.h>
 #include <pthread.h>
 #include <sched.h>
@@ -13,6 +13,8 @@
 #include <cmath>
 #include <thread>
 #include <vector>
+
+#include "gouge/thread_team.hpp"
 
 namespace {
 
@@ -162,5 +164,32 @@ void BM_OpenMPBarrier(benchmark::State& st) {  // time per barrier
 }
 // Fixed iterations: each reports a barrier's time but takes 10000 of them.
 BENCHMARK(BM_OpenMPBarrier)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(50);
+
+// The same two synchronisations on gouge's thread team (the engines' loops
+// run on it, core/include/gouge/thread_team.hpp): a run() forked and
+// joined, and a barrier inside one run().
+void BM_TeamRun(benchmark::State& st) {
+  gouge::ThreadTeam team(2);
+  volatile int sink = 0;
+  for (auto _ : st) team.run([&](int, int) { sink = 1; });
+  benchmark::DoNotOptimize(sink);
+}
+BENCHMARK(BM_TeamRun)->Unit(benchmark::kNanosecond);
+
+void BM_TeamBarrier(benchmark::State& st) {  // time per barrier
+  constexpr int kBarriers = 10000;
+  gouge::ThreadTeam team(2);
+  for (auto _ : st) {
+    double seconds = 0.0;
+    team.run([&](int t, int nt) {
+      team.barrier(t, nt);
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < kBarriers; ++i) team.barrier(t, nt);
+      if (t == 0) seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    });
+    st.SetIterationTime(seconds / kBarriers);
+  }
+}
+BENCHMARK(BM_TeamBarrier)->UseManualTime()->Unit(benchmark::kNanosecond)->Iterations(50);
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "gouge/reduce.hpp"
+#include "gouge/thread_team.hpp"
 #include "gouge/scene.hpp"
 
 namespace gouge::contact {
@@ -122,8 +123,7 @@ inline void erase_opened_rows(Table& C, std::int8_t* real, const std::vector<std
 }
 inline void erase_opened(Table& C, std::int8_t* real, const std::vector<std::size_t>& history) {
   const std::size_t m = C.size();
-#pragma omp parallel for schedule(static) if (worth_threads(m))
-  for (std::size_t k = 0; k < m; ++k) erase_opened_rows(C, real, history, k, k + 1);
+  parallel_ranges(m, worth_threads(m), [&](std::size_t lo, std::size_t hi) { erase_opened_rows(C, real, history, lo, hi); });
 }
 
 }  // namespace gouge::contact
