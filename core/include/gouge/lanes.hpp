@@ -326,7 +326,10 @@ struct P8 {
   // Two 4x4 transposes of the halves (AVX-512 has AVX2's shuffles), each
   // half through the masked extract (GCC 12's cast and unmasked extract warn
   // of an uninitialized variable of their own: bug 105593, as kAll says).
-  static void store_rows4(double* out, V a, V b, V c, V d) {
+  // Always inlined: with the law's loop instantiated for the thread team's
+  // run() as well as the serial one, GCC 12 called it (2.6 % of a
+  // one-thread step at 1e3 disks, the law 1.11x slower).
+  __attribute__((always_inline)) static void store_rows4(double* out, V a, V b, V c, V d) {
     P4::transpose_store(out, half<0>(a.v), half<0>(b.v), half<0>(c.v), half<0>(d.v));
     P4::transpose_store(out + 16, half<1>(a.v), half<1>(b.v), half<1>(c.v), half<1>(d.v));
   }
