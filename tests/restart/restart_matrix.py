@@ -117,8 +117,16 @@ def stop_at_random(runner, case, name, sig, rng, duration, extra=()):
             if os.path.exists(f):
                 os.remove(f)
         p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        time.sleep(delay)
-        p.send_signal(sig)
+        # The signal at `delay`, and for kill -9 not before the first
+        # checkpoint is on disk (the run may be fast enough that a fixed
+        # delay misses the window between it and the run's end: the
+        # thread team's faster one-thread step made that window ~0.3 s).
+        start = time.time()
+        while p.poll() is None:
+            if time.time() - start >= delay and (sig != signal.SIGKILL or os.path.exists(ckpt)):
+                p.send_signal(sig)
+                break
+            time.sleep(0.005)
         _, err = p.communicate(timeout=600)
         if p.returncode == 0:
             delay /= 2
