@@ -145,6 +145,20 @@ void BM_OpenMPRegion(benchmark::State& st) {
 }
 BENCHMARK(BM_OpenMPRegion)->Unit(benchmark::kNanosecond);
 
+// A region its if() clause turns down (a team of one): libgomp still ends
+// it with a futex wake, a system call, which gouge's loops below their
+// size threshold paid once per step before the thread team.
+void BM_OpenMPRegionIfFalse(benchmark::State& st) {
+  volatile int sink = 0;
+  volatile bool worth = false;
+  for (auto _ : st) {
+#pragma omp parallel if (worth)
+    { sink = 1; }
+  }
+  benchmark::DoNotOptimize(sink);
+}
+BENCHMARK(BM_OpenMPRegionIfFalse)->Unit(benchmark::kNanosecond);
+
 void BM_OpenMPBarrier(benchmark::State& st) {  // time per barrier
   constexpr int kBarriers = 10000;
   for (auto _ : st) {
