@@ -17,7 +17,9 @@
 //
 // The team's size is the run's thread count (Simulation sets it from
 // run.threads); the caller of run() is thread 0. A run() inside a run()
-// (a loop inside a loop) runs serially on the calling thread. Bodies must
+// (a loop inside a loop) runs serially on the calling thread. One thread
+// at a time may call run() on a team (a process steps one simulation; a
+// sweep runs its cases as processes). Bodies must
 // split their work by the thread number they are given, so that what a
 // thread computes never decides the bits (balance.hpp's fixed blocks).
 #pragma once
