@@ -366,7 +366,7 @@ void list_pairs(const Scene& s, double skin, const Grid& grid, const Stencil& st
   const double Lx = s.cell.period[0], Ly = s.cell.period[1];
   auto& local = ws.local;
   ThreadTeam& tm = team();
-  local.resize(static_cast<std::size_t>(tm.inside() ? 1 : tm.size()));
+  local.resize(static_cast<std::size_t>(tm.width()));
   tm.run([&](int me, int nt) {
   std::vector<Pair>& found = local[static_cast<std::size_t>(me)];
   found.clear();

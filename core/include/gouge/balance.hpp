@@ -38,7 +38,7 @@ class BalancedSplit {
   template <class Body>
   void for_blocks(std::size_t blocks, bool worth, Body&& body) {
     ThreadTeam& tm = team();
-    const int wanted = worth && !tm.inside() ? tm.size() : 1;
+    const int wanted = worth ? tm.width() : 1;
     if (wanted <= 1 || blocks < 2) {
       for (std::size_t b = 0; b < blocks; ++b) body(b);
       return;
@@ -64,7 +64,7 @@ class BalancedSplit {
   static void for_blocks_then(BalancedSplit& first, std::size_t blocks_a, BodyA&& body_a, BalancedSplit& second,
                               std::size_t blocks_b, BodyB&& body_b, bool worth) {
     ThreadTeam& tm = team();
-    const int wanted = worth && !tm.inside() ? tm.size() : 1;
+    const int wanted = worth ? tm.width() : 1;
     if (wanted <= 1) {
       first.for_blocks(blocks_a, false, body_a);
       second.for_blocks(blocks_b, false, body_b);

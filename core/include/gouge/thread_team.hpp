@@ -49,6 +49,8 @@ class ThreadTeam {
   // Whether the calling thread is inside one of this team's run()s on
   // more than one thread (a worker, or the caller of a forked run()).
   bool inside() const;
+  // The nt a run() called now, on this thread, would give its body.
+  int width() const { return size_ <= 1 || inside() ? 1 : size_; }
   // The calling thread's number in this team: a worker's t, 0 for any
   // other thread (tests, reports).
   int thread() const;
@@ -60,7 +62,7 @@ class ThreadTeam {
   // thread has left the body (a thread waiting in barrier() leaves it).
   template <class Body>
   void run(Body&& body) {
-    if (size_ <= 1 || inside()) {
+    if (width() <= 1) {
       body(0, 1);
       return;
     }

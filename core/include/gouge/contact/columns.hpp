@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "gouge/reduce.hpp"
-#include "gouge/thread_team.hpp"
 #include "gouge/scene.hpp"
+#include "gouge/thread_team.hpp"
 
 namespace gouge::contact {
 
