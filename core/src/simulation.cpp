@@ -54,7 +54,7 @@ const ParamList& scene_params() {
               Param::real("time", "s", "stop when simulated time reaches this").opt().at_least(0),
               Param::integer("threads", "worker threads (results are identical for any count)").def("1").bounds(1, 1024),
               Param::integer("parallel_min_items",
-                             "loops over fewer rows than this run on one thread (a parallel region costs a few µs; "
+                             "loops over fewer rows than this run on one thread (a fork and join of the threads costs about a µs; "
                              "results are identical either way)")
                   .def("1024")
                   .at_least(0),

@@ -507,8 +507,8 @@ void CundallStrack::step(Scene& s) {
     });
   };
   auto block = [&](std::size_t bi) { blocks.run(bi, batches); };
-  // The reduction reads the rows the loop wrote: both in one parallel region
-  // with a barrier between (apply_rows_after), or, in the split form, two.
+  // The reduction reads the rows the loop wrote: both in one run() of the
+  // thread team with a barrier between (apply_rows_after), or, in the split form, two.
   if (split) {
     for_blocks(&contact_split_, blocks.count(), worth_threads(m), block);
     reduction_.split_apply_rows(s, rows);

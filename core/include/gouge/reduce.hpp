@@ -24,7 +24,7 @@ std::size_t parallel_min_items();
 void set_parallel_min_items(std::size_t items);
 inline bool worth_threads(std::size_t items) { return items >= parallel_min_items(); }
 // For a light loop (a load and a compare per item, say): eight times as many
-// items before a region pays.
+// items before a fork of the thread team pays.
 inline bool worth_threads_light(std::size_t items) { return items >= 8 * parallel_min_items(); }
 
 // Sum of a[0..n) in a fixed order that does not depend on the thread count

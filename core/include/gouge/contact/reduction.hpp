@@ -134,9 +134,9 @@ class ForceReduction {
   }
 
   // before(b) for the law's `blocks` blocks of rows on `split`'s ranges, then
-  // apply_rows on the records they wrote, in one parallel region
+  // apply_rows on the records they wrote, in one run() of the thread team
   // (BalancedSplit::for_blocks_then: a barrier between them instead of a
-  // second region). The same sums in the same order, so the same bits.
+  // second fork and join). The same sums in the same order, so the same bits.
   template <class Before>
   void apply_rows_after(Scene& s, const double* rows, BalancedSplit& split, std::size_t blocks, Before&& before) const {
     if (split_) throw Error("ForceReduction::apply_rows_after after refresh(s, true): call refresh(s, false)");
