@@ -108,6 +108,9 @@ TEST(ThreadTeam, SleepingWorkersWakeForTheNextCall) {
     team.run([&](int, int) { ++ran; });
     EXPECT_EQ(ran.load(), 2);
   }
+  // Asleep again when the team is destroyed: the stop must wake them too
+  // (a lost wake-up hangs the destructor's join).
+  std::this_thread::sleep_for(std::chrono::duration<double>(3 * ThreadTeam::kSpinSeconds));
 }
 
 TEST(ThreadTeam, ResizeReplacesTheWorkers) {

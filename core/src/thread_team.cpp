@@ -174,9 +174,7 @@ void ThreadTeam::resize(int threads) {
   if (threads == size_ && static_cast<int>(s.workers.size()) == threads - 1) return;
   if (!s.workers.empty()) {
     s.job.stop = true;
-    s.publish();
-    { std::lock_guard<std::mutex> lock(s.sleep_mutex); }
-    s.wake.notify_all();
+    s.publish();  // wakes the sleepers too
     for (auto& w : s.workers) w.join();
     s.workers.clear();
     s.job.stop = false;
