@@ -93,6 +93,21 @@ TEST(Determinism, TheLawsTwoReductionFormsGiveTheSameBits) {
   expect_same_bits(a, c, "the gathered reduction and the split one on 2 threads");
 }
 
+// The force records' ring (one thread: the reduction reads each record a
+// few hundred rows after the law wrote it, the periodic seam's rows kept
+// aside) is a speed setting: a ring of 512 rows on the layer's ~4900 (2 of
+// its 17 particle blocks read from the ring, 15 from the rows kept aside)
+// gives the bits of no ring and of two threads (every record kept).
+TEST(Determinism, TheRecordRingGivesTheSameBits) {
+  test::TempDir dir;
+  const std::string a = dir.file("no_ring.h5"), b = dir.file("ring.h5"), c = dir.file("two.h5");
+  run(a, 1, {"engines.cundall_strack.record_ring_rows=0"});
+  run(b, 1, {"engines.cundall_strack.record_ring_rows=512"});
+  run(c, 2, {"engines.cundall_strack.record_ring_rows=512"});
+  expect_same_bits(a, b, "no ring and a ring of 512 rows");
+  expect_same_bits(a, c, "no ring and two threads");
+}
+
 // The collider's spatial sort moves rows, not physics: a run that never
 // sorts and one that sorts at every rebuild differ only by the summation
 // order of the per-particle forces, i.e. by round-off (the layer is chaotic,

@@ -10,10 +10,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "gouge/balance.hpp"
+#include "gouge/contact/blocks.hpp"
 #include "gouge/contact/columns.hpp"
 #include "gouge/contact/reduction.hpp"
 #include "gouge/random.hpp"
@@ -185,6 +188,67 @@ TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnATableLargeEnoughToPrefetch)
 TEST(ForceReduction, BothFormsGiveTheDocumentedSumOnAnUnsortedTable) {
   Layer L = make_layer(11, 1500, false);
   check_layer(L);
+}
+
+// n particles, each first particle of 0..7 pairs with particles at most
+// `reach` rows away, across the periodic seam at the ends (as the
+// collider's strips order a layer), some with flat walls.
+Layer make_local_layer(std::uint64_t seed, std::size_t n, int reach) {
+  Layer L = make_layer(seed, n, true);
+  Random rng(seed + 1);
+  auto& id2 = L.s.contacts.col(L.s.c.id2);
+  const auto& id1 = L.s.contacts.col(L.s.c.id1);
+  const auto ni = static_cast<std::int32_t>(n);
+  for (std::size_t k = 0; k < id2.size(); ++k) {
+    if (id2[k] < 0) continue;
+    std::int32_t d = static_cast<std::int32_t>(rng.uniform(-reach, reach + 1.0));
+    if (d == 0) d = 1;
+    id2[k] = ((id1[k] + d) % ni + ni) % ni;
+  }
+  return L;
+}
+
+// apply_rows_after as cundall_strack calls it: the law's blocks of
+// kContactBlock rows write their records where record_layout() says, on
+// one thread a ring the reduction reads as the blocks are written (and the
+// far blocks' rows and the walls' copied aside), on more every row at its
+// place. Both must give the documented sum's bits.
+TEST(ForceReduction, TheInterleavedRingGivesTheDocumentedSum) {
+  Layer L = make_local_layer(17, 4001, 20);
+  const Expected e = plain_sum(L);
+  const contact::ColumnPointers c(L.s, L.c);
+  const std::size_t m = L.s.contacts.size();
+  ASSERT_GT(m, 4u * 2048u);
+  for (int threads : {1, 2}) {
+    gouge::team().resize(threads);
+    contact::ForceReduction red;
+    red.set_ring_rows(2048);
+    red.refresh(L.s, false);
+    const auto layout = red.record_layout(L.s);
+    if (threads == 1) {
+      EXPECT_EQ(layout.rows, 2048u);
+      // The seam's blocks and the flat walls' rows.
+      EXPECT_GT(red.rows_kept_aside(), 0u);
+      EXPECT_LT(red.rows_kept_aside(), m / 4);
+    } else {
+      EXPECT_EQ(layout.rows, m);
+    }
+    std::vector<double> rows(4 * layout.rows, std::nan(""));
+    reset_forces(L);
+    BalancedSplit split;
+    const std::size_t blocks = (m + contact::kContactBlock - 1) / contact::kContactBlock;
+    red.apply_rows_after(L.s, rows.data(), split, blocks, [&](std::size_t b) {
+      for (std::size_t k = b * contact::kContactBlock; k < std::min(m, (b + 1) * contact::kContactBlock); ++k) {
+        double* r = rows.data() + 4 * (k & layout.mask);
+        r[0] = c.fx[k], r[1] = c.fy[k], r[2] = c.t1[k], r[3] = c.t2[k];
+      }
+    });
+    expect_sums(L, e, (std::string("apply_rows_after, ") + std::to_string(threads) + " thread(s)").c_str());
+  }
+  gouge::team().resize(1);
+  contact::ForceReduction red;
+  EXPECT_THROW(red.set_ring_rows(500), Error);
+  EXPECT_THROW(red.set_ring_rows(256), Error);
 }
 
 // No contacts: the rows forms take the empty record array's data() (null)

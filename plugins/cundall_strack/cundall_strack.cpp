@@ -48,6 +48,14 @@ const ParamList& CundallStrack::params() {
                                "Zen 3 and Zen 5: docs/performance.md); an A/B setting for other CPUs")
                     .def("-1")
                     .at_least(-1));
+    l.push_back(Param::integer("record_ring_rows",
+                               "on one thread, a table of more contact rows than this keeps the rows' force "
+                               "records in a ring of this many rows, which the force reduction reads as the law "
+                               "writes them (a power of two, at least 512; 0: every row's record kept until the "
+                               "reduction, as with two threads). The same sums in the same order, so the same "
+                               "bits; at 1e6 disks the step 0.93x (docs/performance.md)")
+                    .def("8192")
+                    .at_least(0));
     return l;
   }();
   return p;
@@ -59,6 +67,14 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
       yade_tan_(p.boolean("yade_friction_angle")),
       one_lane_(p.boolean("one_at_a_time")),
       split_rows_(split_rows(p.integer("split_reduction_rows"))) {
+  const std::int64_t ring = p.integer("record_ring_rows");
+  if (ring == 0)
+    reduction_.set_ring_rows(0);
+  else if (ring < static_cast<std::int64_t>(2 * contact::kContactBlock) || (ring & (ring - 1)) != 0)
+    throw p.error("record_ring_rows", std::to_string(ring) + " is not 0 or a power of two of at least " +
+                                           std::to_string(2 * contact::kContactBlock));
+  else
+    reduction_.set_ring_rows(static_cast<std::size_t>(ring));
   // Its forces go in the scene's workspace; with a constant kn, every
   // contact's kn and ks are declared once instead of stored per pair.
   c_.add(s.contacts, contact::Columns::kNoForceColumns,
@@ -106,7 +122,8 @@ struct BatchInputs {
   double mu_value;         // (tan(atan µ) with yade_friction_angle)
   const double* mu_slide;  // static/dynamic only
   const double* cohesion;  // or null: none
-  double* rows;            // row k's (fx, fy, t1, t2) at rows + 4k (ForceReduction::apply_rows)
+  double* rows;            // row k's (fx, fy, t1, t2) at rows + 4 (k & rows_mask) (ForceReduction::apply_rows_after)
+  std::size_t rows_mask;   // all ones, or a ring's rows less one (ForceReduction::record_layout)
 };
 
 // What the law needs of a pair's two particles (or particle and flat wall).
@@ -362,7 +379,7 @@ inline bool law_rows(const contact::ColumnPointers& c, std::size_t k0, std::size
   const V arm1 = L::load(b.g_arm1 + i), arm2 = L::load(b.g_arm2 + i);
   const V fx_c = L::select(touch, fx, zero), fy_c = L::select(touch, fy, zero);
   const V t2_c = L::select(touch, arm2 * cross, zero);
-  L::store_rows4(in.rows + 4 * k, fx_c, fy_c, L::select(touch, arm1 * cross, zero), t2_c);
+  L::store_rows4(in.rows + 4 * (k & in.rows_mask), fx_c, fy_c, L::select(touch, arm1 * cross, zero), t2_c);
   if (in.split) {
     L::scatter(in.f2x, in.pos2 + k, fx_c);
     L::scatter(in.f2y, in.pos2 + k, fy_c);
@@ -484,11 +501,14 @@ void CundallStrack::step(Scene& s) {
     mu_rows = mu_tan_.data();
   }
   // The force records (fx, fy, t1, t2) per row, dead once the reduction
-  // below has read them: the scene's workspace, which the collider hands
-  // back to the system before it rebuilds (workspace.hpp).
-  double* const rows = s.workspace.doubles(4 * m);
+  // below has read them: every row's, or, on one thread, a ring the
+  // reduction reads as the loop goes (ForceReduction::record_layout). The
+  // scene's workspace, which the collider hands back to the system before
+  // it rebuilds (workspace.hpp).
+  const contact::ForceReduction::RecordLayout layout = reduction_.record_layout(s);
+  double* const rows = s.workspace.doubles(4 * layout.rows);
   const BatchInputs in{split, reduction_.pos2(), reduction_.id2_force_x(), reduction_.id2_force_y(), reduction_.id2_torque(),
-                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows};
+                       &C, &history_columns_, mu_rows, mu_c, mu_slide_col, coh_col, rows, layout.mask};
 
   // The rows are sorted by id1: the contacts of the particles' partition's
   // ranges (Scene::particle_split) are, near enough, the same shares of the

@@ -3,6 +3,7 @@
 way every kernel change in docs/performance.md was decided.
 
     ab.py BUILD_A BUILD_B [--size 1e4] [--rounds 5] [--threads 1] [--steps N] [--out out/bench/ab]
+          [--set KEY=VALUE ...] [--env-b VAR=VALUE ...]
 
 Builds are build directories (their bin/gouge). Cuts the layer of --size
 disks from out/bench/source.h5 (make it with validation/bench/run.sh), steps
@@ -12,7 +13,10 @@ runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 (default: 3e7 particle-steps, at least 200). Prints the median stepping time
 and time by engine of each build and B/A. Both builds must read the same
 checkpoint version. One-thread runs are pinned to --cpu (cores of a shared
-VM need not be equally fast). Run nothing else meanwhile.
+VM need not be equally fast). Run nothing else meanwhile. --set overrides
+the scene for every run of both builds; --env-b sets an environment
+variable for B's timed runs only (a run-time switch A/B'd within one build:
+then BUILD_A and BUILD_B may be the same directory).
 
 Before the speed-up, it says whether the two builds computed the same thing:
 the last A and B runs' snapshots and series compared bit for bit
@@ -51,6 +55,10 @@ ap.add_argument("--warm-each", action="store_true", help="each build warms up it
                 "what the warm-up leaves, e.g. the particles' order, which B would otherwise only take at its next sort)")
 ap.add_argument("--dropped", default="", help="comma-separated datasets (contact columns) B no longer writes: "
                 "not a difference (same_bits.py)")
+ap.add_argument("--env-b", action="append", default=[], metavar="VAR=VALUE",
+                help="an environment variable set for B's timed runs only (a run-time switch A/B'd in one build)")
+ap.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
+                help="a scene override for every run of both builds (gouge run --set)")
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -60,8 +68,8 @@ if not os.path.exists(source):
 scene = os.path.join(here, "layer.yaml")
 
 
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
+def run(cmd, env=None):
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         sys.exit("ab.py: failed (%d): %s\n%s" % (r.returncode, " ".join(cmd), r.stderr[-2000:]))
     return r.stdout
@@ -70,6 +78,8 @@ def run(cmd):
 n = int(float(args.size))
 layer = os.path.join(args.out, "layer_%s.h5" % args.size)
 count, _, sets = bench_layer.cut(source, n, layer)
+for kv in args.sets:
+    sets += ["--set", kv]
 steps = args.steps or max(200, int(3e7 / count))
 warms = {}
 for side, build in (("A", args.a), ("B", args.b)) if args.warm_each else (("A", args.a),):
@@ -79,6 +89,12 @@ for side, build in (("A", args.a), ("B", args.b)) if args.warm_each else (("A", 
 warms.setdefault("B", warms["A"])
 warm_timings = {side: dict(h5py.File(w, "r")["timing"].attrs) for side, w in warms.items()}
 
+env_b = dict(os.environ)
+for kv in args.env_b:
+    if "=" not in kv:
+        sys.exit("ab.py: --env-b takes VAR=VALUE, not %r" % kv)
+    k, v = kv.split("=", 1)
+    env_b[k] = v
 times = {"A": [], "B": []}
 for r in range(args.rounds):
     for side in ("AB" if r % 2 == 0 else "BA"):
@@ -88,7 +104,8 @@ for r in range(args.rounds):
         shutil.copyfile(warm, out)
         pin = ["taskset", "-c", args.cpu] if args.threads == 1 and args.cpu != "none" else []
         run(pin + [os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
-             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + steps)] + sets)
+             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + steps)] + sets,
+            env=env_b if side == "B" else None)
         t = dict(h5py.File(out, "r")["timing"].attrs)
         # Engine times accumulate across a resume: take off the warm-up's.
         times[side].append({k: float(v) - (float(warm_timing.get(k, 0.0)) if k != "stepping_seconds" else 0.0)

@@ -3,11 +3,14 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
+#include <string>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
 
 #include "gouge/balance.hpp"
+#include "gouge/contact/blocks.hpp"
 #include "gouge/error.hpp"
 #include "gouge/lanes.hpp"
 #include "gouge/reduce.hpp"
@@ -21,6 +24,14 @@ namespace gouge::contact {
 // only cost (1e4 disks: the law 1.04x with them). (cundall_strack prefetched
 // particle 2's columns too, until the particles' strips put them in cache.)
 inline constexpr std::size_t kPrefetchFromRows = std::size_t{1} << 19;
+
+// The row records of a one-thread step: a ring of this many rows (256 KB,
+// a quarter of the L2 of the Zen 5 machine measured), each record read back
+// by the reduction a few hundred rows after the law wrote it, before the
+// ring comes round to it again; a table of more rows than that would
+// otherwise write its records to DRAM and read them back (at 1e6 disks, 77
+// MB of them each step). A power of two: a record's slot is its row masked.
+inline constexpr std::size_t kRecordRingRows = std::size_t{1} << 13;
 
 // Each particle sums, in a fixed order, first the contacts where it is id1 (a
 // contiguous run of rows: the collider keeps the table sorted by id1), then
@@ -83,9 +94,39 @@ class ForceReduction {
         walls_.push_back(static_cast<std::int32_t>(k));
       }
     }
+    build_ring(n, m, split);
     generation_ = s.contacts_generation;
     split_ = split;
   }
+
+  // Where the law stores row k's record for apply_rows_after: at 4 * (k &
+  // mask) of an array of `rows` records. A ring of ring_rows() rows when
+  // one thread runs the step on a table of more rows than that
+  // (apply_rows_after then reduces each particle block as soon as the law
+  // has written its rows, and keeps the rows the ring would lose too soon
+  // aside), else every row at its own place (mask all ones). Valid after refresh(s, false); the same answer as
+  // apply_rows_after's for the same scene and team.
+  struct RecordLayout {
+    std::size_t rows, mask;
+  };
+  RecordLayout record_layout(const Scene& s) const {
+    if (interleaved(s)) return {ring_rows_, ring_rows_ - 1};
+    return {s.contacts.size(), ~std::size_t{0}};
+  }
+  // The ring's rows from the next refresh on (tests: a small ring on a
+  // small table); a power of two of at least two of the law's blocks, or 0:
+  // no ring.
+  void set_ring_rows(std::size_t rows) {
+    if (rows != 0 && (rows < 2 * kContactBlock || (rows & (rows - 1)) != 0))
+      throw Error("ForceReduction::set_ring_rows: " + std::to_string(rows) +
+                  " rows: 0 or a power of two of at least " + std::to_string(2 * kContactBlock) + " is needed");
+    ring_rows_ = rows;
+    generation_ = ~std::uint64_t{0};
+  }
+  std::size_t ring_rows() const { return ring_rows_; }
+  // The rows the interleaved form keeps aside: the far blocks' and the flat
+  // walls' (tests).
+  std::size_t rows_kept_aside() const { return aside_rows_.size(); }
 
   // For a law that stores each contact's force twice (split_apply): row k's
   // force on particle 1 at row k of its own columns, and again, with the
@@ -137,6 +178,13 @@ class ForceReduction {
   // apply_rows on the records they wrote, in one run() of the thread team
   // (BalancedSplit::for_blocks_then: a barrier between them instead of a
   // second fork and join). The same sums in the same order, so the same bits.
+  // `blocks` are the law's blocks of kContactBlock rows, and `rows` holds
+  // the records as record_layout() says. With one thread on a table
+  // larger than the ring the two interleave: after each of the law's blocks, the particle blocks whose
+  // rows are now all written (a particle's partners sit a few hundred rows
+  // from it in the collider's strips), so the records are read from L1 or
+  // L2, not DRAM, and at 1e6 disks take a ring of kRecordRingRows instead of
+  // 77 MB.
   template <class Before>
   void apply_rows_after(Scene& s, const double* rows, BalancedSplit& split, std::size_t blocks, Before&& before) const {
     if (split_) throw Error("ForceReduction::apply_rows_after after refresh(s, true): call refresh(s, false)");
@@ -144,6 +192,7 @@ class ForceReduction {
       split.for_blocks(blocks, false, before);
       return walls_sum(s, nullptr, nullptr, 0);
     }
+    if (interleaved(s)) return interleave(s, rows, blocks, before);
     const Sums t = sums(s);
     const std::size_t particle_blocks = (t.n + kParticleBlock - 1) / kParticleBlock;
     const bool worth = worth_threads(t.n + s.contacts.size());
@@ -240,8 +289,10 @@ class ForceReduction {
   }
 
   // apply_rows's sums for particles [lo, hi).
-  template <bool Assign>
-  void sum_rows_range(const Scene& s, const Sums& t, const double* rows, std::size_t lo, std::size_t hi) const {
+  // Ring: the records in a ring of mask + 1 rows (record_layout).
+  template <bool Assign, bool Ring = false>
+  void sum_rows_range(const Scene& s, const Sums& t, const double* rows, std::size_t lo, std::size_t hi,
+                      std::size_t mask = ~std::size_t{0}) const {
     const std::int32_t* a2 = as2_.data();
     // The id2 part's rows belong to other particles' runs (half of them
     // later ones: pairs are oriented by uid, not by row). In a large table
@@ -252,7 +303,7 @@ class ForceReduction {
     // loop to mispredict; the mean is 2.4 entries per particle, a line holds
     // two records, and three per particle measured no faster: 1.03 at 1e6,
     // 4 rounds). Only in a large table (kPrefetchFromRows).
-    const bool far = s.contacts.size() >= kPrefetchFromRows;
+    const bool far = !Ring && s.contacts.size() >= kPrefetchFromRows;
     const std::int32_t last2 = t.f2[t.n] - 1;  // the id2 lists' last entry (-1: none)
     if (far && last2 >= 0) {
       for (std::size_t p = lo; p < hi; ++p) {
@@ -262,7 +313,7 @@ class ForceReduction {
         sum_rows_one<Assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
       }
     } else {
-      for (std::size_t p = lo; p < hi; ++p) sum_rows_one<Assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
+      for (std::size_t p = lo; p < hi; ++p) sum_rows_one<Assign, Ring>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq, mask);
     }
   }
 
@@ -296,10 +347,15 @@ class ForceReduction {
   // each lane the scalar sum's operations (x - y is x + (-y) in IEEE
   // arithmetic, so the id2 part adds the record with fx and fy negated and
   // t2 moved to the torque's lane).
-  template <bool Assign>
+  template <bool Assign, bool Ring = false>
   static void sum_rows_one(std::size_t p, const std::int32_t* f1, const std::int32_t* f2, const std::int32_t* a1,
-                           const std::int32_t* a2, const double* rows, double* fx, double* fy, double* tq) {
-    auto row = [rows](std::int32_t k) { return rows + 4 * static_cast<std::size_t>(k); };
+                           const std::int32_t* a2, const double* rows, double* fx, double* fy, double* tq,
+                           std::size_t ring_mask = ~std::size_t{0}) {
+    // Row k's record: at 4k, or 4 (k & ring_mask) in a ring (record_layout).
+    auto row = [rows, ring_mask](std::int32_t k) {
+      const std::size_t r = static_cast<std::size_t>(k);
+      return rows + 4 * (Ring ? r & ring_mask : r);
+    };
 #if defined(__AVX2__)
     __m256d acc = _mm256_setzero_pd();  // sx, sy, st, (t2 of the id1 rows: unused)
     const __m256d flip = _mm256_set_pd(0.0, 0.0, -0.0, -0.0);
@@ -417,6 +473,130 @@ class ForceReduction {
     walls_sum(s, rows, rows + 1, 4);
   }
 
+  // Whether apply_rows_after interleaves (one thread runs the step).
+  // Only for a table larger than the ring: below, the records stay in
+  // cache anyway, and the interleaving measured slower (at 1e3 disks, the
+  // step 1.02x).
+  bool interleaved(const Scene& s) const {
+    return ring_ && (!worth_threads(s.size() + s.contacts.size()) || team().width() <= 1);
+  }
+
+  // The ring's tables (refresh): each particle block's first and last row
+  // (the rows of its particles' runs and id2 lists), the blocks the ring can
+  // serve in the order of their last rows, and the rest ("far": a block
+  // whose rows span more than the ring holds when it becomes ready, such as
+  // the particles at the periodic seam, whose partners are at the table's
+  // other end), whose rows, with the flat walls' rows, are copied aside as
+  // the law writes them and read from there.
+  void build_ring(std::size_t n, std::size_t m, bool split) {
+    const std::size_t pb = (n + kParticleBlock - 1) / kParticleBlock;
+    free_vector(ready_order_), free_vector(ready_row_), free_vector(far_blocks_), free_vector(aside_rows_);
+    ring_ = !split && sorted_by_id1_ && ring_rows_ > 0 && m > ring_rows_;
+    if (ring_) {
+      std::vector<std::int64_t> last(pb);
+      for (std::size_t b = 0; b < pb; ++b) {
+        const std::size_t lo = b * kParticleBlock, hi = std::min(n, lo + kParticleBlock);
+        std::int64_t r0 = std::numeric_limits<std::int64_t>::max(), r1 = -1;
+        if (first1_[hi] > first1_[lo]) r0 = first1_[lo], r1 = first1_[hi] - 1;
+        for (std::int32_t e = first2_[lo]; e < first2_[hi]; ++e) {
+          const std::int64_t k = as2_[static_cast<std::size_t>(e)];
+          r0 = std::min(r0, k), r1 = std::max(r1, k);
+        }
+        last[b] = r1;
+        // Ready after the law's block holding its last row; the ring then
+        // holds the ring_rows_ rows before that block's end.
+        const std::int64_t written = (r1 / static_cast<std::int64_t>(kContactBlock) + 1) * static_cast<std::int64_t>(kContactBlock);
+        if (r1 >= 0 && r0 < written - static_cast<std::int64_t>(ring_rows_))
+          far_blocks_.push_back(static_cast<std::int32_t>(b));
+        else ready_order_.push_back(static_cast<std::int32_t>(b));
+      }
+      std::stable_sort(ready_order_.begin(), ready_order_.end(),
+                       [&](std::int32_t a, std::int32_t b) { return last[static_cast<std::size_t>(a)] < last[static_cast<std::size_t>(b)]; });
+      ready_row_.resize(ready_order_.size());
+      for (std::size_t j = 0; j < ready_order_.size(); ++j) ready_row_[j] = last[static_cast<std::size_t>(ready_order_[j])];
+      for (std::int32_t b : far_blocks_) {
+        const std::size_t lo = static_cast<std::size_t>(b) * kParticleBlock, hi = std::min(n, lo + kParticleBlock);
+        for (std::int32_t k = first1_[lo]; k < first1_[hi]; ++k) aside_rows_.push_back(k);
+        for (std::int32_t e = first2_[lo]; e < first2_[hi]; ++e) aside_rows_.push_back(as2_[static_cast<std::size_t>(e)]);
+      }
+      aside_rows_.insert(aside_rows_.end(), walls_.begin(), walls_.end());
+      std::sort(aside_rows_.begin(), aside_rows_.end());
+      aside_rows_.erase(std::unique(aside_rows_.begin(), aside_rows_.end()), aside_rows_.end());
+    }
+    aside_.assign(4 * aside_rows_.size(), 0.0);
+  }
+  // Row k's slot among the rows kept aside (it is one).
+  std::size_t aside_slot(std::int32_t k) const {
+    return static_cast<std::size_t>(std::lower_bound(aside_rows_.begin(), aside_rows_.end(), k) - aside_rows_.begin());
+  }
+
+  // apply_rows_after on one thread: the law's blocks in order, each followed
+  // by the particle blocks it made ready (their sums are each particle's
+  // own, so the order of the blocks changes no bits), then the far blocks
+  // from the rows kept aside.
+  template <class Before>
+  void interleave(Scene& s, const double* rows, std::size_t blocks, Before& before) const {
+    const std::size_t m = s.contacts.size();
+    if (blocks != (m + kContactBlock - 1) / kContactBlock)
+      throw Error("ForceReduction::apply_rows_after: " + std::to_string(blocks) + " blocks for " + std::to_string(m) +
+                  " rows; the law's blocks are kContactBlock rows");
+    const Sums t = sums(s);
+    const std::size_t mask = ring_rows_ - 1;
+    with_assign(s, [&](auto assign) {
+      constexpr bool A = decltype(assign)::value;
+      std::size_t j = 0, a = 0;
+      auto reduce_ready = [&](std::int64_t written) {
+        for (; j < ready_order_.size() && ready_row_[j] < written; ++j) {
+          const std::size_t b = static_cast<std::size_t>(ready_order_[j]);
+          sum_rows_range<A, true>(s, t, rows, b * kParticleBlock, std::min(t.n, (b + 1) * kParticleBlock), mask);
+        }
+      };
+      for (std::size_t b = 0; b < blocks; ++b) {
+        before(b);
+        const std::int64_t written = static_cast<std::int64_t>(std::min(m, (b + 1) * kContactBlock));
+        for (; a < aside_rows_.size() && aside_rows_[a] < written; ++a) {
+          const double* r = rows + 4 * (static_cast<std::size_t>(aside_rows_[a]) & mask);
+          std::copy(r, r + 4, aside_.data() + 4 * a);
+        }
+        reduce_ready(written);
+      }
+      reduce_ready(std::numeric_limits<std::int64_t>::max());
+      for (std::int32_t fb : far_blocks_) {
+        const std::size_t lo = static_cast<std::size_t>(fb) * kParticleBlock, hi = std::min(t.n, lo + kParticleBlock);
+        for (std::size_t p = lo; p < hi; ++p) sum_aside<A>(p, t);
+      }
+    });
+    walls_sum_aside(s);
+  }
+
+  // Particle p's sum (a far block's) from the rows kept aside: sum_one's
+  // additions in its order, so the same bits as every other form.
+  template <bool Assign>
+  void sum_aside(std::size_t p, const Sums& t) const {
+    double sx = 0, sy = 0, st = 0;
+    for (std::int32_t k = t.f1[p]; k < t.f1[p + 1]; ++k) {
+      const double* r = aside_.data() + 4 * aside_slot(k);
+      sx += r[0], sy += r[1], st += r[2];
+    }
+    for (std::int32_t e = t.f2[p]; e < t.f2[p + 1]; ++e) {
+      const double* r = aside_.data() + 4 * aside_slot(as2_[static_cast<std::size_t>(e)]);
+      sx -= r[0], sy -= r[1], st += r[3];
+    }
+    put<Assign>(t.fx[p], sx);
+    put<Assign>(t.fy[p], sy);
+    put<Assign>(t.tq[p], st);
+  }
+  void walls_sum_aside(Scene& s) const {
+    const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
+    for (auto& W : s.flat_walls) W.force[0] = W.force[1] = 0.0;
+    for (std::int32_t k : walls_) {
+      FlatWall& W = s.flat_walls[static_cast<std::size_t>(-id2[k] - 1)];
+      const double* r = aside_.data() + 4 * aside_slot(k);
+      W.force[0] -= r[0];
+      W.force[1] -= r[1];
+    }
+  }
+
   // Row k's force at stride * k of cfx and cfy.
   void walls_sum(Scene& s, const double* cfx, const double* cfy, std::size_t stride) const {
     const std::int32_t* id2 = s.contacts.col(s.c.id2).data();
@@ -433,6 +613,14 @@ class ForceReduction {
   bool split_ = false;
   std::vector<std::int32_t> first1_, first2_, as1_, as2_, walls_, pos2_;
   std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
+  // The interleaved form's tables (build_ring).
+  std::size_t ring_rows_ = kRecordRingRows;
+  bool ring_ = false;                     // the table has more rows than the ring
+  std::vector<std::int32_t> ready_order_;  // the particle blocks the ring serves, by their last row
+  std::vector<std::int64_t> ready_row_;    // ... and that row
+  std::vector<std::int32_t> far_blocks_;   // the others, reduced last from aside_
+  std::vector<std::int32_t> aside_rows_;   // the rows kept aside (the far blocks', the flat walls'), sorted
+  mutable std::vector<double> aside_;      // their records, four doubles each
   mutable BalancedSplit balance_;       // the threads' ranges of lane groups (sum_streams)
 };
 
