@@ -202,6 +202,34 @@ TEST(Output, ResumeRefusesACheckpointOfAnotherScene) {
   }
 }
 
+// A checkpoint from a gouge that predates a parameter (its scene_state has
+// no line for it) resumes with the parameter at its default, and a scene
+// that sets it otherwise is refused with the parameter named as missing
+// from the checkpoint, not with whatever line follows it.
+TEST(Output, ResumeNamesAParameterTheCheckpointPredates) {
+  test::TempDir dir;
+  std::string scene = dir.write("scene.yaml", kScene);
+  std::string out = dir.file("a.h5");
+  ASSERT_EQ(run(scene, out, {"run.steps=20"}).status, RunOutcome::Status::Finished);
+  {
+    h5::Id f = h5::open_file(dir.file("a.ckpt.h5"), true);
+    std::string state = h5::read_attr_string(f, "scene_state");
+    const std::string line = "rolling_group=\n";
+    const auto at = state.find(line);
+    ASSERT_NE(at, std::string::npos) << state;
+    state.erase(at, line.size());
+    h5::attr(f, "scene_state", state);
+  }
+  try {
+    run(scene, out, {"run.steps=30", "engines.newton.rolling_group=gouge"}, dir.file("a.ckpt.h5"));
+    FAIL() << "resumed an old checkpoint with a parameter it predates set off its default";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'rolling_group=gouge', a parameter the checkpoint does not have"), std::string::npos) << m;
+  }
+  EXPECT_EQ(run(scene, out, {"run.steps=30"}, dir.file("a.ckpt.h5")).status, RunOutcome::Status::Finished);
+}
+
 TEST(Output, UnreadableCheckpointIsAClearErrorNamingTheFile) {
   test::TempDir dir;
   std::string scene = dir.write("scene.yaml", kScene);

@@ -109,16 +109,36 @@ std::vector<std::string> split_lines(const std::string& s) {
 // "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
 // checkpoint": the first line where two state texts differ, with the
 // section it belongs to.
+// Whether the section headed `header` of `lines` has a line `key=...`.
+bool section_has_key(const std::vector<std::string>& lines, const std::string& header, const std::string& key) {
+  bool in = header.empty();
+  for (const auto& l : lines) {
+    if (!l.empty() && l.back() == ':' && l.find('=') == std::string::npos) {
+      in = l == header;
+      continue;
+    }
+    if (in && l.compare(0, key.size() + 1, key + "=") == 0) return true;
+  }
+  return false;
+}
+
 std::string first_difference(const std::string& ours, const std::string& theirs) {
   const auto A = split_lines(ours), B = split_lines(theirs);
-  std::string section;
+  std::string section, header;
   for (std::size_t i = 0; i < std::max(A.size(), B.size()); ++i) {
     const std::string a = i < A.size() ? A[i] : "(nothing)", b = i < B.size() ? B[i] : "(nothing)";
     if (a == b) {
-      if (!a.empty() && a.back() == ':') section = a.substr(0, a.size() - 1);
+      if (!a.empty() && a.back() == ':') section = a.substr(0, a.size() - 1), header = a;
       continue;
     }
-    return (section.empty() ? std::string() : "in " + section + ": ") + "the scene has '" + a + "', the checkpoint '" + b + "'";
+    const std::string where = section.empty() ? std::string() : "in " + section + ": ";
+    // A parameter the checkpoint's scene did not have (a gouge from before
+    // it existed) lines the two up one line apart: name it, not the next line.
+    const auto eq = a.find('=');
+    if (eq != std::string::npos && !section_has_key(B, header, a.substr(0, eq)))
+      return where + "the scene has '" + a + "', a parameter the checkpoint does not have (written by a gouge from " +
+             "before it existed, it resumes only with the parameter at its default)";
+    return where + "the scene has '" + a + "', the checkpoint '" + b + "'";
   }
   return "";
 }

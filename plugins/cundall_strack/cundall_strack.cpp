@@ -72,7 +72,7 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
     reduction_.set_ring_rows(0);
   else if (ring < static_cast<std::int64_t>(2 * contact::kContactBlock) || (ring & (ring - 1)) != 0)
     throw p.error("record_ring_rows", std::to_string(ring) + " is not 0 or a power of two of at least " +
-                                           std::to_string(2 * contact::kContactBlock));
+                                          std::to_string(2 * contact::kContactBlock));
   else
     reduction_.set_ring_rows(static_cast<std::size_t>(ring));
   // Its forces go in the scene's workspace; with a constant kn, every

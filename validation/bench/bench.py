@@ -293,6 +293,19 @@ for n in sizes:
         lines.append("| %d | %s | %d | %.3g | %.1f | %s | %s, %s | %.0f | %.0f | %d |" % (
             rows[0]["particles"], code, th, ps, 1e9 / ps, fmt(w["pairs"]), fmt(w["contacts_start"]), fmt(w["contacts"]),
             (med(rows, "peak_rss_bytes") or 0) / rows[0]["particles"], own / rows[0]["particles"], len(rows)))
+def round_ratio_median(num, den):
+    """The median over rounds of num's speed over den's within each round
+    (num, den: (size, code, threads)): a ratio of medians can pair runs from
+    different phases of the shared machine; this one pairs each round's own."""
+    paired = []
+    for k in sorted({r["round"] for r in results}):
+        a = [r for r in results if (r["size"], r["code_name"], r["threads"]) == num and r["round"] == k]
+        b = [r for r in results if (r["size"], r["code_name"], r["threads"]) == den and r["round"] == k]
+        if a and b:
+            paired.append(a[0]["particle_steps_per_s"] / b[0]["particle_steps_per_s"])
+    return "%.2f" % statistics.median(paired) if paired else "?"
+
+
 lines += ["", "Ratios of medians (particle-steps/s), and in brackets the median over rounds of the ratio within each"
           " round (the codes of one round ran minutes apart, so a slow phase of the shared machine hits both):", ""]
 for n in sizes:
@@ -311,12 +324,15 @@ for n in sizes:
                     tag(n), th, other, g / o, "%.2f" % statistics.median(paired) if paired else "?"))
     for code in codes:
         if summary.get((n, code, 1)) and summary.get((n, code, 2)):
-            lines.append("- %s disks: %s 2 threads / 1 thread = %.2f" % (tag(n), code, summary[(n, code, 2)] / summary[(n, code, 1)]))
+            lines.append("- %s disks: %s 2 threads / 1 thread = %.2f [%s]" % (
+                tag(n), code, summary[(n, code, 2)] / summary[(n, code, 1)],
+                round_ratio_median((n, code, 2), (n, code, 1))))
 if summary.get((10000, "gouge", 1)):
     for n in sizes:
         if n != 10000 and summary.get((n, "gouge", 1)):
-            lines.append("- gouge cost per particle-step, %s / 1e4 disks (1 thread): %.2f" % (
-                tag(n), summary[(10000, "gouge", 1)] / summary[(n, "gouge", 1)]))
+            lines.append("- gouge cost per particle-step, %s / 1e4 disks (1 thread): %.2f [%s]" % (
+                tag(n), summary[(10000, "gouge", 1)] / summary[(n, "gouge", 1)],
+                round_ratio_median((10000, "gouge", 1), (n, "gouge", 1))))
 
 # Fairness: the same work per disk in every code's timed runs.
 unfair = []

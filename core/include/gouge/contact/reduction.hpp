@@ -3,9 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <string>
-#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -104,8 +104,9 @@ class ForceReduction {
   // one thread runs the step on a table of more rows than that
   // (apply_rows_after then reduces each particle block as soon as the law
   // has written its rows, and keeps the rows the ring would lose too soon
-  // aside), else every row at its own place (mask all ones). Valid after refresh(s, false); the same answer as
-  // apply_rows_after's for the same scene and team.
+  // aside), else every row at its own place (mask all ones). Valid after
+  // refresh(s, false); the same answer as apply_rows_after's for the same
+  // scene and team.
   struct RecordLayout {
     std::size_t rows, mask;
   };
@@ -118,8 +119,8 @@ class ForceReduction {
   // no ring.
   void set_ring_rows(std::size_t rows) {
     if (rows != 0 && (rows < 2 * kContactBlock || (rows & (rows - 1)) != 0))
-      throw Error("ForceReduction::set_ring_rows: " + std::to_string(rows) +
-                  " rows: 0 or a power of two of at least " + std::to_string(2 * kContactBlock) + " is needed");
+      throw Error("ForceReduction::set_ring_rows: " + std::to_string(rows) + " rows: 0 or a power of two of at least " +
+                  std::to_string(2 * kContactBlock) + " is needed");
     ring_rows_ = rows;
     generation_ = ~std::uint64_t{0};
   }
@@ -179,12 +180,12 @@ class ForceReduction {
   // (BalancedSplit::for_blocks_then: a barrier between them instead of a
   // second fork and join). The same sums in the same order, so the same bits.
   // `blocks` are the law's blocks of kContactBlock rows, and `rows` holds
-  // the records as record_layout() says. With one thread on a table
-  // larger than the ring the two interleave: after each of the law's blocks, the particle blocks whose
-  // rows are now all written (a particle's partners sit a few hundred rows
-  // from it in the collider's strips), so the records are read from L1 or
-  // L2, not DRAM, and at 1e6 disks take a ring of kRecordRingRows instead of
-  // 77 MB.
+  // the records as record_layout() says. With one thread on a table larger
+  // than the ring the two interleave: after each of the law's blocks, the
+  // particle blocks whose rows are now all written (a particle's partners
+  // sit a few hundred rows from it in the collider's strips), so the
+  // records are read from L1 or L2, not DRAM, and at 1e6 disks take a ring
+  // of kRecordRingRows instead of 77 MB.
   template <class Before>
   void apply_rows_after(Scene& s, const double* rows, BalancedSplit& split, std::size_t blocks, Before&& before) const {
     if (split_) throw Error("ForceReduction::apply_rows_after after refresh(s, true): call refresh(s, false)");
@@ -313,7 +314,8 @@ class ForceReduction {
         sum_rows_one<Assign>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq);
       }
     } else {
-      for (std::size_t p = lo; p < hi; ++p) sum_rows_one<Assign, Ring>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq, mask);
+      for (std::size_t p = lo; p < hi; ++p)
+        sum_rows_one<Assign, Ring>(p, t.f1, t.f2, t.a1, a2, rows, t.fx, t.fy, t.tq, mask);
     }
   }
 
@@ -505,19 +507,24 @@ class ForceReduction {
         last[b] = r1;
         // Ready after the law's block holding its last row; the ring then
         // holds the ring_rows_ rows before that block's end.
-        const std::int64_t written = (r1 / static_cast<std::int64_t>(kContactBlock) + 1) * static_cast<std::int64_t>(kContactBlock);
+        const std::int64_t written =
+            (r1 / static_cast<std::int64_t>(kContactBlock) + 1) * static_cast<std::int64_t>(kContactBlock);
         if (r1 >= 0 && r0 < written - static_cast<std::int64_t>(ring_rows_))
           far_blocks_.push_back(static_cast<std::int32_t>(b));
-        else ready_order_.push_back(static_cast<std::int32_t>(b));
+        else
+          ready_order_.push_back(static_cast<std::int32_t>(b));
       }
-      std::stable_sort(ready_order_.begin(), ready_order_.end(),
-                       [&](std::int32_t a, std::int32_t b) { return last[static_cast<std::size_t>(a)] < last[static_cast<std::size_t>(b)]; });
+      std::stable_sort(ready_order_.begin(), ready_order_.end(), [&](std::int32_t a, std::int32_t b) {
+        return last[static_cast<std::size_t>(a)] < last[static_cast<std::size_t>(b)];
+      });
       ready_row_.resize(ready_order_.size());
-      for (std::size_t j = 0; j < ready_order_.size(); ++j) ready_row_[j] = last[static_cast<std::size_t>(ready_order_[j])];
+      for (std::size_t j = 0; j < ready_order_.size(); ++j)
+        ready_row_[j] = last[static_cast<std::size_t>(ready_order_[j])];
       for (std::int32_t b : far_blocks_) {
         const std::size_t lo = static_cast<std::size_t>(b) * kParticleBlock, hi = std::min(n, lo + kParticleBlock);
         for (std::int32_t k = first1_[lo]; k < first1_[hi]; ++k) aside_rows_.push_back(k);
-        for (std::int32_t e = first2_[lo]; e < first2_[hi]; ++e) aside_rows_.push_back(as2_[static_cast<std::size_t>(e)]);
+        for (std::int32_t e = first2_[lo]; e < first2_[hi]; ++e)
+          aside_rows_.push_back(as2_[static_cast<std::size_t>(e)]);
       }
       aside_rows_.insert(aside_rows_.end(), walls_.begin(), walls_.end());
       std::sort(aside_rows_.begin(), aside_rows_.end());
@@ -615,7 +622,7 @@ class ForceReduction {
   std::vector<double> f2x_, f2y_, t2_;  // split_apply's id2-ordered forces and torques
   // The interleaved form's tables (build_ring).
   std::size_t ring_rows_ = kRecordRingRows;
-  bool ring_ = false;                     // the table has more rows than the ring
+  bool ring_ = false;                      // the table has more rows than the ring
   std::vector<std::int32_t> ready_order_;  // the particle blocks the ring serves, by their last row
   std::vector<std::int64_t> ready_row_;    // ... and that row
   std::vector<std::int32_t> far_blocks_;   // the others, reduced last from aside_
