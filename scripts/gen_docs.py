@@ -73,6 +73,7 @@ def param_rows(params, prefix=""):
         else:
             default = "optional" if d["optional"] else "**required**"
         doc = d["doc"] + (" (may change in a branch, `run --from`)" if d["branchable"] else "")
+        doc += " (a speed setting, the same bits: may change on resume)" if d.get("speed_only") else ""
         rows.append(f"| `{name}` | {cell(kind)} | {default} | {bounds(d['bounds'], d['name'])} | {cell(doc)} |")
         if d.get("sub"):
             sub_prefix = name + ("[]." if d["type"] == "list of sections" else ".")

@@ -40,8 +40,10 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
-// Every series and the final snapshot's state of two runs, bit for bit.
-void expect_same_bits(const std::string& a, const std::string& b, const std::string& what) {
+// Every series and the final snapshot's state of two runs, bit for bit
+// (`snapshot_b`: b's final snapshot, where b was resumed and holds more).
+void expect_same_bits(const std::string& a, const std::string& b, const std::string& what,
+                      const std::string& snapshot_b = "snapshots/1") {
   h5::Id fa = h5::open_file(a, false), fb = h5::open_file(b, false);
   h5::Id sa = h5::open_group(fa, "series"), sb = h5::open_group(fb, "series");
   auto names = h5::list(sa);
@@ -51,10 +53,10 @@ void expect_same_bits(const std::string& a, const std::string& b, const std::str
     ASSERT_EQ(va.size(), 31u) << n;
     EXPECT_TRUE(same_bits(va, vb)) << "series " << n << " differs between " << what;
   }
-  h5::Id pa = h5::open_group(fa, "snapshots/1/particles"), pb = h5::open_group(fb, "snapshots/1/particles");
+  h5::Id pa = h5::open_group(fa, "snapshots/1/particles"), pb = h5::open_group(fb, snapshot_b + "/particles");
   for (const char* c : {"x", "y", "vx", "vy", "omega", "theta"})
     EXPECT_TRUE(same_bits(h5::read_array<double>(pa, c), h5::read_array<double>(pb, c))) << c;
-  h5::Id ca = h5::open_group(fa, "snapshots/1/contacts"), cb = h5::open_group(fb, "snapshots/1/contacts");
+  h5::Id ca = h5::open_group(fa, "snapshots/1/contacts"), cb = h5::open_group(fb, snapshot_b + "/contacts");
   for (const char* c : {"fn", "fs_x", "fs_y"})
     EXPECT_TRUE(same_bits(h5::read_array<double>(ca, c), h5::read_array<double>(cb, c))) << c << ": " << what;
 }
@@ -106,6 +108,48 @@ TEST(Determinism, TheRecordRingGivesTheSameBits) {
   run(c, 2, {"engines.cundall_strack.record_ring_rows=512"});
   expect_same_bits(a, b, "no ring and a ring of 512 rows");
   expect_same_bits(a, c, "no ring and two threads");
+}
+
+// A speed setting (ParamDecl::speed_only) is not part of the state: a run
+// checkpointed with no ring resumes with one, and ends with the bits of
+// the run that went straight through. A checkpoint whose scene_state still
+// lists the speed settings, as gouge wrote it before they were marked,
+// resumes too.
+TEST(Determinism, ASpeedSettingMayChangeOnResume) {
+  test::TempDir dir;
+  const std::string straight = dir.file("straight.h5"), resumed = dir.file("resumed.h5");
+  run(straight, 1, {"engines.cundall_strack.record_ring_rows=0"});
+  auto resume = [&](const std::string& out, int steps, std::vector<std::string> extra, const std::string& from) {
+    PluginManager pm;
+    LoadOptions lo;
+    lo.output = out;
+    lo.threads = 1;
+    lo.overrides = {"run.steps=" + std::to_string(steps), "output.every=100", "output.writers=[]",
+                    "run.parallel_min_items=0"};
+    lo.overrides.insert(lo.overrides.end(), extra.begin(), extra.end());
+    Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
+    RunLoopOptions ro;
+    ro.resume = from;
+    return run_simulation(sim, ro);
+  };
+  ASSERT_EQ(resume(resumed, 1500, {"engines.cundall_strack.record_ring_rows=0"}, "").status,
+            RunOutcome::Status::Finished);
+  const std::string ckpt = dir.file("resumed.ckpt.h5");
+  {  // the lines an older gouge wrote for the law's speed settings
+    h5::Id f = h5::open_file(ckpt, true);
+    std::string state = h5::read_attr_string(f, "scene_state");
+    const auto at = state.find("\nfriction=");
+    ASSERT_NE(at, std::string::npos) << state;
+    state.insert(at + 1, "one_at_a_time=false\nsplit_reduction_rows=-1\n");
+    h5::attr(f, "scene_state", state);
+  }
+  const RunOutcome r = resume(resumed, 3000, {"engines.cundall_strack.record_ring_rows=512"}, ckpt);
+  ASSERT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  {  // the resumed file's snapshots: the start, the first leg's end, the run's
+    h5::Id f = h5::open_file(resumed, false);
+    ASSERT_EQ(h5::list(h5::open_group(f, "snapshots")).size(), 3u);
+  }
+  expect_same_bits(straight, resumed, "a run straight through and one resumed with the ring", "snapshots/2");
 }
 
 // The collider's spatial sort moves rows, not physics: a run that never

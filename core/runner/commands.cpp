@@ -264,6 +264,7 @@ void print_params(std::ostream& os, const ParamList& params, const std::string& 
       for (const auto& c : d.choices) os << " " << c;
     }
     if (d.branchable) os << "  [may change in a branch: run --from]";
+    if (d.speed_only) os << "  [a speed setting, the same bits: may change on resume]";
     os << "\n" << indent << "    " << d.doc << "\n";
     if (d.sub) print_params(os, *d.sub, indent + "    ");
   }

@@ -32,7 +32,8 @@ void params_json(std::ostream& os, const ParamList& params) {
        << ", \"optional\": " << (d.optional ? "true" : "false") << ", \"required\": " << (d.required() ? "true" : "false")
        << ", \"bounds\": " << quoted(d.bounds_text()) << ", \"choices\": [";
     for (std::size_t j = 0; j < d.choices.size(); ++j) os << (j ? ", " : "") << quoted(d.choices[j]);
-    os << "], \"branchable\": " << (d.branchable ? "true" : "false") << ", \"doc\": " << quoted(d.doc);
+    os << "], \"branchable\": " << (d.branchable ? "true" : "false")
+       << ", \"speed_only\": " << (d.speed_only ? "true" : "false") << ", \"doc\": " << quoted(d.doc);
     if (d.sub) {
       os << ", \"sub\": ";
       params_json(os, *d.sub);

@@ -335,7 +335,10 @@ CheckpointInfo read_checkpoint(const std::string& path, Simulation& sim, LoadMod
     const char* key = branch ? "scene_state_branch" : "scene_state";
     if (branch && !h5::has_attr(f, key))
       throw InputError(where, key, "this checkpoint was written by a gouge too old to branch from");
-    const std::string state = h5::read_attr_string(f, key), ours = sim.state_defining_yaml(branch);
+    // (A checkpoint from before the speed settings were left out still
+    // has their lines: compared without them.)
+    const std::string state = sim.without_speed_settings(h5::read_attr_string(f, key)),
+                      ours = sim.state_defining_yaml(branch);
     if (state != ours) {
       auto missing = legacy_match(ours, sim.state_defining_yaml(branch, true), state);
       if (!missing && branch)

@@ -83,6 +83,10 @@ ParamDecl ParamDecl::may_branch() && {
   branchable = true;
   return std::move(*this);
 }
+ParamDecl ParamDecl::speed_setting() && {
+  speed_only = true;
+  return std::move(*this);
+}
 ParamDecl ParamDecl::opt() && {
   optional = true;
   return std::move(*this);
@@ -193,11 +197,19 @@ std::vector<std::pair<std::string, std::string>> Params::paths() const {
   return out;
 }
 
+std::vector<std::string> Params::speed_only_names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, v] : values_)
+    if (v.decl->speed_only) out.push_back(name);
+  return out;
+}
+
 std::string Params::canonical(bool for_branch, bool skip_defaulted) const {
   std::string out;
   char buf[64];
   for (const auto& [name, v] : values_) {
     if (for_branch && v.decl->branchable) continue;
+    if (v.decl->speed_only) continue;
     if (skip_defaulted && v.defaulted) continue;
     out += name + "=";
     if (!v.present) {

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "gouge/reduce.hpp"
 #include "gouge/thread_team.hpp"
@@ -669,6 +672,12 @@ Report Simulation::derived() const {
   return r;
 }
 
+namespace {
+std::string engine_header(const EngineSlot& e) {
+  return "engine " + e.type + " " + e.label + " every " + std::to_string(e.every) + (e.dead ? " dead" : "") + ":";
+}
+}  // namespace
+
 std::string Simulation::state_defining_yaml(bool for_branch, bool skip_defaulted) const {
   // In SI, from the parsed parameters: equal exactly when the scenes mean the same.
   std::string s = "plugins:";
@@ -676,10 +685,34 @@ std::string Simulation::state_defining_yaml(bool for_branch, bool skip_defaulted
   s += "\ndomain:\n" + core.section("domain").canonical(for_branch, skip_defaulted);
   s += "time:\n" + core.section("time").canonical(for_branch, skip_defaulted);
   for (const auto& g : generators) s += "particles " + g.type + " " + g.label + ":\n" + g.params.canonical(for_branch, skip_defaulted);
-  for (const auto& e : engines)
-    s += "engine " + e.type + " " + e.label + " every " + std::to_string(e.every) + (e.dead ? " dead" : "") + ":\n" +
-         e.params.canonical(for_branch, skip_defaulted);
+  for (const auto& e : engines) s += engine_header(e) + "\n" + e.params.canonical(for_branch, skip_defaulted);
   return s;
+}
+
+std::string Simulation::without_speed_settings(const std::string& state) const {
+  std::map<std::string, std::vector<std::string>> keys;  // section header -> speed settings
+  for (const auto& e : engines) {
+    auto names = e.params.speed_only_names();
+    if (!names.empty()) keys[engine_header(e)] = std::move(names);
+  }
+  std::string out, line;
+  const std::vector<std::string>* in = nullptr;
+  std::size_t at = 0;
+  while (at < state.size()) {
+    const std::size_t end = state.find('\n', at);
+    line = state.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    at = end == std::string::npos ? state.size() : end + 1;
+    if (!line.empty() && line.back() == ':' && line.find('=') == std::string::npos) {
+      const auto k = keys.find(line);
+      in = k == keys.end() ? nullptr : &k->second;
+    } else if (in) {
+      const auto eq = line.find('=');
+      if (eq != std::string::npos && std::find(in->begin(), in->end(), line.substr(0, eq)) != in->end()) continue;
+    }
+    out += line;
+    if (end != std::string::npos) out += "\n";
+  }
+  return out;
 }
 
 }  // namespace gouge

@@ -39,7 +39,8 @@ const ParamList& CundallStrack::params() {
                                "compute one contact at a time instead of the build's SIMD width (GOUGE_SIMD): the "
                                "same bits, slower; to check the wide kernel, and the baseline a plugin law written one "
                                "contact at a time is timed against (tests/hertz_mindlin_example.sh)")
-                    .def("false"));
+                    .def("false")
+                    .speed_setting());
     l.push_back(Param::integer("split_reduction_rows",
                                "contact rows from which the law also stores each row's force in the force "
                                "reduction's particle-2 order, so that the reduction reads it in order instead of "
@@ -47,7 +48,8 @@ const ParamList& CundallStrack::params() {
                                "never, what measured faster on every machine since the row records (the AMD EPYC "
                                "Zen 3 and Zen 5: docs/performance.md); an A/B setting for other CPUs")
                     .def("-1")
-                    .at_least(-1));
+                    .at_least(-1)
+                    .speed_setting());
     l.push_back(Param::integer("record_ring_rows",
                                "on one thread, a table of more contact rows than this keeps the rows' force "
                                "records in a ring of this many rows, which the force reduction reads as the law "
@@ -55,7 +57,8 @@ const ParamList& CundallStrack::params() {
                                "reduction, as with two threads). The same sums in the same order, so the same "
                                "bits; at 1e6 disks the step 0.93x (docs/performance.md)")
                     .def("8192")
-                    .at_least(0));
+                    .at_least(0)
+                    .speed_setting());
     return l;
   }();
   return p;

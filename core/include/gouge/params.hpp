@@ -56,6 +56,10 @@ struct ParamDecl {
   // --from`): it sets what happens next (a velocity program, a healing law),
   // not what the state is (particles, stiffness, dt).
   bool branchable = false;
+  // Changes how fast a run goes, never what it computes (the same bits,
+  // which the component's tests show): left out of the checkpoint's
+  // scene_state, so a run may resume or branch with another value.
+  bool speed_only = false;
 
   // Builders ------------------------------------------------------------
   static ParamDecl real(std::string name, std::string unit, std::string doc);
@@ -77,6 +81,7 @@ struct ParamDecl {
   ParamDecl above(double lo) &&;              // v > lo
   ParamDecl at_most(double hi) &&;            // v <= hi
   ParamDecl may_branch() &&;                  // sets `branchable`
+  ParamDecl speed_setting() &&;               // sets `speed_only`
 
   bool required() const { return !deflt && !optional; }
   std::string bounds_text() const;  // e.g. "0 <= v <= 1", "" when unbounded
@@ -147,6 +152,8 @@ class Params {
   // declared default (a checkpoint written before a parameter existed lacks
   // its line; see read_checkpoint).
   std::string canonical(bool for_branch = false, bool skip_defaulted = false) const;
+  // The speed settings' names (canonical() leaves them out).
+  std::vector<std::string> speed_only_names() const;
 
  private:
   friend Params parse_params(const ConfigNode&, const ParamList&, const std::string&,

@@ -112,6 +112,10 @@ class Simulation {
   // what must match for a run branching from it (`--from`): the same, less
   // the parameters declared branchable (velocity program, healing law, ...).
   std::string state_defining_yaml(bool for_branch = false, bool skip_defaulted = false) const;
+  // `state` (a checkpoint's scene_state) without the lines of this scene's
+  // speed settings, which gouge wrote there until they were marked as such
+  // (ParamDecl::speed_only): what an older checkpoint is compared by.
+  std::string without_speed_settings(const std::string& state) const;
 
  private:
   void build(PluginManager& plugins, const LoadOptions& options);
