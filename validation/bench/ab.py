@@ -3,7 +3,7 @@
 way every kernel change in docs/performance.md was decided.
 
     ab.py BUILD_A BUILD_B [--size 1e4] [--rounds 5] [--threads 1] [--steps N] [--out out/bench/ab]
-          [--set KEY=VALUE ...] [--env-b VAR=VALUE ...]
+          [--set KEY=VALUE ...] [--set-b KEY=VALUE ...] [--env-b VAR=VALUE ...]
 
 Builds are build directories (their bin/gouge). Cuts the layer of --size
 disks from out/bench/source.h5 (make it with validation/bench/run.sh), steps
@@ -14,7 +14,8 @@ runs A and B alternately (ABBA...) for --rounds rounds, each N timed steps
 and time by engine of each build and B/A. Both builds must read the same
 checkpoint version. One-thread runs are pinned to --cpu (cores of a shared
 VM need not be equally fast). Run nothing else meanwhile. --set overrides
-the scene for every run of both builds; --env-b sets an environment
+the scene for every run of both builds; --set-b for B's timed runs only
+(a speed setting, which a checkpoint lets differ); --env-b sets an environment
 variable for B's timed runs only (a run-time switch A/B'd within one build:
 then BUILD_A and BUILD_B may be the same directory).
 
@@ -59,6 +60,9 @@ ap.add_argument("--env-b", action="append", default=[], metavar="VAR=VALUE",
                 help="an environment variable set for B's timed runs only (a run-time switch A/B'd in one build)")
 ap.add_argument("--set", action="append", default=[], dest="sets", metavar="KEY=VALUE",
                 help="a scene override for every run of both builds (gouge run --set)")
+ap.add_argument("--set-b", action="append", default=[], metavar="KEY=VALUE",
+                help="a scene override for B's timed runs only: a speed setting (gouge describe marks them), which "
+                "may differ from the warm-up's checkpoint")
 ap.add_argument("--cpu", default="0", help="CPU one-thread runs are pinned to (taskset); 'none': no pinning")
 args = ap.parse_args()
 os.makedirs(args.out, exist_ok=True)
@@ -104,7 +108,8 @@ for r in range(args.rounds):
         shutil.copyfile(warm, out)
         pin = ["taskset", "-c", args.cpu] if args.threads == 1 and args.cpu != "none" else []
         run(pin + [os.path.join(build, "bin", "gouge"), "run", scene, "--quiet", "-o", out, "--threads", str(args.threads),
-             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + steps)] + sets,
+             "--resume", warm.replace(".h5", ".ckpt.h5"), "--set", "run.steps=%d" % (args.warm + steps)] + sets
+            + (sum((["--set", kv] for kv in args.set_b), []) if side == "B" else []),
             env=env_b if side == "B" else None)
         t = dict(h5py.File(out, "r")["timing"].attrs)
         # Engine times accumulate across a resume: take off the warm-up's.
