@@ -55,8 +55,9 @@ const ParamList& CundallStrack::params() {
                                "records in a ring of this many rows, which the force reduction reads as the law "
                                "writes them (a power of two, at least 512; 0: every row's record kept until the "
                                "reduction, as with two threads). The same sums in the same order, so the same "
-                               "bits; at 1e6 disks the step 0.93x (docs/performance.md)")
-                    .def("8192")
+                               "bits; against no ring the step 0.96x at 1e3 and 2e3 disks, 0.98x at 1e4 and 0.92x at 1e6 "
+                               "(docs/performance.md)")
+                    .def("2048")
                     .at_least(0)
                     .speed_setting());
     return l;

@@ -25,13 +25,15 @@ namespace gouge::contact {
 // particle 2's columns too, until the particles' strips put them in cache.)
 inline constexpr std::size_t kPrefetchFromRows = std::size_t{1} << 19;
 
-// The row records of a one-thread step: a ring of this many rows (256 KB,
-// a quarter of the L2 of the Zen 5 machine measured), each record read back
-// by the reduction a few hundred rows after the law wrote it, before the
-// ring comes round to it again; a table of more rows than that would
-// otherwise write its records to DRAM and read them back (at 1e6 disks, 77
-// MB of them each step). A power of two: a record's slot is its row masked.
-inline constexpr std::size_t kRecordRingRows = std::size_t{1} << 13;
+// The row records of a one-thread step: a ring of this many rows (64 KB,
+// in L1 and L2), each record read back by the reduction a few hundred rows
+// after the law wrote it, before the ring comes round to it again, where a
+// whole table's records went to L2 at 1e3 disks and to DRAM at 1e6 (77 MB
+// each step). 2048 measured faster than 8192 at every size (the step 0.957
+// at 1e3, 0.960 at 2e3, 0.990 at 1e4, 0.987 at 1e6), and 1024 no faster
+// (docs/performance.md, thirteenth session). A power of two: a record's
+// slot is its row masked.
+inline constexpr std::size_t kRecordRingRows = std::size_t{1} << 11;
 
 // Each particle sums, in a fixed order, first the contacts where it is id1 (a
 // contiguous run of rows: the collider keeps the table sorted by id1), then
