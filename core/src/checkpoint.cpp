@@ -106,9 +106,6 @@ std::vector<std::string> split_lines(const std::string& s) {
   return v;
 }
 
-// "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
-// checkpoint": the first line where two state texts differ, with the
-// section it belongs to.
 // Whether the section headed `header` of `lines` has a line `key=...`.
 bool section_has_key(const std::vector<std::string>& lines, const std::string& header, const std::string& key) {
   bool in = header.empty();
@@ -122,6 +119,9 @@ bool section_has_key(const std::vector<std::string>& lines, const std::string& h
   return false;
 }
 
+// "engine cundall_strack cundall_strack ...: kn=8e10 here, 9e10 in the
+// checkpoint": the first line where two state texts differ, with the
+// section it belongs to.
 std::string first_difference(const std::string& ours, const std::string& theirs) {
   const auto A = split_lines(ours), B = split_lines(theirs);
   std::string section, header;
