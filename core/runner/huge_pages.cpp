@@ -32,9 +32,25 @@ void* allocate(std::size_t n) {
 
 }  // namespace
 
+// Every unaligned form, the nothrow ones too: the deletes below free what
+// any of them returns, and a form left out would keep the library's (or a
+// sanitizer's) allocator, whose blocks free() must not see (AddressSanitizer
+// refused std::stable_sort's temporary buffer, taken with nothrow new).
+// The aligned forms (std::align_val_t, CacheAligned's) keep the library's,
+// new and delete alike.
 void* operator new(std::size_t n) { return allocate(n); }
 void* operator new[](std::size_t n) { return allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
