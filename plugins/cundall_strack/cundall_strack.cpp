@@ -71,14 +71,11 @@ CundallStrack::CundallStrack(const Params& p, Scene& s)
       yade_tan_(p.boolean("yade_friction_angle")),
       one_lane_(p.boolean("one_at_a_time")),
       split_rows_(split_rows(p.integer("split_reduction_rows"))) {
-  const std::int64_t ring = p.integer("record_ring_rows");
-  if (ring == 0)
-    reduction_.set_ring_rows(0);
-  else if (ring < static_cast<std::int64_t>(2 * contact::kContactBlock) || (ring & (ring - 1)) != 0)
+  const auto ring = static_cast<std::size_t>(p.integer("record_ring_rows"));  // at_least(0)
+  if (!contact::ForceReduction::valid_ring_rows(ring))
     throw p.error("record_ring_rows", std::to_string(ring) + " is not 0 or a power of two of at least " +
                                           std::to_string(2 * contact::kContactBlock));
-  else
-    reduction_.set_ring_rows(static_cast<std::size_t>(ring));
+  reduction_.set_ring_rows(ring);
   // Its forces go in the scene's workspace; with a constant kn, every
   // contact's kn and ks are declared once instead of stored per pair.
   c_.add(s.contacts, contact::Columns::kNoForceColumns,

@@ -119,8 +119,11 @@ class ForceReduction {
   // The ring's rows from the next refresh on (tests: a small ring on a
   // small table); a power of two of at least two of the law's blocks, or 0:
   // no ring.
+  static bool valid_ring_rows(std::size_t rows) {
+    return rows == 0 || (rows >= 2 * kContactBlock && (rows & (rows - 1)) == 0);
+  }
   void set_ring_rows(std::size_t rows) {
-    if (rows != 0 && (rows < 2 * kContactBlock || (rows & (rows - 1)) != 0))
+    if (!valid_ring_rows(rows))
       throw Error("ForceReduction::set_ring_rows: " + std::to_string(rows) + " rows: 0 or a power of two of at least " +
                   std::to_string(2 * kContactBlock) + " is needed");
     ring_rows_ = rows;
