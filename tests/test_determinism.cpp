@@ -18,9 +18,10 @@
 namespace {
 using namespace gouge;
 
-// Runs the layer; returns whether the rows ended in another order than
+// Runs the layer (resumed from `resume` when given; `extra` may set
+// run.steps again); returns whether the rows ended in another order than
 // the uids (the collider sorted them).
-bool run(const std::string& out, int threads, std::vector<std::string> extra = {}) {
+bool run(const std::string& out, int threads, std::vector<std::string> extra = {}, const std::string& resume = "") {
   PluginManager pm;
   LoadOptions lo;
   lo.output = out;
@@ -31,7 +32,9 @@ bool run(const std::string& out, int threads, std::vector<std::string> extra = {
   lo.overrides.insert(lo.overrides.end(), extra.begin(), extra.end());
   Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
   EXPECT_EQ(sim.scene.threads, threads);
-  RunOutcome r = run_simulation(sim, {});
+  RunLoopOptions ro;
+  ro.resume = resume;
+  RunOutcome r = run_simulation(sim, ro);
   EXPECT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
   return !sim.scene.rows_by_uid().empty();
 }
@@ -119,21 +122,8 @@ TEST(Determinism, ASpeedSettingMayChangeOnResume) {
   test::TempDir dir;
   const std::string straight = dir.file("straight.h5"), resumed = dir.file("resumed.h5");
   run(straight, 1, {"engines.cundall_strack.record_ring_rows=0"});
-  auto resume = [&](const std::string& out, int steps, std::vector<std::string> extra, const std::string& from) {
-    PluginManager pm;
-    LoadOptions lo;
-    lo.output = out;
-    lo.threads = 1;
-    lo.overrides = {"run.steps=" + std::to_string(steps), "output.every=100", "output.writers=[]",
-                    "run.parallel_min_items=0"};
-    lo.overrides.insert(lo.overrides.end(), extra.begin(), extra.end());
-    Simulation sim(std::string(GOUGE_TEST_SOURCE_DIR) + "/scenes/shear_basic.yaml", lo, pm);
-    RunLoopOptions ro;
-    ro.resume = from;
-    return run_simulation(sim, ro);
-  };
-  ASSERT_EQ(resume(resumed, 1500, {"engines.cundall_strack.record_ring_rows=0"}, "").status,
-            RunOutcome::Status::Finished);
+  run(resumed, 1, {"run.steps=1500", "engines.cundall_strack.record_ring_rows=0"});
+  ASSERT_FALSE(HasFailure());
   const std::string ckpt = dir.file("resumed.ckpt.h5");
   {  // the lines an older gouge wrote for the law's speed settings
     h5::Id f = h5::open_file(ckpt, true);
@@ -143,8 +133,8 @@ TEST(Determinism, ASpeedSettingMayChangeOnResume) {
     state.insert(at + 1, "one_at_a_time=false\nsplit_reduction_rows=-1\n");
     h5::attr(f, "scene_state", state);
   }
-  const RunOutcome r = resume(resumed, 3000, {"engines.cundall_strack.record_ring_rows=512"}, ckpt);
-  ASSERT_EQ(r.status, RunOutcome::Status::Finished) << r.message;
+  run(resumed, 1, {"engines.cundall_strack.record_ring_rows=512"}, ckpt);
+  ASSERT_FALSE(HasFailure());
   {  // the resumed file's snapshots: the start, the first leg's end, the run's
     h5::Id f = h5::open_file(resumed, false);
     ASSERT_EQ(h5::list(h5::open_group(f, "snapshots")).size(), 3u);
